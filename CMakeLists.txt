@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(heave VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEAVE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(HEAVE_BUILD_BENCH "Build the Google Benchmark suites" ON)
+option(HEAVE_WERROR "Treat warnings as errors" OFF)
+
+add_library(heave_warnings INTERFACE)
+target_compile_options(heave_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(HEAVE_WERROR)
+  target_compile_options(heave_warnings INTERFACE -Werror)
+endif()
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(api)
+add_subdirectory(server)
+
+if(HEAVE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HEAVE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(heave_test_support INTERFACE)
+target_include_directories(heave_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(heave_test_support INTERFACE
+  HEAVE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+add_executable(heave_core_tests
+  core/arc_test.cpp
+  core/planner_reference_test.cpp
+  core/planner_replay_test.cpp
+  core/planner_optimality_test.cpp
+  core/planner_precision_test.cpp
+  core/planner_cases_test.cpp
+  core/planner_random_test.cpp
+  core/pathological_test.cpp
+  core/arrive_by_test.cpp
+  core/schedule_test.cpp
+  core/validation_test.cpp
+)
+target_link_libraries(heave_core_tests PRIVATE heave_core heave_test_support heave_warnings
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(heave_core_tests DISCOVERY_TIMEOUT 60)
