@@ -1,1 +1,16 @@
+# The OpenAPI document is the contract: served as is, linted in CI, embedded here at build time.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json HEAVE_OPENAPI_JSON)
+configure_file(src/openapi_document.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json)
 
+add_library(heave_api
+  src/handlers.cpp
+  src/json_writer.cpp
+  src/mission_codec.cpp
+  src/plan_codec.cpp
+  src/problem.cpp
+  src/reader.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
+)
+target_include_directories(heave_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(heave_api PUBLIC heave_core nlohmann_json::nlohmann_json PRIVATE heave_warnings)

@@ -5,6 +5,7 @@ add_library(heave_core
   src/feasibility.cpp
   src/model.cpp
   src/plan.cpp
+  src/presets.cpp
   src/planner.cpp
   src/result.cpp
   src/schedule.cpp

@@ -22,3 +22,17 @@ add_executable(heave_core_tests
 target_link_libraries(heave_core_tests PRIVATE heave_core heave_test_support heave_warnings
   nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(heave_core_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(heave_api_tests
+  api/json_writer_test.cpp
+  api/plan_handler_test.cpp
+  api/schedule_handler_test.cpp
+)
+target_link_libraries(heave_api_tests PRIVATE heave_api heave_test_support heave_warnings GTest::gtest_main)
+gtest_discover_tests(heave_api_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(heave_cli_tests cli/cli_test.cpp)
+target_link_libraries(heave_cli_tests PRIVATE heave_test_support heave_warnings nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(heave_cli_tests PRIVATE HEAVE_BINARY="$<TARGET_FILE:heave>")
+add_dependencies(heave_cli_tests heave)
+gtest_discover_tests(heave_cli_tests DISCOVERY_TIMEOUT 60)

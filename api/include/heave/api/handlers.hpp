@@ -1,0 +1,24 @@
+#pragma once
+// One pure function per endpoint: request body in, {status, content type, body} out. The CLI and the
+// HTTP server both call these, so a test can exercise every endpoint with a string.
+#include <string>
+#include <string_view>
+
+namespace heave::api {
+
+struct Response {
+  int status = 200;
+  std::string content_type = "application/json";
+  std::string body;
+};
+
+Response problem_response(const struct Problem& p);
+
+Response handle_plan(std::string_view body);      // POST /api/v1/plan
+Response handle_schedule(std::string_view body);  // POST /api/v1/schedule
+Response handle_vehicles();                       // GET /api/v1/vehicles
+Response handle_openapi();                        // GET /api/v1/openapi.json
+
+std::string_view openapi_document();
+
+}  // namespace heave::api

@@ -1,0 +1,52 @@
+#pragma once
+// A small streaming JSON writer for responses. Numbers go through std::to_chars (shortest form that
+// round-trips), which is several times faster than building a nlohmann::json tree for the long numeric
+// columns of trajectories; commas are placed by the writer, so callers cannot produce invalid JSON.
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace heave::api {
+
+class JsonWriter {
+ public:
+  JsonWriter() { out_.reserve(4096); }
+
+  JsonWriter& begin_object();
+  JsonWriter& end_object();
+  JsonWriter& begin_array();
+  JsonWriter& end_array();
+  JsonWriter& key(std::string_view k);
+
+  JsonWriter& value(double v);  // a non-finite value is written as null (the core never returns one)
+  JsonWriter& value(long long v);
+  JsonWriter& value(int v) { return value(static_cast<long long>(v)); }
+  JsonWriter& value(std::size_t v) { return value(static_cast<long long>(v)); }
+  JsonWriter& value(bool v);
+  JsonWriter& value(std::string_view v);
+  JsonWriter& value(const char* v) { return value(std::string_view(v)); }
+  JsonWriter& null();
+  JsonWriter& raw(std::string_view json);  // an already serialised value
+  JsonWriter& numbers(std::span<const double> values);
+
+  // key + value in one call
+  template <class T>
+  JsonWriter& field(std::string_view k, const T& v) {
+    key(k);
+    return value(v);
+  }
+
+  const std::string& str() const { return out_; }
+  std::string take() { return std::move(out_); }
+
+ private:
+  void separate();
+  void number(double v);
+
+  std::string out_;
+  std::vector<bool> first_;  // per open container: no element written yet
+  bool after_key_ = false;
+};
+
+}  // namespace heave::api

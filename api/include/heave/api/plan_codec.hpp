@@ -1,0 +1,62 @@
+#pragma once
+// JSON mapping of plans, schedules and the feasibility report.
+#include <optional>
+#include <variant>
+#include <vector>
+
+#include "heave/api/json_writer.hpp"
+#include "heave/api/mission_codec.hpp"
+#include "heave/schedule.hpp"
+
+namespace heave::api {
+
+struct PlanRequest {
+  HeaveModel model;
+  Constraints constraints;
+  State start;
+  double target_depth = 0;             // [m]
+  std::optional<double> arrive_by;     // [s]
+  int samples = 0;
+  VehicleForm vehicle_form;
+  ThrustForm thrust_form;
+};
+
+struct ScheduleRequest {
+  HeaveModel model;
+  Constraints constraints;
+  State start;
+  std::vector<Leg> legs;
+  int samples = 0;
+  VehicleForm vehicle_form;
+  ThrustForm thrust_form;
+};
+
+std::variant<PlanRequest, Problem> read_plan_request(const Json& doc);
+std::variant<ScheduleRequest, Problem> read_schedule_request(const Json& doc);
+
+// Reads the common "vehicle", "thrust", "max_speed_m_s" and checks them together with the core:
+// the planner, or the problem naming the field at fault.
+struct MissionRead {
+  std::optional<HeaveModel> model;
+  std::optional<Constraints> constraints;
+  VehicleForm vehicle_form;
+  ThrustForm thrust_form;
+};
+MissionRead read_mission(ObjectReader& root);
+void check_mission(const MissionRead& m, std::vector<FieldError>& errors);
+
+// Writers: each writes one JSON value (an object) at the writer's position.
+void write_plan(JsonWriter& w, const Plan& plan);
+void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c);
+void write_schedule(JsonWriter& w, const Schedule& s);
+// Uniform samples over [t0, t1] inclusive (count >= 2; one sample when t1 == t0) of any function
+// t -> Sample, as columns.
+template <class At>
+void write_samples(JsonWriter& w, double t0, double t1, int count, const At& at);
+
+std::string plan_response(const PlanRequest& req, const Plan& plan);
+std::string schedule_response(const ScheduleRequest& req, const Schedule& s);
+
+}  // namespace heave::api
+
+#include "heave/api/plan_codec_samples.hpp"

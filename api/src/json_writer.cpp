@@ -1,0 +1,133 @@
+#include "heave/api/json_writer.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace heave::api {
+
+void JsonWriter::separate() {
+  if (after_key_) {
+    after_key_ = false;
+    return;
+  }
+  if (!first_.empty()) {
+    if (!first_.back()) out_.push_back(',');
+    first_.back() = false;
+  }
+}
+
+JsonWriter& JsonWriter::begin_object() {
+  separate();
+  out_.push_back('{');
+  first_.push_back(true);
+  return *this;
+}
+
+JsonWriter& JsonWriter::end_object() {
+  out_.push_back('}');
+  first_.pop_back();
+  return *this;
+}
+
+JsonWriter& JsonWriter::begin_array() {
+  separate();
+  out_.push_back('[');
+  first_.push_back(true);
+  return *this;
+}
+
+JsonWriter& JsonWriter::end_array() {
+  out_.push_back(']');
+  first_.pop_back();
+  return *this;
+}
+
+JsonWriter& JsonWriter::key(std::string_view k) {
+  value(k);
+  out_.push_back(':');
+  after_key_ = true;
+  return *this;
+}
+
+void JsonWriter::number(double v) {
+  if (!std::isfinite(v)) {
+    out_.append("null");
+    return;
+  }
+  if (v == 0) v = 0;  // no "-0"
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out_.append(buf, res.ptr);
+}
+
+JsonWriter& JsonWriter::value(double v) {
+  separate();
+  number(v);
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(long long v) {
+  separate();
+  char buf[24];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out_.append(buf, res.ptr);
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(bool v) {
+  separate();
+  out_.append(v ? "true" : "false");
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(std::string_view v) {
+  separate();
+  out_.push_back('"');
+  for (const char c : v) {
+    switch (c) {
+      case '"': out_.append("\\\""); break;
+      case '\\': out_.append("\\\\"); break;
+      case '\n': out_.append("\\n"); break;
+      case '\r': out_.append("\\r"); break;
+      case '\t': out_.append("\\t"); break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          static const char* hex = "0123456789abcdef";
+          out_.append("\\u00");
+          out_.push_back(hex[(c >> 4) & 0xf]);
+          out_.push_back(hex[c & 0xf]);
+        } else {
+          out_.push_back(c);
+        }
+    }
+  }
+  out_.push_back('"');
+  return *this;
+}
+
+JsonWriter& JsonWriter::null() {
+  separate();
+  out_.append("null");
+  return *this;
+}
+
+JsonWriter& JsonWriter::raw(std::string_view json) {
+  separate();
+  out_.append(json);
+  return *this;
+}
+
+JsonWriter& JsonWriter::numbers(std::span<const double> values) {
+  begin_array();
+  out_.reserve(out_.size() + values.size() * 20);
+  bool first = true;
+  for (const double v : values) {
+    if (!first) out_.push_back(',');
+    first = false;
+    number(v);
+  }
+  first_.back() = values.empty();
+  return end_array();
+}
+
+}  // namespace heave::api

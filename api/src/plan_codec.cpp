@@ -1,0 +1,187 @@
+#include "heave/api/plan_codec.hpp"
+
+#include <cmath>
+
+#include "heave/api/limits.hpp"
+#include "heave/limits.hpp"
+
+namespace heave::api {
+namespace {
+
+using Need = ObjectReader::Need;
+const ValidRange& R = kValidRange;
+
+int read_samples(ObjectReader& root) {
+  const auto n = root.integer("samples", Need::Optional, 0, kMaxSamples);
+  if (n && *n == 1) {
+    root.error("samples", "must be 0 (no samples) or between 2 and " + std::to_string(kMaxSamples) +
+                              ": the samples include the start and the arrival");
+  }
+  return static_cast<int>(n.value_or(kDefaultSamples));
+}
+
+void write_energy_fields(JsonWriter& w, const Energy& e) {
+  w.field("energy_thrust_impulse_n_s", e.thrust_impulse).field("energy_thrust_squared_n2_s", e.thrust_squared);
+}
+
+void write_direction(JsonWriter& w, const DirectionCapability& d) {
+  w.begin_object();
+  w.field("net_force_n", d.net_force).field("braking_force_n", d.braking_force);
+  w.field("terminal_speed_m_s", d.terminal_speed);
+  w.field("speed_limit_binds", std::isfinite(d.cruise_speed));
+  if (std::isfinite(d.cruise_speed)) {
+    w.field("cruise_speed_m_s", d.cruise_speed).field("cruise_thrust_n", d.cruise_thrust);
+    w.field("cruise_threshold_m", d.cruise_threshold);
+  }
+  w.end_object();
+}
+
+}  // namespace
+
+MissionRead read_mission(ObjectReader& root) {
+  MissionRead m;
+  m.model = read_vehicle(root, m.vehicle_form);
+  const std::optional<ThrustLimits> thrust = read_thrust(root, m.thrust_form);
+  const std::optional<double> vm = read_speed_limit(root);
+  if (thrust && (vm || !root.has("max_speed_m_s"))) m.constraints = Constraints{*thrust, vm.value_or(kInfinity)};
+  return m;
+}
+
+void check_mission(const MissionRead& m, std::vector<FieldError>& errors) {
+  if (!m.model || !m.constraints) return;
+  const ReturnCode c = TimeOptimalPlanner(*m.model, *m.constraints).status();
+  if (c != ReturnCode::Ok) {
+    errors.push_back(field_error(c, m.vehicle_form, m.thrust_form, *m.model, *m.constraints, "/max_speed_m_s"));
+  }
+}
+
+std::variant<PlanRequest, Problem> read_plan_request(const Json& doc) {
+  std::vector<FieldError> errors;
+  ObjectReader root(&doc, "", errors);
+  PlanRequest req;
+  const MissionRead mission = read_mission(root);
+  req.start = read_start(root);
+  const auto target = root.number("target_depth_m", Need::Required, {-R.depth}, {R.depth}, "m");
+  req.arrive_by = root.number("arrive_by_s", Need::Optional, {0}, {R.duration}, "s");
+  req.samples = read_samples(root);
+  root.no_other_fields();
+  if (errors.empty()) check_mission(mission, errors);
+  if (!errors.empty()) return Problem::invalid(std::move(errors));
+  req.model = *mission.model;
+  req.constraints = *mission.constraints;
+  req.vehicle_form = mission.vehicle_form;
+  req.thrust_form = mission.thrust_form;
+  req.target_depth = *target;
+  return req;
+}
+
+std::variant<ScheduleRequest, Problem> read_schedule_request(const Json& doc) {
+  std::vector<FieldError> errors;
+  ObjectReader root(&doc, "", errors);
+  ScheduleRequest req;
+  const MissionRead mission = read_mission(root);
+  req.start = read_start(root);
+  if (const Json* legs = root.array("legs", Need::Required, static_cast<std::size_t>(R.max_legs))) {
+    if (legs->empty()) root.error("legs", "needs at least one leg", "size");
+    for (std::size_t i = 0; i < legs->size(); ++i) {
+      ObjectReader leg(&(*legs)[i], json_pointer("/legs", i), errors);
+      if (!leg.is_object()) continue;
+      const auto target = leg.number("target_depth_m", Need::Required, {-R.depth}, {R.depth}, "m");
+      const auto dwell = leg.number("dwell_s", Need::Optional, {0}, {R.duration}, "s");
+      leg.no_other_fields();
+      if (target) req.legs.push_back({*target, dwell.value_or(0.0)});
+    }
+  }
+  req.samples = read_samples(root);
+  root.no_other_fields();
+  if (errors.empty()) check_mission(mission, errors);
+  if (!errors.empty()) return Problem::invalid(std::move(errors));
+  req.model = *mission.model;
+  req.constraints = *mission.constraints;
+  req.vehicle_form = mission.vehicle_form;
+  req.thrust_form = mission.thrust_form;
+  return req;
+}
+
+void write_plan(JsonWriter& w, const Plan& plan) {
+  w.begin_object();
+  w.field("duration_s", plan.duration());
+  w.field("kind", name(plan.kind()));
+  w.key("switch_times_s").numbers(plan.switch_times());
+  w.field("peak_speed_m_s", plan.peak_speed());
+  if (std::isfinite(plan.speed_limit())) w.field("speed_limit_m_s", plan.speed_limit());
+  write_energy_fields(w, plan.energy());
+  w.key("start").begin_object().field("depth_m", plan.start().depth).field("velocity_m_s", plan.start().velocity).end_object();
+  w.field("target_depth_m", plan.target_depth());
+  w.key("phases").begin_array();
+  for (const Phase& p : plan.phases()) {
+    w.begin_object();
+    w.field("kind", name(p.kind)).field("start_s", p.start_time).field("end_s", p.end_time).field("thrust_n", p.thrust);
+    w.field("start_depth_m", p.start.depth).field("start_velocity_m_s", p.start.velocity);
+    w.field("end_depth_m", p.end.depth).field("end_velocity_m_s", p.end.velocity);
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
+}
+
+void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c) {
+  w.begin_object();
+  w.field("hover_thrust_n", f.hover_thrust).field("length_scale_m", f.length_scale);
+  w.key("designed_thrust").begin_object().field("min_n", c.thrust.min).field("max_n", c.thrust.max).end_object();
+  w.key("descent");
+  write_direction(w, f.descent);
+  w.key("ascent");
+  write_direction(w, f.ascent);
+  w.end_object();
+}
+
+void write_schedule(JsonWriter& w, const Schedule& s) {
+  w.begin_object();
+  w.field("duration_s", s.duration());
+  write_energy_fields(w, s.energy());
+  w.key("legs").begin_array();
+  for (const ScheduledLeg& leg : s.legs()) {
+    w.begin_object();
+    w.field("start_s", leg.start_time).field("arrival_s", leg.arrival_time()).field("end_s", leg.end_time());
+    w.field("dwell_s", leg.dwell).field("target_depth_m", leg.plan.target_depth());
+    write_energy_fields(w, leg.energy());
+    w.key("plan");
+    write_plan(w, leg.plan);
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
+}
+
+std::string plan_response(const PlanRequest& req, const Plan& plan) {
+  JsonWriter w;
+  w.begin_object();
+  w.key("plan");
+  write_plan(w, plan);
+  w.key("feasibility");
+  write_feasibility(w, TimeOptimalPlanner(req.model, req.constraints).feasibility(), req.constraints);
+  if (req.samples > 0) {
+    w.key("samples");
+    write_samples(w, 0.0, plan.duration(), req.samples, [&](double t) { return plan.at(t); });
+  }
+  w.end_object();
+  return w.take();
+}
+
+std::string schedule_response(const ScheduleRequest& req, const Schedule& s) {
+  JsonWriter w;
+  w.begin_object();
+  w.key("schedule");
+  write_schedule(w, s);
+  w.key("feasibility");
+  write_feasibility(w, TimeOptimalPlanner(req.model, req.constraints).feasibility(), req.constraints);
+  if (req.samples > 0) {
+    w.key("samples");
+    write_samples(w, 0.0, s.duration(), req.samples, [&](double t) { return s.at(t); });
+  }
+  w.end_object();
+  return w.take();
+}
+
+}  // namespace heave::api

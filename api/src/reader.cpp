@@ -1,0 +1,210 @@
+#include "heave/api/reader.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "heave/api/limits.hpp"
+
+namespace heave::api {
+
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string json_pointer(const std::string& parent, std::string_view key) {
+  std::string p = parent + "/";
+  for (const char c : key) {
+    if (c == '~') p += "~0";
+    else if (c == '/') p += "~1";
+    else p += c;
+  }
+  return p;
+}
+
+std::string json_pointer(const std::string& parent, std::size_t index) {
+  return parent + "/" + std::to_string(index);
+}
+
+namespace {
+
+std::string type_name(const Json& j) {
+  switch (j.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::object: return "an object";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::string: return "a string";
+    case Json::value_t::boolean: return "a boolean";
+    default: return "a number";
+  }
+}
+
+std::string range_text(Bound lo, Bound hi, std::string_view unit) {
+  const std::string u = unit.empty() ? "" : " " + std::string(unit);
+  const bool has_lo = std::isfinite(lo.value), has_hi = std::isfinite(hi.value);
+  if (has_lo && has_hi && lo.inclusive && hi.inclusive) {
+    return "between " + format_number(lo.value) + " and " + format_number(hi.value) + u;
+  }
+  std::string s;
+  if (has_lo) s += (lo.inclusive ? "at least " : "greater than ") + format_number(lo.value) + (has_hi ? "" : u);
+  if (has_hi) s += std::string(has_lo ? " and " : "") + (hi.inclusive ? "at most " : "less than ") + format_number(hi.value) + u;
+  return s;
+}
+
+}  // namespace
+
+ObjectReader::ObjectReader(const Json* value, std::string pointer, std::vector<FieldError>& errors)
+    : obj_(value), pointer_(std::move(pointer)), errors_(&errors) {
+  if (obj_ != nullptr && !obj_->is_object()) {
+    errors_->push_back({pointer_, "must be an object, not " + type_name(*obj_), "type"});
+  }
+}
+
+bool ObjectReader::has(std::string_view key) const { return is_object() && obj_->contains(key); }
+
+void ObjectReader::error(std::string_view key, std::string message, std::string code) const {
+  errors_->push_back({key.empty() ? pointer_ : pointer_of(key), std::move(message), std::move(code)});
+}
+
+const Json* ObjectReader::get(std::string_view key, Need need) {
+  if (!is_object()) return nullptr;
+  read_.emplace(key);
+  const auto it = obj_->find(key);
+  if (it == obj_->end()) {
+    if (need == Need::Required) error(key, "is required", "required");
+    return nullptr;
+  }
+  return &*it;
+}
+
+std::optional<double> ObjectReader::number(std::string_view key, Need need, Bound lo, Bound hi, std::string_view unit) {
+  const Json* j = get(key, need);
+  if (j == nullptr) return std::nullopt;
+  if (!j->is_number()) {
+    error(key, "must be a number" + (unit.empty() ? std::string() : " in " + std::string(unit)) + ", not " + type_name(*j), "type");
+    return std::nullopt;
+  }
+  const double v = j->get<double>();
+  if (!std::isfinite(v)) {
+    error(key, "must be a finite number", "range");
+    return std::nullopt;
+  }
+  const bool ok_lo = lo.inclusive ? v >= lo.value : v > lo.value;
+  const bool ok_hi = hi.inclusive ? v <= hi.value : v < hi.value;
+  if (!ok_lo || !ok_hi) {
+    error(key, "must be " + range_text(lo, hi, unit) + " (got " + format_number(v) + ")", "range");
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<long long> ObjectReader::integer(std::string_view key, Need need, long long lo, long long hi) {
+  const Json* j = get(key, need);
+  if (j == nullptr) return std::nullopt;
+  if (!j->is_number_integer()) {
+    error(key, "must be an integer, not " + type_name(*j), "type");
+    return std::nullopt;
+  }
+  if (j->is_number_unsigned() && j->get<unsigned long long>() > static_cast<unsigned long long>(hi)) {
+    error(key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi), "range");
+    return std::nullopt;
+  }
+  const long long v = j->get<long long>();
+  if (v < lo || v > hi) {
+    error(key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " + std::to_string(v) + ")", "range");
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<bool> ObjectReader::boolean(std::string_view key, Need need) {
+  const Json* j = get(key, need);
+  if (j == nullptr) return std::nullopt;
+  if (!j->is_boolean()) {
+    error(key, "must be true or false, not " + type_name(*j), "type");
+    return std::nullopt;
+  }
+  return j->get<bool>();
+}
+
+std::optional<std::string> ObjectReader::choice(std::string_view key, Need need,
+                                                std::initializer_list<std::string_view> options) {
+  const Json* j = get(key, need);
+  if (j == nullptr) return std::nullopt;
+  std::string list;
+  for (const std::string_view o : options) list += (list.empty() ? "" : ", ") + std::string(o);
+  if (!j->is_string()) {
+    error(key, "must be one of " + list + ", not " + type_name(*j), "type");
+    return std::nullopt;
+  }
+  const std::string v = j->get<std::string>();
+  for (const std::string_view o : options) {
+    if (o == v) return v;
+  }
+  error(key, "must be one of " + list + " (got \"" + v.substr(0, 64) + "\")", "choice");
+  return std::nullopt;
+}
+
+std::optional<ObjectReader> ObjectReader::object(std::string_view key, Need need) {
+  const Json* j = get(key, need);
+  if (j == nullptr) return std::nullopt;
+  ObjectReader r(j, pointer_of(key), *errors_);
+  if (!r.is_object()) return std::nullopt;
+  return r;
+}
+
+const Json* ObjectReader::array(std::string_view key, Need need, std::size_t max_items) {
+  const Json* j = get(key, need);
+  if (j == nullptr) return nullptr;
+  if (!j->is_array()) {
+    error(key, "must be an array, not " + type_name(*j), "type");
+    return nullptr;
+  }
+  if (j->size() > max_items) {
+    error(key, "may have at most " + std::to_string(max_items) + " items (got " + std::to_string(j->size()) + ")", "size");
+    return nullptr;
+  }
+  return j;
+}
+
+void ObjectReader::no_other_fields() {
+  if (!is_object()) return;
+  for (auto it = obj_->begin(); it != obj_->end(); ++it) {
+    if (read_.find(it.key()) == read_.end()) {
+      std::string allowed;
+      for (const std::string& k : read_) allowed += (allowed.empty() ? "" : ", ") + k;
+      error(it.key(), "is not a known field" + (allowed.empty() ? std::string() : " (known here: " + allowed + ")"),
+            "unknown_field");
+    }
+  }
+}
+
+Parsed parse_request(std::string_view body) {
+  Parsed out;
+  bool too_deep = false;
+  const Json::parser_callback_t limit_depth = [&](int depth, Json::parse_event_t, Json&) {
+    if (depth > kMaxJsonDepth) too_deep = true;
+    return !too_deep;
+  };
+  try {
+    out.doc = Json::parse(body.begin(), body.end(), limit_depth, true, false);
+  } catch (const Json::parse_error& e) {
+    out.problem = Problem::malformed_json("invalid JSON at byte " + std::to_string(e.byte) + ": " +
+                                          std::string(e.what()).substr(0, 200));
+    return out;
+  } catch (const Json::exception& e) {
+    out.problem = Problem::malformed_json(std::string("invalid JSON: ") + std::string(e.what()).substr(0, 200));
+    return out;
+  }
+  if (too_deep) {
+    out.problem = Problem::malformed_json("nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    return out;
+  }
+  if (!out.doc.is_object()) {
+    out.problem = Problem::invalid({{"", "the request must be a JSON object", "type"}});
+  }
+  return out;
+}
+
+}  // namespace heave::api

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine and runs every test: the C++ suites (ctest), then the rest.
+# CI runs exactly this (.ci/run).
+source "$(dirname "$0")/lib.sh"
+apt_ensure "${HEAVE_BUILD_PACKAGES[@]}"
+heave_configure_and_build
+(cd "$HEAVE_BUILD" && ctest --output-on-failure -j "$(nproc)" --timeout 600)
+echo "heave: all tests passed"

@@ -1,0 +1,62 @@
+#include "cli_commands.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "heave/api/limits.hpp"
+#include "heave/api/problem.hpp"
+
+namespace heave::cli {
+namespace {
+
+bool read_all(const std::string& path, std::string& out, std::string& error) {
+  std::ostringstream buf;
+  if (path == "-") {
+    buf << std::cin.rdbuf();
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      error = "cannot open " + path;
+      return false;
+    }
+    buf << in.rdbuf();
+  }
+  out = buf.str();
+  return true;
+}
+
+std::string maybe_pretty(const std::string& body, bool pretty) {
+  if (!pretty) return body;
+  return nlohmann::ordered_json::parse(body).dump(2);
+}
+
+}  // namespace
+
+int print_response(const api::Response& r, bool pretty) {
+  std::ostream& out = r.status < 400 ? std::cout : std::cerr;
+  out << maybe_pretty(r.body, pretty) << '\n';
+  return r.status < 400 ? kOk : kInvalidInput;
+}
+
+int run_document_command(const Handler& handler, const std::string& path, bool pretty) {
+  std::string body, error;
+  if (!read_all(path, body, error)) {
+    std::cerr << api::Problem::of(400, "unreadable-input", "The request could not be read", error).to_json() << '\n';
+    return kIoError;
+  }
+  if (body.size() > api::kMaxBodyBytes) {
+    std::cerr << api::Problem::of(413, "payload-too-large", "The request is too large",
+                                  "the request has " + std::to_string(body.size()) + " bytes; the limit is " +
+                                      std::to_string(api::kMaxBodyBytes) + " bytes")
+                     .to_json()
+              << '\n';
+    return kInvalidInput;
+  }
+  return print_response(handler(body), pretty);
+}
+
+}  // namespace heave::cli

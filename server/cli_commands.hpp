@@ -1,0 +1,26 @@
+#pragma once
+// The CLI's document commands: read a request from a file or standard input, answer it with the
+// same api handler as HTTP, print the response on stdout or the problem document on stderr.
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "heave/api/handlers.hpp"
+
+namespace heave::cli {
+
+enum ExitCode : int {
+  kOk = 0,
+  kIoError = 1,       // the input could not be read
+  kInvalidInput = 2,  // the request was refused: problem document on stderr
+};
+
+using Handler = std::function<api::Response(std::string_view)>;
+
+// `path` is a file or "-" for standard input.
+int run_document_command(const Handler& handler, const std::string& path, bool pretty);
+
+// Prints a fixed response (vehicles, openapi).
+int print_response(const api::Response& r, bool pretty);
+
+}  // namespace heave::cli

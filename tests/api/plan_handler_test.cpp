@@ -1,0 +1,184 @@
+// POST /api/v1/plan through its handler: answers equal the library's, every invalid field is named.
+#include <gtest/gtest.h>
+
+#include "heave/api/handlers.hpp"
+#include "heave/api/limits.hpp"
+#include "heave/planner.hpp"
+#include "support_api.hpp"
+
+namespace heave::api {
+namespace {
+
+using test::fields;
+using test::json;
+
+const HeaveModel kRemus{65.979, 131.0, 7.0};
+
+json ok(const json& request) {
+  const Response r = handle_plan(request.dump());
+  EXPECT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(r.content_type, "application/json");
+  return json::parse(r.body);
+}
+
+json refused(const json& request, int status = 422) { return test::expect_problem(handle_plan(request.dump()), status); }
+
+TEST(PlanHandler, AnswerEqualsTheLibrarysPlanToTheLastBit) {
+  json req = test::remus_request(10.0);
+  req["start"] = {{"depth_m", 1.0}, {"velocity_m_s", -0.2}};
+  req["max_speed_m_s"] = 0.35;
+  const json res = ok(req);
+  const Plan plan = TimeOptimalPlanner(kRemus, Constraints{{-30, 30}, 0.35}).plan({1.0, -0.2}, 10.0).plan;
+  EXPECT_EQ(res["plan"]["duration_s"].get<double>(), plan.duration());
+  EXPECT_EQ(res["plan"]["kind"], "accelerate_cruise_brake");
+  ASSERT_EQ(res["plan"]["phases"].size(), plan.phases().size());
+  for (std::size_t i = 0; i < plan.phases().size(); ++i) {
+    EXPECT_EQ(res["plan"]["phases"][i]["end_s"].get<double>(), plan.phases()[i].end_time);
+    EXPECT_EQ(res["plan"]["phases"][i]["thrust_n"].get<double>(), plan.phases()[i].thrust);
+  }
+  EXPECT_EQ(res["plan"]["energy_thrust_squared_n2_s"].get<double>(), plan.energy().thrust_squared);
+  const json& s = res["samples"];
+  ASSERT_EQ(s["count"], kDefaultSamples);
+  for (const char* col : {"time_s", "depth_m", "velocity_m_s", "acceleration_m_s2", "thrust_n"}) {
+    ASSERT_EQ(s[col].size(), static_cast<std::size_t>(kDefaultSamples)) << col;
+  }
+  EXPECT_EQ(s["time_s"][0].get<double>(), 0.0);
+  EXPECT_EQ(s["time_s"][kDefaultSamples - 1].get<double>(), plan.duration());  // includes the arrival
+  EXPECT_EQ(s["depth_m"][0].get<double>(), 1.0);
+  EXPECT_EQ(s["depth_m"][kDefaultSamples - 1].get<double>(), 10.0);
+  for (int i = 0; i < kDefaultSamples; ++i) {
+    const Sample x = plan.at(s["time_s"][i].get<double>());
+    EXPECT_EQ(s["depth_m"][i].get<double>(), x.depth);
+    EXPECT_EQ(s["velocity_m_s"][i].get<double>(), x.velocity);
+  }
+  test::expect_all_finite(res);
+}
+
+TEST(PlanHandler, PhysicalPresetAndActuatorFormsGiveTheSameVehicle) {
+  const json coeff = ok(test::remus_request(2.0));
+  json physical = test::remus_request(2.0);
+  physical["vehicle"] = {{"mass_kg", 30.479}, {"added_mass_kg", 35.5}, {"drag_kg_per_m", 131.0},
+                         {"weight_n", 299.0}, {"buoyancy_n", 306.0}};
+  json preset = test::remus_request(2.0);
+  preset["vehicle"] = {{"preset", "remus-like"}};
+  preset["thrust"] = {{"actuator_min_n", -40.0}, {"actuator_max_n", 40.0}, {"margin_n", 10.0}};
+  EXPECT_NEAR(ok(physical)["plan"]["duration_s"].get<double>(), coeff["plan"]["duration_s"].get<double>(), 1e-12);
+  EXPECT_NEAR(ok(preset)["plan"]["duration_s"].get<double>(), coeff["plan"]["duration_s"].get<double>(), 1e-12);
+  EXPECT_EQ(ok(preset)["feasibility"]["designed_thrust"]["max_n"], 30.0);
+}
+
+TEST(PlanHandler, ArriveByReturnsTheSlowestPlanThatStillArrivesInTime) {
+  json req = test::remus_request(20.0);
+  const double t_min = ok(req)["plan"]["duration_s"];
+  req["arrive_by_s"] = 2 * t_min;
+  const json res = ok(req);
+  EXPECT_LE(res["plan"]["duration_s"].get<double>(), 2 * t_min);
+  EXPECT_NEAR(res["plan"]["duration_s"].get<double>(), 2 * t_min, 1e-9 * t_min);
+  EXPECT_LT(res["plan"]["speed_limit_m_s"].get<double>(), 0.3);
+  req["arrive_by_s"] = 0.5 * t_min;
+  const json p = refused(req);
+  EXPECT_EQ(fields(p), std::vector<std::string>{"/arrive_by_s"});
+  EXPECT_NE(p["errors"][0]["message"].get<std::string>().find("minimum time"), std::string::npos);
+}
+
+TEST(PlanHandler, EveryInvalidFieldIsNamedInOneResponse) {
+  json req = test::remus_request(1.0);
+  req["vehicle"]["inertia_kg"] = 0.0;
+  req["vehicle"]["drag_kg_per_m"] = "big";
+  req["thrust"].erase("max_n");
+  req["target_depth_m"] = 3e4;
+  req["samples"] = 1;
+  req["colour"] = "red";
+  const json p = refused(req);
+  const auto f = fields(p);
+  for (const char* want : {"/vehicle/inertia_kg", "/vehicle/drag_kg_per_m", "/thrust/max_n", "/target_depth_m",
+                           "/samples", "/colour"}) {
+    EXPECT_NE(std::find(f.begin(), f.end(), want), f.end()) << want << " in " << p.dump();
+  }
+  EXPECT_EQ(p["errors"].size(), 6u);
+}
+
+struct BadField {
+  const char* name;
+  json patch;  // merged into the REMUS request
+  const char* field;
+  const char* code;
+};
+
+class PlanHandlerRefuses : public ::testing::TestWithParam<BadField> {};
+
+TEST_P(PlanHandlerRefuses, NamesTheFieldAndTheReason) {
+  json req = test::remus_request(2.0);
+  req.merge_patch(GetParam().patch);
+  const json p = refused(req);
+  ASSERT_EQ(p["errors"].size(), 1u) << p.dump();
+  EXPECT_EQ(p["errors"][0]["field"], GetParam().field);
+  EXPECT_EQ(p["errors"][0]["code"], GetParam().code);
+  EXPECT_FALSE(p["errors"][0]["message"].get<std::string>().empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fields, PlanHandlerRefuses,
+    ::testing::Values(
+        BadField{"missing_target", json{{"target_depth_m", nullptr}}, "/target_depth_m", "required"},
+        BadField{"string_target", json{{"target_depth_m", "deep"}}, "/target_depth_m", "type"},
+        BadField{"negative_drag", json{{"vehicle", {{"drag_kg_per_m", -1}}}}, "/vehicle/drag_kg_per_m", "range"},
+        BadField{"huge_inertia", json{{"vehicle", {{"inertia_kg", 1e9}}}}, "/vehicle/inertia_kg", "range"},
+        BadField{"hover_impossible_low", json{{"thrust", {{"min_n", 8}}}}, "/thrust/min_n", "hover_impossible"},
+        BadField{"hover_impossible_high", json{{"thrust", {{"max_n", 6}}}}, "/thrust/max_n", "hover_impossible"},
+        BadField{"inverted", json{{"thrust", {{"min_n", 40}, {"max_n", 30}}}}, "/thrust/min_n", "thrust_bounds_inverted"},
+        BadField{"net_force_tiny", json{{"thrust", {{"max_n", 7.000001}}}}, "/thrust/max_n", "net_force_too_small"},
+        BadField{"zero_speed_limit", json{{"max_speed_m_s", 0}}, "/max_speed_m_s", "range"},
+        BadField{"fast_start", json{{"start", {{"velocity_m_s", 51}}}}, "/start/velocity_m_s", "range"},
+        BadField{"start_unknown", json{{"start", {{"speed", 1}}}}, "/start/speed", "unknown_field"},
+        BadField{"start_not_object", json{{"start", 3}}, "/start", "type"},
+        BadField{"samples_too_many", json{{"samples", 20001}}, "/samples", "range"},
+        BadField{"samples_fraction", json{{"samples", 10.5}}, "/samples", "type"},
+        BadField{"samples_negative", json{{"samples", -3}}, "/samples", "range"},
+        BadField{"arrive_by_negative", json{{"arrive_by_s", -1}}, "/arrive_by_s", "range"},
+        BadField{"unknown_preset", json{{"vehicle", {{"preset", "nautilus"}, {"inertia_kg", nullptr},
+                                                     {"drag_kg_per_m", nullptr}, {"net_buoyancy_n", nullptr}}}},
+                 "/vehicle/preset", "choice"},
+        BadField{"margin_too_big", json{{"thrust", {{"min_n", nullptr}, {"max_n", nullptr}, {"actuator_min_n", -10},
+                                                    {"actuator_max_n", 10}, {"margin_n", 10}}}},
+                 "/thrust/margin_n", "range"},
+        BadField{"hover_impossible_margin", json{{"thrust", {{"min_n", nullptr}, {"max_n", nullptr}, {"actuator_min_n", -10},
+                                                             {"actuator_max_n", 10}, {"margin_n", 4}}}},
+                 "/thrust/actuator_max_n", "hover_impossible"},
+        BadField{"physical_zero_mass", json{{"vehicle", {{"inertia_kg", nullptr}, {"net_buoyancy_n", nullptr}, {"mass_kg", 0},
+                                                        {"added_mass_kg", 1}, {"weight_n", 1}, {"buoyancy_n", 1}}}},
+                 "/vehicle/mass_kg", "range"},
+        BadField{"too_long", json{{"thrust", {{"max_n", 7.0001}}}, {"target_depth_m", 20000}}, "/target_depth_m",
+                 "duration_too_long"}),
+    [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST(PlanHandler, MalformedJsonIsA400WithTheByteOffset) {
+  for (const char* body : {"", "{", "{\"vehicle\":}", "[1,2", "nul", "{\"a\":1}}", "{\"x\": NaN}", "{\"x\": 1e999}"}) {
+    const json p = test::expect_problem(handle_plan(body), 400);
+    EXPECT_EQ(p["type"], "urn:heave:problem:malformed-json") << body;
+  }
+}
+
+TEST(PlanHandler, DeepNestingIsRefusedWithoutRecursion) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const json p = test::expect_problem(handle_plan(deep), 400);
+  EXPECT_NE(p["detail"].get<std::string>().find("nesting"), std::string::npos);
+}
+
+TEST(PlanHandler, TopLevelMustBeAnObject) {
+  for (const char* body : {"[]", "3", "\"plan\"", "null"}) test::expect_problem(handle_plan(body), 422);
+}
+
+TEST(PlanHandler, SamplesZeroOmitsTheColumnsAndAtTargetGivesOneSample) {
+  json req = test::remus_request(2.0);
+  req["samples"] = 0;
+  EXPECT_FALSE(ok(req).contains("samples"));
+  json at = test::remus_request(0.0);
+  at["samples"] = 50;
+  const json res = ok(at);
+  EXPECT_EQ(res["plan"]["kind"], "at_target");
+  EXPECT_EQ(res["samples"]["count"], 1);
+}
+
+}  // namespace
+}  // namespace heave::api
