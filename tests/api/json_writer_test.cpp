@@ -44,6 +44,18 @@ TEST(JsonWriter, NegativeZeroIsWrittenAsZeroAndNonFiniteAsNull) {
   EXPECT_EQ(w.str(), "[0,null]");
 }
 
+// Regression, found by fuzz/heave_fuzz_plan: a parse-error message quoted the request's invalid
+// UTF-8 bytes, and the problem document was not valid JSON.
+TEST(JsonWriter, InvalidUtf8IsReplacedNotCopied) {
+  JsonWriter w;
+  const std::string bad = "a\xff\xfe b \xc0\xaf c \xed\xa0\x80 d \xf4\x90\x80\x80 e \xe2\x82";
+  w.begin_array().value(bad).value("\xc3\xa9t\xc3\xa9 \xe2\x82\xac \xf0\x9f\x8c\x8a").end_array();
+  const auto j = nlohmann::json::parse(w.str());
+  EXPECT_EQ(j[0], "a\xef\xbf\xbd\xef\xbf\xbd b \xef\xbf\xbd\xef\xbf\xbd c \xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd d "
+                  "\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd e \xef\xbf\xbd\xef\xbf\xbd");
+  EXPECT_EQ(j[1], "\xc3\xa9t\xc3\xa9 \xe2\x82\xac \xf0\x9f\x8c\x8a");  // valid UTF-8 is kept
+}
+
 TEST(JsonWriter, EmptyArraysAndObjects) {
   JsonWriter w;
   w.begin_object().key("x").numbers({}).key("y").begin_array().end_array().end_object();

@@ -105,6 +105,8 @@ struct BadField {
   const char* code;
 };
 
+void PrintTo(const BadField& b, std::ostream* os) { *os << b.name; }
+
 class PlanHandlerRefuses : public ::testing::TestWithParam<BadField> {};
 
 TEST_P(PlanHandlerRefuses, NamesTheFieldAndTheReason) {
@@ -157,6 +159,15 @@ TEST(PlanHandler, MalformedJsonIsA400WithTheByteOffset) {
     const json p = test::expect_problem(handle_plan(body), 400);
     EXPECT_EQ(p["type"], "urn:heave:problem:malformed-json") << body;
   }
+}
+
+// Regression for the fuzz finding pinned in fuzz/corpus/plan/regression-invalid-utf8-echoed-in-parse-error.
+TEST(PlanHandler, InvalidUtf8InTheBodyGivesAValidProblemDocument) {
+  const json p = test::expect_problem(handle_plan("{\"vehicle\": {\"drag_k\xff\xff\": 1}}"), 400);
+  EXPECT_EQ(p["type"], "urn:heave:problem:malformed-json");
+  const json q = test::expect_problem(handle_plan("{\"\xc3\xa9\": 1}"), 422);  // valid UTF-8 key, unknown field
+  const auto f = test::fields(q);
+  EXPECT_NE(std::find(f.begin(), f.end(), "/\xc3\xa9"), f.end());
 }
 
 TEST(PlanHandler, DeepNestingIsRefusedWithoutRecursion) {

@@ -19,10 +19,21 @@ json load() {
   return json::parse(in).at("cases");
 }
 
-class Pathological : public ::testing::TestWithParam<json> {};
+struct PathologicalCase {
+  json data;
+};
+void PrintTo(const PathologicalCase& c, std::ostream* os) { *os << c.data.at("name").get<std::string>(); }
+
+std::vector<PathologicalCase> cases() {
+  std::vector<PathologicalCase> out;
+  for (const json& c : load()) out.push_back({c});
+  return out;
+}
+
+class Pathological : public ::testing::TestWithParam<PathologicalCase> {};
 
 TEST_P(Pathological, MatchesIndependentMinimumTimeOrFailsWithItsCode) {
-  const json& c = GetParam();
+  const json& c = GetParam().data;
   const json& req = c.at("request");
   const json& v = req.at("vehicle");
   const HeaveModel model{v.at("inertia_kg"), v.at("drag_kg_per_m"), v.at("net_buoyancy_n")};
@@ -50,8 +61,8 @@ TEST_P(Pathological, MatchesIndependentMinimumTimeOrFailsWithItsCode) {
   test::expect_plan_within_bounds(r.plan, constraints.thrust);
 }
 
-INSTANTIATE_TEST_SUITE_P(DataFile, Pathological, ::testing::ValuesIn(load()), [](const auto& param_info) {
-  std::string n = param_info.param.at("name");
+INSTANTIATE_TEST_SUITE_P(DataFile, Pathological, ::testing::ValuesIn(cases()), [](const auto& param_info) {
+  std::string n = param_info.param.data.at("name");
   for (char& ch : n) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
   return n;
 });
