@@ -11,7 +11,7 @@
 // and the switch speed, with e^-L in place of e^L so nothing overflows,
 //     b ws^2 / g- = (-g+ expm1(-L) + b w0^2 e^-L) / (g- + (g+ - b w0^2) e^-L).
 // Speed limit vm < sqrt(g+/b): accelerate to vm over y1, cruise, brake over y3 = (a/2b) log1p(b vm^2/g-);
-// this is the optimum iff D >= y1 + y3, where it joins the one-switch plan continuously.
+// this is the optimum iff D > y1 + y3; at equality it is the one-switch plan, which it joins continuously.
 #include "approach.hpp"
 
 #include <algorithm>
@@ -45,7 +45,7 @@ PlanKind approach(PlanBuilder& builder, const HeaveModel& model, const Direction
     const double rb = max_speed / vb;
     const double y1 = len * arc::push_distance_between(w0 / vp, max_speed / vp);
     const double y3 = len * 0.5 * std::log1p(rb * rb);
-    if (D >= y1 + y3) {
+    if (D > y1 + y3) {  // at equality the cruise has zero length: the one-switch plan below
       if (y1 > 0) {
         builder.push(PhaseKind::Accelerate, s, d.push, d.u_push, arc::push_time(w0 / vp, y1 / len) / kp,
                      State{builder.state().depth + s * y1, s * max_speed});
