@@ -42,6 +42,27 @@ double time_planner(const Problem& p) {
   return best;
 }
 
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+// Least-squares slope of log|e| against log N: the observed order of convergence.
+double fitted_order(const std::vector<int>& n, const std::vector<double>& e) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int k = 0;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!(std::isfinite(e[i]) && e[i] > 0)) return NAN;
+    const double x = std::log(static_cast<double>(n[i])), y = std::log(e[i]);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+    ++k;
+  }
+  if (k < 2) return NAN;
+  return -(k * sxy - sx * sy) / (k * sxx - sx * sx);
+}
+
 long peak_rss_kib() {
   std::ifstream in("/proc/self/status");
   std::string line;
@@ -81,17 +102,21 @@ int main(int argc, char** argv) {
   std::string filter;
   double max_cpu = 5.0;
   bool full_table = true;
+  SolveOptions options;
   cli.add_option("--mesh", meshes, "mesh sizes N (intervals)")->delimiter(',');
   cli.add_option("--filter", filter, "only problems whose name contains this");
   cli.add_option("--max-cpu", max_cpu, "IPOPT max_cpu_time per solve [s]");
+  cli.add_option("--smooth-drag", options.drag_smoothing,
+                 "replace v|v| by v*sqrt(v^2+eps^2) in the NLP (an experiment; changes the problem)");
+  cli.add_option("--ipopt", options.extra, "more IPOPT options, ipopt.opt syntax (e.g. \"mu_strategy adaptive\")");
   cli.add_flag("!--no-table", full_table, "print the summaries only");
   CLI11_PARSE(cli, argc, argv);
 
   const std::vector<Guess> guesses{{GuessKind::Linear, 0.5}, {GuessKind::Linear, 1.0}, {GuessKind::Linear, 3.0},
                                    {GuessKind::Naive, 1.0}, {GuessKind::ClosedForm, 1.0}};
   const std::vector<Method> methods{Method::Trapezoidal, Method::HermiteSimpson};
-  SolveOptions options;
   options.max_cpu_time = max_cpu;
+  const std::string load_before = load_average();
 
   const auto start = std::chrono::steady_clock::now();
   std::vector<Row> rows;
@@ -123,24 +148,28 @@ int main(int argc, char** argv) {
   }
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::printf("# Direct collocation (IPOPT %s) vs heave's closed form\n\n", "3.11, MUMPS");
-  std::printf("IPOPT defaults except tol = %g, max_iter = %d, max_cpu_time = %g s; exact Hessian. "
+  std::printf("# Direct collocation (IPOPT, MUMPS) vs heave's closed form\n\n");
+  std::printf("IPOPT defaults except tol = %g, max_iter = %d, max_cpu_time = %g s; exact Hessian%s%s%s. "
               "Solve time is the wall time of OptimizeTNLP; heave's time is one TimeOptimalPlanner::plan "
-              "call (best of 7 x 20000). Relative error = (tf_NLP - tf_closed)/tf_closed. Replay margin = "
+              "call (best of 7 x 20000). Solve ms: wall time (process CPU time). Relative error = (tf_NLP - tf_closed)/tf_closed. Replay margin = "
               "t_stop - T*(z_stop) of the NLP's control replayed on the plant (RK4), >= 0 if no admissible "
-              "control beats the closed form. dRSS = rise of the peak resident set during the solve.\n\n",
-              options.tol, options.max_iter, options.max_cpu_time);
+              "control beats the closed form. dRSS = rise of the peak resident set during the solve (the "
+              "first solve includes IPOPT's one-time start-up). Load average before/after: %s / %s.\n\n",
+              options.tol, options.max_iter, options.max_cpu_time,
+              options.drag_smoothing > 0 ? fmt("; drag smoothed, eps = %g m/s", options.drag_smoothing).c_str() : "",
+              options.extra.empty() ? "" : "; extra options: ", options.extra.c_str(), load_before.c_str(),
+              load_average().c_str());
 
   if (full_table) {
-    std::printf("| problem | method | N | guess | status | iter | solve ms | tf NLP (s) | tf closed (s) | rel. error "
+    std::printf("| problem | method | N | guess | status | iter | solve ms wall (CPU) | tf NLP (s) | tf closed (s) | rel. error "
                 "| replay margin (s) | n / nnz(J) / nnz(H) | dRSS KiB | heave plan ns |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Row& r : rows) {
       const SolveResult& s = r.result;
-      std::printf("| %s | %s | %d | %s | %s | %d | %.1f | %s | %.6f | %s | %s | %d / %d / %d | %ld | %.0f |\n",
+      std::printf("| %s | %s | %d | %s | %s | %d | %.1f (%.1f) | %s | %.6f | %s | %s | %d / %d / %d | %ld | %.0f |\n",
                   r.problem.c_str(), r.method.c_str(), r.n, r.guess.c_str(),
                   s.converged ? (s.status == 0 ? "ok" : "acceptable") : s.status_name.c_str(), s.iterations,
-                  s.solve_ms, s.converged ? fmt("%.6f", s.solution.tf).c_str() : "-", r.closed,
+                  s.solve_ms, s.solve_cpu_ms, s.converged ? fmt("%.6f", s.solution.tf).c_str() : "-", r.closed,
                   s.converged ? fmt("%+.2e", r.rel_error).c_str() : "-",
                   s.converged ? (r.verified ? fmt("%+.1e", r.margin).c_str() : "no rest") : "-",
                   s.size.variables, s.size.jacobian_nonzeros, s.size.hessian_nonzeros, s.peak_rss_kib, r.plan_ns);
@@ -149,10 +178,11 @@ int main(int argc, char** argv) {
   }
 
   // Convergence with N from the 1x linear guess (closed-form warm start when that failed).
-  std::printf("## Error of the NLP's tf against the closed form, by mesh (guess lin 1x)\n\n");
+  std::printf("## Error of the NLP's tf against the closed form, by mesh (guess lin 1x)\n\n"
+              "Signed relative error; fitted order = least-squares slope of -log|error| against log N.\n\n");
   std::printf("| problem | method |");
   for (int n : meshes) std::printf(" N=%d |", n);
-  std::printf(" observed order (last doubling) |\n|---|---|");
+  std::printf(" fitted order |\n|---|---|");
   for (std::size_t i = 0; i < meshes.size(); ++i) std::printf("---|");
   std::printf("---|\n");
   for (const auto& [pname, ns] : plan_ns) {
@@ -173,10 +203,9 @@ int main(int argc, char** argv) {
           errs.push_back(NAN);
         }
       }
-      const std::size_t k = errs.size();
-      const bool doubling = k >= 2 && meshes[k - 1] == 2 * meshes[k - 2];
-      if (doubling && std::isfinite(errs[k - 1]) && std::isfinite(errs[k - 2]) && errs[k - 1] > 0) {
-        std::printf(" %.2f |\n", std::log2(errs[k - 2] / errs[k - 1]));
+      const double order = fitted_order(meshes, errs);
+      if (std::isfinite(order)) {
+        std::printf(" %.1f |\n", order);
       } else {
         std::printf(" - |\n");
       }
@@ -186,11 +215,14 @@ int main(int argc, char** argv) {
   std::printf("\n## Convergence failures\n\n");
   int failures = 0, converged = 0, undercuts = 0, unverified = 0;
   double worst_undercut = 0, min_margin = 1e300;
+  std::map<std::string, std::vector<const Row*>> failed;  // by problem, method, guess, status
+  std::vector<std::string> failed_order;
   for (const Row& r : rows) {
     if (!r.result.converged) {
       ++failures;
-      std::printf("- %s, %s, N=%d, guess %s: %s after %d iterations, %.0f ms\n", r.problem.c_str(), r.method.c_str(),
-                  r.n, r.guess.c_str(), r.result.status_name.c_str(), r.result.iterations, r.result.solve_ms);
+      const std::string key = r.problem + ", " + r.method + ", guess " + r.guess + ": " + r.result.status_name;
+      if (!failed.count(key)) failed_order.push_back(key);
+      failed[key].push_back(&r);
       continue;
     }
     ++converged;
@@ -201,6 +233,15 @@ int main(int argc, char** argv) {
     if (!r.verified) ++unverified;
     else min_margin = std::min(min_margin, r.margin);
   }
+  for (const std::string& key : failed_order) {
+    std::string ns, its, ms;
+    for (const Row* r : failed[key]) {
+      ns += (ns.empty() ? "" : ",") + std::to_string(r->n);
+      its += (its.empty() ? "" : ",") + std::to_string(r->result.iterations);
+      ms += (ms.empty() ? "" : ",") + fmt("%.0f", r->result.solve_ms);
+    }
+    std::printf("- %s at N = %s (iterations %s; ms %s)\n", key.c_str(), ns.c_str(), its.c_str(), ms.c_str());
+  }
   if (failures == 0) std::printf("none\n");
   std::printf("\n%d of %zu solves converged, %d failed.\n", converged, rows.size(), failures);
 
@@ -209,31 +250,38 @@ int main(int argc, char** argv) {
               "smallest replay margin %+.2e s (%d replays did not come to rest).\n",
               undercuts, worst_undercut, min_margin, unverified);
 
-  std::printf("\n## Speed\n\n| problem | heave plan ns | NLP median ms (converged) | NLP min ms | NLP max ms | "
-              "median ratio NLP/closed |\n|---|---|---|---|---|---|\n");
-  std::vector<double> all_ms;
+  std::printf("\n## Speed (converged solves)\n\n| problem | heave plan ns | NLP median ms wall (CPU) | NLP min ms "
+              "| NLP max ms | NLP/closed form, median CPU | NLP/closed form, fastest |\n|---|---|---|---|---|---|---|\n");
   for (const auto& [pname, ns] : plan_ns) {
-    std::vector<double> ms;
+    std::vector<double> ms, cpu;
     for (const Row& r : rows) {
-      if (r.problem == pname && r.result.converged) ms.push_back(r.result.solve_ms);
+      if (r.problem == pname && r.result.converged) {
+        ms.push_back(r.result.solve_ms);
+        cpu.push_back(r.result.solve_cpu_ms);
+      }
     }
-    all_ms.insert(all_ms.end(), ms.begin(), ms.end());
     if (ms.empty()) continue;
-    const double med = median(ms);
-    std::printf("| %s | %.0f | %.1f | %.1f | %.1f | %.1e |\n", pname.c_str(), ns, med,
-                *std::min_element(ms.begin(), ms.end()), *std::max_element(ms.begin(), ms.end()), med * 1e6 / ns);
+    const double fastest = *std::min_element(ms.begin(), ms.end());
+    std::printf("| %s | %.0f | %.1f (%.1f) | %.1f | %.1f | %.1e | %.1e |\n", pname.c_str(), ns, median(ms), median(cpu),
+                fastest, *std::max_element(ms.begin(), ms.end()), median(cpu) * 1e6 / ns, fastest * 1e6 / ns);
   }
   for (Method method : methods) {
     for (int n : meshes) {
-      std::vector<double> ms;
+      std::vector<double> ms, cpu, it, rss;
       for (const Row& r : rows) {
-        if (r.method == name(method) && r.n == n && r.result.converged) ms.push_back(r.result.solve_ms);
+        if (r.method == name(method) && r.n == n && r.result.converged) {
+          ms.push_back(r.result.solve_ms);
+          cpu.push_back(r.result.solve_cpu_ms);
+          it.push_back(r.result.iterations);
+          rss.push_back(static_cast<double>(r.result.peak_rss_kib));
+        }
       }
       if (!ms.empty()) {
         const NlpSize sz = nlp_size(method, n);
-        std::printf("\n- %s N=%d: median %.1f ms over %zu converged solves (n = %d, m = %d, nnz J = %d, nnz H = %d)",
-                    std::string(name(method)).c_str(), n, median(ms), ms.size(), sz.variables, sz.constraints,
-                    sz.jacobian_nonzeros, sz.hessian_nonzeros);
+        std::printf("\n- %s N=%d: median %.1f ms wall, %.1f ms CPU, %.0f iterations, peak RSS rise %.0f KiB over %zu "
+                    "converged solves (n = %d, m = %d, nnz J = %d, nnz H = %d)",
+                    std::string(name(method)).c_str(), n, median(ms), median(cpu), median(it), median(rss), ms.size(),
+                    sz.variables, sz.constraints, sz.jacobian_nonzeros, sz.hessian_nonzeros);
       }
     }
   }

@@ -5,6 +5,8 @@
 #include <IpSolveStatistics.hpp>
 #include <malloc.h>
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -389,6 +391,12 @@ bool reset_peak_rss() {
   return static_cast<bool>(out);
 }
 
+double process_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
 Ipopt::SmartPtr<Ipopt::IpoptApplication> make_app(const SolveOptions& o) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", o.print_level);
@@ -427,9 +435,11 @@ SolveResult solve(const Problem& problem, const Trajectory& start, const SolveOp
   malloc_trim(0);
   const bool rss = reset_peak_rss();
   const long rss_before = proc_status_kib("VmRSS:");
+  const double cpu0 = process_cpu_ms();
   const auto t0 = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   const auto t1 = std::chrono::steady_clock::now();
+  result.solve_cpu_ms = process_cpu_ms() - cpu0;
   const long rss_peak = proc_status_kib("VmHWM:");
   if (rss && rss_before >= 0 && rss_peak >= 0) result.peak_rss_kib = rss_peak - rss_before;
 

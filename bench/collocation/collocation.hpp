@@ -103,6 +103,7 @@ struct SolveResult {
   bool converged = false;   // Solve_Succeeded or Solved_To_Acceptable_Level
   int iterations = 0;
   double solve_ms = 0;      // wall time of IpoptApplication::OptimizeTNLP
+  double solve_cpu_ms = 0;  // process CPU time of the same call (less sensitive to a busy machine)
   long peak_rss_kib = -1;   // rise of the process's peak resident set during the solve (-1: unknown)
   NlpSize size;
   Trajectory solution;      // the last iterate (the optimum when converged)
