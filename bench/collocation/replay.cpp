@@ -75,24 +75,69 @@ Replay replay(const Problem& problem, const Trajectory& tr, double sign) {
   const double interval = tr.tf / tr.intervals;
   const int per_interval = std::max(8, static_cast<int>(std::ceil(interval / (1e-3 * time_constant))));
   const double h = interval / per_interval;
+  auto u_nlp = [&](double t, double) { return control_at(tr, lim, t); };
+
+  // The speed governor, integrated exactly: in free flight RK4 under the NLP's control until |v|
+  // reaches v_m (crossing found by bisection); on the boundary v = +-v_m exactly (cruise thrust
+  // N +- b*v_m^2) for as long as the NLP's thrust would push beyond it; then free flight again.
   const double vm = problem.constraints.max_speed;
-  const double cruise_down = m.net_buoyancy + m.drag * vm * vm, cruise_up = m.net_buoyancy - m.drag * vm * vm;
-  auto govern = [&](double u, double v) {
-    if (!std::isfinite(vm)) return u;
-    if (v >= vm) return std::min(u, cruise_down);
-    if (v <= -vm) return std::max(u, cruise_up);
-    return u;
+  const bool limited = std::isfinite(vm);
+  int boundary = 0;  // 0: free; +1 / -1: on v = +v_m / -v_m
+  auto pushes_beyond = [&](double t, int s) {
+    return s * (control_at(tr, lim, t) - (m.net_buoyancy + s * m.drag * vm * vm)) >= 0;
   };
-  auto u_nlp = [&](double t, double v) { return govern(control_at(tr, lim, t), v); };
+  auto advance = [&](double t, State x, double span) {
+    double done = 0;
+    for (int guard = 0; span - done > 0 && guard < 64; ++guard) {
+      const double rest = span - done, t0 = t + done;
+      if (boundary == 0) {
+        const State next = rk4(m, t0, x, rest, u_nlp);
+        if (!limited || std::abs(next.velocity) <= vm) return next;
+        const int s = next.velocity > 0 ? 1 : -1;
+        double lo = 0, hi = rest;
+        for (int i = 0; i < 80; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          (s * rk4(m, t0, x, mid, u_nlp).velocity < vm ? lo : hi) = mid;
+        }
+        x = rk4(m, t0, x, hi, u_nlp);
+        x.velocity = s * vm;
+        done += hi;
+        boundary = s;
+      } else {
+        const int s = boundary;
+        // Leave the boundary at the first sampled instant where the NLP's thrust falls below the
+        // cruise thrust (its polynomial pieces are smooth: 8 samples per step, then bisection).
+        double leave = rest;
+        for (int j = 0; j <= 8; ++j) {
+          const double tj = rest * j / 8;
+          if (!pushes_beyond(t0 + tj, s)) {
+            double lo = j == 0 ? 0 : rest * (j - 1) / 8, hi = tj;
+            for (int i = 0; i < 80 && j > 0; ++i) {
+              const double mid = 0.5 * (lo + hi);
+              (pushes_beyond(t0 + mid, s) ? lo : hi) = mid;
+            }
+            leave = j == 0 ? 0 : hi;
+            break;
+          }
+        }
+        x.depth += s * vm * leave;
+        x.velocity = s * vm;
+        done += leave;
+        if (leave < rest) boundary = 0;
+      }
+    }
+    return x;
+  };
 
   std::vector<Step> steps;
   steps.reserve(static_cast<std::size_t>(tr.intervals) * static_cast<std::size_t>(per_interval) + 1);
   State x = problem.start;
+  if (limited && std::abs(x.velocity) >= vm) boundary = x.velocity > 0 ? 1 : -1;
   steps.push_back({0.0, x});
   for (int k = 0; k < tr.intervals; ++k) {
     for (int i = 0; i < per_interval; ++i) {
       const double t = (k + static_cast<double>(i) / per_interval) * interval;
-      x = rk4(m, t, x, h, u_nlp);
+      x = advance(t, x, h);
       steps.push_back({t + h, x});
     }
   }
@@ -102,7 +147,7 @@ Replay replay(const Problem& problem, const Trajectory& tr, double sign) {
   if (sign * x.velocity > 0) {
     // Still moving towards the target at tf: brake with the full opposing thrust until at rest.
     const double brake = sign > 0 ? lim.min : lim.max;
-    auto u_brake = [&](double, double v) { return govern(brake, v); };
+    auto u_brake = [&](double, double) { return brake; };
     double t = tr.tf;
     for (int i = 0; i < 10000000; ++i) {
       const State next = rk4(m, t, x, h, u_brake);
@@ -119,7 +164,8 @@ Replay replay(const Problem& problem, const Trajectory& tr, double sign) {
       steps.push_back({t, x});
     }
   } else {
-    // At rest or moving away at tf: the plant stopped at the last crossing of sign*v from > 0 to <= 0.
+    // At rest or moving away at tf: the plant stopped at the last crossing of sign*v from > 0 to
+    // <= 0 (far below any speed limit, so in free flight).
     for (std::size_t i = steps.size() - 1; i-- > 0;) {
       if (sign * steps[i].x.velocity > 0 && sign * steps[i + 1].x.velocity <= 0) {
         const double span = steps[i + 1].t - steps[i].t;
@@ -131,8 +177,8 @@ Replay replay(const Problem& problem, const Trajectory& tr, double sign) {
       }
     }
   }
-  for (const Step& s : steps) {
-    if (s.t <= out.stop_time) out.peak_speed = std::max(out.peak_speed, std::abs(s.x.velocity));
+  for (const Step& st : steps) {
+    if (st.t <= out.stop_time) out.peak_speed = std::max(out.peak_speed, std::abs(st.x.velocity));
   }
   return out;
 }

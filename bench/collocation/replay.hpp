@@ -15,9 +15,11 @@
 //
 // With a speed limit, the collocation only imposes |v| <= v_m at its points, and the replayed control
 // would overshoot it slightly between them. The replay therefore runs the NLP's control through a
-// speed governor (at |v| >= v_m the thrust is cut to the cruise thrust N +- b*v_m^2 whenever it would
-// accelerate further), which keeps the control admissible, and compares against the closed form with
-// the limit raised to the replay's actual peak speed (a relaxation: its T* can only be smaller).
+// speed governor: on reaching |v| = v_m the thrust is cut to the cruise thrust N +- b*v_m^2 for as
+// long as the NLP's thrust would push beyond the limit (integrated exactly: the boundary arc is
+// v = +-v_m, entry and exit found by bisection). The governed control is admissible and respects the
+// limit. For safety the comparison uses the limit max(v_m, replay's peak speed), a relaxation (its
+// T* can only be smaller).
 #include "collocation.hpp"
 
 namespace heave::collocation {

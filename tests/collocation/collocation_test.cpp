@@ -190,7 +190,9 @@ TEST(ClosedForm, SatisfiesTheCollocationConstraintsUpToTheQuadratureError) {
 // ---------------------------------------------------------------------------------------------
 // No numerical optimum beats the closed form
 
-constexpr double kReplayTolerance = 1e-8;  // [s] RK4 error of the replay (measured ~1e-12)
+// [s] RK4 error of the replay: halving its step moves the margins by at most 1.3e-8 s (speed-limited,
+// Hermite-Simpson), 1e-9 s elsewhere; the smallest margin measured is 4.4e-6 s.
+constexpr double kReplayTolerance = 1e-7;
 
 TEST(NoNumericalOptimum, BeatsTheClosedForm) {
   const std::vector<Guess> guesses{{GuessKind::Linear, 0.5}, {GuessKind::Linear, 1.0}, {GuessKind::Linear, 3.0},
