@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
   }
 
   // Convergence with N from the 1x linear guess (closed-form warm start when that failed).
-  std::printf("## Error of the NLP's tf against the closed form, by mesh (guess lin 1x)\n\n"
+  std::printf("## Error of the NLP's tf against the closed form, by mesh (guess lin 1x, else naive)\n\n"
               "Signed relative error; fitted order = least-squares slope of -log|error| against log N.\n\n");
   std::printf("| problem | method |");
   for (int n : meshes) std::printf(" N=%d |", n);
@@ -192,11 +192,15 @@ int main(int argc, char** argv) {
       std::vector<double> errs;
       for (int n : meshes) {
         const Row* hit = nullptr;
+        const Row* naive = nullptr;
         for (const Row& r : rows) {
           if (r.problem == pname && r.method == name(method) && r.n == n && r.guess == "lin 1x") hit = &r;
+          if (r.problem == pname && r.method == name(method) && r.n == n && r.guess == "naive") naive = &r;
         }
+        const bool fallback = !(hit && hit->result.converged) && naive && naive->result.converged;
+        if (fallback) hit = naive;
         if (hit && hit->result.converged) {
-          std::printf(" %+.2e |", hit->rel_error);
+          std::printf(" %+.2e%s |", hit->rel_error, fallback ? " (naive)" : "");
           errs.push_back(std::abs(hit->rel_error));
         } else {
           std::printf(" fail |");

@@ -43,7 +43,7 @@ std::vector<Problem> problem_set() {
       {"remus 0 -> 10 m", remus, remus_thrust, {0, 0}, 10.0},
       {"remus 0 -> -2 m (ascent)", remus, remus_thrust, {0, 0}, -2.0},
       {"generic 0 -> 5 m", generic, generic_thrust, {0, 0}, 5.0},
-      {"remus 0 -> 10 m, |v| <= 0.3", remus, Constraints{{-30.0, 30.0}, 0.3}, {0, 0}, 10.0},
+      {"remus 0 -> 10 m, v_max 0.3 m/s", remus, Constraints{{-30.0, 30.0}, 0.3}, {0, 0}, 10.0},
       {"remus 0 @0.3 m/s -> 2 m", remus, remus_thrust, {0, 0.3}, 2.0},
       {"remus 1.9 @1.2 m/s -> 2 m (overshoot)", remus, remus_thrust, {1.9, 1.2}, 2.0},
   };
