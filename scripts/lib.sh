@@ -6,7 +6,7 @@ HEAVE_BUILD="${HEAVE_BUILD:-$HEAVE_ROOT/build}"
 # Debian 12 packages the build needs.
 HEAVE_BUILD_PACKAGES=(build-essential cmake ninja-build pkg-config git
   libcpp-httplib-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libeigen3-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev)
+  libgtest-dev libgmock-dev libbenchmark-dev coinor-libipopt-dev)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
@@ -26,6 +26,7 @@ apt_ensure() {
 }
 
 heave_configure_and_build() {
-  cmake -S "$HEAVE_ROOT" -B "$HEAVE_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEAVE_WERROR=ON "$@" >/dev/null
+  cmake -S "$HEAVE_ROOT" -B "$HEAVE_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEAVE_WERROR=ON \
+    -DHEAVE_WITH_IPOPT=ON "$@" >/dev/null
   cmake --build "$HEAVE_BUILD" -j "$(nproc)"
 }
