@@ -25,6 +25,20 @@ apt_ensure() {
   fi
 }
 
+# The web page needs Node.js and npm (Debian 12: nodejs 18, npm 9), installed only when missing so
+# that a Node.js installed otherwise is kept. Chromium runs the browser tests (scripts/test_web.sh).
+HEAVE_WEB_PACKAGES=(nodejs npm)
+HEAVE_BROWSER_PACKAGES=(chromium fonts-dejavu-core)
+
+# heave_web_build [npm ci options...]: installs web/'s locked npm packages and builds web/dist,
+# which `heave serve --web-root "$HEAVE_ROOT/web/dist"` serves.
+heave_web_build() {
+  if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+    apt_ensure "${HEAVE_WEB_PACKAGES[@]}"
+  fi
+  (cd "$HEAVE_ROOT/web" && npm ci --no-audit --no-fund --loglevel=error "$@" && npm run --silent build)
+}
+
 heave_configure_and_build() {
   cmake -S "$HEAVE_ROOT" -B "$HEAVE_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEAVE_WERROR=ON "$@" >/dev/null
   cmake --build "$HEAVE_BUILD" -j "$(nproc)"

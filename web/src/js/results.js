@@ -1,0 +1,123 @@
+// API results -> one shape for display, and the summary cards and tables. A plan is shown as a
+// schedule of one leg, so the plots, cards and exports need no special case.
+import { fmt, withUnit, longDuration, planKind, phaseKind } from './format.js';
+
+// r = { kind: 'plan'|'schedule', duration, planKind|null, switchTimes (absolute, s), peakSpeed,
+//       speedLimit|null, energy: {impulse, squared}, start, phases (absolute), legs, feasibility, samples }
+export function normalize(endpoint, response) {
+  const f = response.feasibility;
+  if (endpoint.endsWith('/plan')) {
+    const p = response.plan;
+    return {
+      kind: 'plan', duration: p.duration_s, planKind: p.kind, switchTimes: p.switch_times_s,
+      peakSpeed: p.peak_speed_m_s, speedLimit: p.speed_limit_m_s ?? null,
+      energy: { impulse: p.energy_thrust_impulse_n_s, squared: p.energy_thrust_squared_n2_s },
+      start: p.start, phases: p.phases,
+      legs: [{ index: 0, start: 0, arrival: p.duration_s, end: p.duration_s, dwell: 0, target: p.target_depth_m,
+        energy: { impulse: p.energy_thrust_impulse_n_s, squared: p.energy_thrust_squared_n2_s }, plan: p }],
+      feasibility: f, samples: response.samples ?? null,
+    };
+  }
+  const s = response.schedule;
+  const legs = s.legs.map((l, i) => ({
+    index: i, start: l.start_s, arrival: l.arrival_s, end: l.end_s, dwell: l.dwell_s, target: l.target_depth_m,
+    energy: { impulse: l.energy_thrust_impulse_n_s, squared: l.energy_thrust_squared_n2_s }, plan: l.plan,
+  }));
+  return {
+    kind: 'schedule', duration: s.duration_s, planKind: null,
+    switchTimes: legs.flatMap((l) => l.plan.switch_times_s.map((t) => l.start + t)),
+    peakSpeed: Math.max(0, ...legs.map((l) => l.plan.peak_speed_m_s)),
+    speedLimit: legs.find((l) => l.plan.speed_limit_m_s !== undefined)?.plan.speed_limit_m_s ?? null,
+    energy: { impulse: s.energy_thrust_impulse_n_s, squared: s.energy_thrust_squared_n2_s },
+    start: legs[0]?.plan.start ?? { depth_m: 0, velocity_m_s: 0 },
+    phases: legs.flatMap((l) => l.plan.phases.map((p) => ({ ...p, start_s: p.start_s + l.start, end_s: p.end_s + l.start }))),
+    legs, feasibility: f, samples: response.samples ?? null,
+  };
+}
+
+function el(tag, attrs = {}, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (v === undefined || v === null) continue;
+    if (k === 'class') e.className = v;
+    else if (k.startsWith('data-')) e.setAttribute(k, v);
+    else e[k] = v;
+  }
+  e.append(...children.flat().filter((c) => c !== null && c !== undefined && c !== false));
+  return e;
+}
+
+// A card: label, value (full value in data-value and title), optional sub line.
+function card(key, label, text, value, sub) {
+  return el('div', { class: 'card', 'data-card': key },
+    el('div', { class: 'card-label' }, label),
+    el('div', { class: 'card-value', 'data-value': value === undefined ? undefined : JSON.stringify(value), title: value === undefined ? undefined : String(value) }, text),
+    sub ? el('div', { class: 'card-sub' }, sub) : null);
+}
+
+export function renderSummary(container, r) {
+  const dwell = r.legs.reduce((t, l) => t + l.dwell, 0);
+  const sub = [longDuration(r.duration), r.kind === 'schedule' ? (dwell > 0 ? `${fmt(dwell)} s dwell` : 'no dwell') : `to ${fmt(r.legs[0].target)} m`];
+  const cards = [card('duration', 'Duration', withUnit(r.duration, 's'), r.duration, sub.filter(Boolean).join(' · '))];
+  if (r.kind === 'plan') {
+    const seq = r.phases.map((p) => phaseKind(p.kind)).join(' → ');
+    cards.push(card('kind', 'Plan kind', planKind(r.planKind), r.planKind, seq && seq !== planKind(r.planKind) ? seq : null));
+    cards[cards.length - 1].classList.add('wide');
+  } else {
+    const kinds = r.legs.map((l) => l.plan.kind);
+    const cruise = kinds.filter((k) => k === 'accelerate_cruise_brake').length;
+    cards.push(card('kind', 'Schedule', `${r.legs.length} legs`, r.legs.length, `${cruise} with a cruise`));
+  }
+  const sw = r.switchTimes;
+  const swText = sw.length === 0 ? 'none' : sw.length <= 3 ? `${sw.map((t) => fmt(t)).join(', ')} s` : `${sw.length} switches`;
+  cards.push(card('switches', 'Switch times', swText, sw, sw.length > 3 ? `${fmt(sw[0])} … ${fmt(sw[sw.length - 1])} s` : 'thrust switches'));
+  cards.push(card('peak', 'Peak speed', withUnit(r.peakSpeed, 'm/s'), r.peakSpeed,
+    r.speedLimit !== null ? `limit ${withUnit(r.speedLimit, 'm/s')}` : 'no speed limit'));
+  cards.push(card('impulse', 'Energy ∫|u| dt', withUnit(r.energy.impulse, 'N·s'), r.energy.impulse, 'thrust impulse'));
+  cards.push(card('squared', 'Energy ∫u² dt', withUnit(r.energy.squared, 'N²·s'), r.energy.squared, 'thrust squared'));
+  container.replaceChildren(...cards);
+}
+
+// Per-leg table of a schedule; `onZoom(leg)` zooms the plots to a leg.
+export function renderLegs(table, r, onZoom) {
+  const head = el('thead', {}, el('tr', {},
+    ...['#', 'Target (m)', 'Start (s)', 'Arrival (s)', 'Travel (s)', 'Dwell (s)', 'End (s)', 'Kind', 'Switches (s)', 'Peak (m/s)', '∫|u| dt (N·s)', '∫u² dt (N²·s)', '']
+      .map((h) => el('th', { scope: 'col', class: h === 'Kind' || h === 'Switches (s)' ? 'text' : undefined }, h))));
+  const rows = r.legs.map((l) => el('tr', { 'data-leg': String(l.index) },
+    el('th', { scope: 'row' }, String(l.index + 1)),
+    num(l.target), num(l.start), num(l.arrival, 'arrival'), num(l.plan.duration_s), num(l.dwell), num(l.end),
+    el('td', { class: 'text' }, planKind(l.plan.kind)),
+    el('td', { class: 'text' }, l.plan.switch_times_s.length ? l.plan.switch_times_s.map((t) => fmt(l.start + t)).join(', ') : '—'),
+    num(l.plan.peak_speed_m_s), num(l.energy.impulse), num(l.energy.squared),
+    el('td', {}, el('button', { type: 'button', class: 'tiny', title: `Zoom the plots to leg ${l.index + 1}`, onclick: () => onZoom(l) }, 'zoom'))));
+  table.replaceChildren(head, el('tbody', {}, rows));
+}
+
+function num(v, key) {
+  return el('td', { 'data-value': JSON.stringify(v), 'data-col': key, title: String(v) }, fmt(v));
+}
+
+export function renderFeasibility(table, r) {
+  const f = r.feasibility;
+  const row = (label, unit, d, a, key) => el('tr', { 'data-row': key },
+    el('th', { scope: 'row' }, label, unit ? el('span', { class: 'unit' }, ` ${unit}`) : null),
+    typeof d === 'string' ? el('td', {}, d) : num(d), typeof a === 'string' ? el('td', {}, a) : num(a));
+  const binds = (dir) => (dir.speed_limit_binds ? 'yes' : 'no');
+  const cruise = (dir, k) => (dir.speed_limit_binds ? dir[k] : '—');
+  table.replaceChildren(
+    el('thead', {}, el('tr', {}, el('th', {}, ''), el('th', { scope: 'col' }, 'Descent ↓'), el('th', { scope: 'col' }, 'Ascent ↑'))),
+    el('tbody', {},
+      row('Net force', 'N', f.descent.net_force_n, f.ascent.net_force_n, 'net'),
+      row('Braking force', 'N', f.descent.braking_force_n, f.ascent.braking_force_n, 'braking'),
+      row('Terminal speed', 'm/s', f.descent.terminal_speed_m_s, f.ascent.terminal_speed_m_s, 'terminal'),
+      row('Speed limit binds', '', binds(f.descent), binds(f.ascent), 'binds'),
+      row('Cruise speed', 'm/s', cruise(f.descent, 'cruise_speed_m_s'), cruise(f.ascent, 'cruise_speed_m_s'), 'cruise-speed'),
+      row('Cruise thrust', 'N', cruise(f.descent, 'cruise_thrust_n'), cruise(f.ascent, 'cruise_thrust_n'), 'cruise-thrust'),
+      row('Cruise threshold', 'm', cruise(f.descent, 'cruise_threshold_m'), cruise(f.ascent, 'cruise_threshold_m'), 'cruise-threshold')),
+    el('tfoot', {},
+      el('tr', { 'data-row': 'hover' }, el('th', { scope: 'row' }, 'Hover thrust ', el('span', { class: 'unit' }, 'N')), num(f.hover_thrust_n), el('td', { class: 'muted' }, 'u = N')),
+      el('tr', { 'data-row': 'designed' }, el('th', { scope: 'row' }, 'Designed thrust ', el('span', { class: 'unit' }, 'N')),
+        el('td', { colSpan: 2, 'data-value': JSON.stringify([f.designed_thrust.min_n, f.designed_thrust.max_n]) }, `[${fmt(f.designed_thrust.min_n)}, ${fmt(f.designed_thrust.max_n)}]`)),
+      el('tr', { 'data-row': 'length' }, el('th', { scope: 'row' }, 'Length scale a/b ', el('span', { class: 'unit' }, 'm')), num(f.length_scale_m), el('td', {}, ''))),
+  );
+}
