@@ -175,7 +175,7 @@ test('minimum thrust above the net buoyancy: the server message next to the thru
   assert.equal(await page.locator('[aria-invalid="true"]').count(), 0);
 });
 
-test('errors of other fields land next to them: inertia, start velocity, leg dwell, arrive-by, actuator', async () => {
+test('errors of other fields land next to them: inertia, start velocity, leg dwell, arrive-by, target, actuator', async () => {
   const cases = [
     {
       name: 'inertia', input: 'a', field: '/vehicle/inertia_kg', endpoint: '/api/v1/plan',
@@ -199,8 +199,13 @@ test('errors of other fields land next to them: inertia, start velocity, leg dwe
       body: { ...DIVE, vehicle: { inertia_kg: 65.979, drag_kg_per_m: 131, net_buoyancy_n: 7 }, arrive_by_s: 1 },
     },
     {
+      name: 'target depth of the single leg (the request has /target_depth_m)', input: 'leg-0-depth', field: '/target_depth_m', endpoint: '/api/v1/plan',
+      set: { legs: [[30000, 0]], fields: { arriveBy: '' } },
+      body: { ...DIVE, vehicle: { inertia_kg: 65.979, drag_kg_per_m: 131, net_buoyancy_n: 7 }, target_depth_m: 30000 },
+    },
+    {
       name: 'actuator minimum above the net buoyancy', input: 'actMin', field: '/thrust/actuator_min_n', endpoint: '/api/v1/plan',
-      set: { vehicle: 'preset', thrust: 'actuator', fields: { arriveBy: '', actMin: 8, actMax: 40, margin: 0 } },
+      set: { vehicle: 'preset', thrust: 'actuator', legs: [[2, 0]], fields: { actMin: 8, actMax: 40, margin: 0 } },
       body: { ...DIVE, thrust: { actuator_min_n: 8, actuator_max_n: 40, margin_n: 0 } },
     },
   ];

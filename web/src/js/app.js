@@ -3,7 +3,7 @@
 // how it renders its answer. Planning is the only one now; Simulate, Compare and Monte-Carlo become
 // entries of their own when their endpoints exist (see docs/web.md).
 import {
-  restoreState, saveState, stateToHash, hashToState, defaultState, buildRequest,
+  restoreState, saveState, stateToHash, hashToState, defaultState, buildPlanRequest,
   designedThrust, actuatorLimits, isSchedule, MAX_LEGS,
 } from './state.js';
 import { api, ApiProblem, clearProblems, showProblem, showBanner, hideBanner } from './api.js';
@@ -40,10 +40,13 @@ const plots = createPlotGroup($('plots'), {
 
 // ---- panels ---------------------------------------------------------------------------------
 
+// id -> { section, stale (its "inputs changed" note), request(state, bad), render(result), clear() }.
+// An element with data-action="<id>" runs the panel (the Plan button is the form's submit).
 const PANELS = {
   plan: {
     section: $('panel-plan'),
-    request: (s, bad) => buildRequest(s, bad),
+    stale: $('stale'),
+    request: buildPlanRequest,
     render: renderPlanPanel,
     clear: () => plots.destroy(),
   },
@@ -75,7 +78,7 @@ function renderPlanPanel(res) {
 function showPanel(id, visible) {
   PANELS[id].section.hidden = !visible;
   $('empty').hidden = Object.keys(PANELS).some((k) => !PANELS[k].section.hidden);
-  if ($('empty').hidden === false) $('empty').textContent = 'No result: fix the marked inputs and plan again.';
+  if ($('empty').hidden === false) $('empty').textContent = 'No result: see the marked inputs or the message above.';
 }
 
 // Runs a panel's action on the current inputs. `focus`: move the focus to the first invalid input
@@ -129,8 +132,11 @@ function setBusy(busy) {
 }
 
 function updateStale() {
-  const res = app.results.plan;
-  $('stale').hidden = !res || res.hash === stateToHash(app.state);
+  const hash = stateToHash(app.state);
+  for (const [id, panel] of Object.entries(PANELS)) {
+    const res = app.results[id];
+    panel.stale.hidden = !res || res.hash === hash;
+  }
 }
 
 // ---- form <-> state -----------------------------------------------------------------------
@@ -295,7 +301,6 @@ function onEdit(e) {
   const { state: s } = readForm();
   app.state = s;
   if (e.target === form.elements.preset) applyPreset(s.preset, { thrust: true });
-  else if (e.target.name === 'vehicleMode' || e.target.name === 'thrustMode') updateForm(s);
   else updateForm(s);
   // An edited field's old error no longer applies to what it holds.
   if (e.target.getAttribute('aria-invalid') === 'true') {
@@ -327,6 +332,9 @@ form.addEventListener('submit', (e) => {
   e.preventDefault();
   run('plan');
 });
+for (const b of document.querySelectorAll('button[data-action]:not([type="submit"])')) {
+  b.addEventListener('click', () => run(b.dataset.action));
+}
 $('add-leg').addEventListener('click', () => editLegs((legs) => {
   const last = legs[legs.length - 1];
   const depth = Number(last?.depth);

@@ -134,30 +134,27 @@ function num(text) {
   return t === '' ? NaN : Number(t);
 }
 
-// The request the inputs stand for: one leg -> POST /api/v1/plan, several -> /api/v1/schedule.
-// `bad` is the set of state keys (or "legs.<i>.depth") whose input holds text that is not a number:
-// those give client-side errors, as the browser reports such an input as empty. An empty required
-// field is left out, so that the server says it is required next to it.
-// Returns { endpoint, body, errors: [{field, message}], toInput(pointer) }.
-export function buildRequest(s, bad = new Set()) {
-  const errors = [];
-  const schedule = isSchedule(s);
-  const put = (obj, key, key2, pointer) => {
-    if (bad.has(key2)) {
-      errors.push({ field: pointer, message: 'is not a number', code: 'client_type' });
-      return;
-    }
-    const text = String(key2.startsWith('legs.') ? legValue(s, key2) : s[key2]).trim();
-    if (text === '') return;
-    const v = Number(text);
-    if (!Number.isFinite(v)) {
-      errors.push({ field: pointer, message: 'is not a number', code: 'client_type' });
-      return;
-    }
-    obj[key] = v; // sent as typed: the server refuses 3.5 samples with its own message
-  };
+// Request building. `bad` is the set of state keys (or "legs.<i>.depth") whose input holds text that
+// is not a number: those give client-side errors, as the browser reports such an input as empty.
+// An empty field is left out, so that the server says "is required" next to it when it is.
+// Every builder returns { endpoint, body, errors: [{field, message, code}], toInput(pointer) }.
 
-  const body = {};
+// A writer of numeric fields: put(obj, apiKey, stateKey, pointer).
+function fieldWriter(s, bad, errors) {
+  return (obj, key, stateKey, pointer) => {
+    const text = String(stateKey.startsWith('legs.') ? legValue(s, stateKey) : s[stateKey]).trim();
+    const v = Number(text);
+    if (bad.has(stateKey) || (text !== '' && !Number.isFinite(v))) {
+      errors.push({ field: pointer, message: 'is not a number', code: 'client_type' });
+    } else if (text !== '') {
+      obj[key] = v; // as typed: the server refuses 3.5 samples with its own message
+    }
+  };
+}
+
+// The parts every request shares (vehicle, thrust, start): later builders (simulate, compare,
+// Monte-Carlo) start from these too.
+export function missionParts(s, put) {
   const vehicle = {};
   if (s.vehicleMode === 'preset') {
     vehicle.preset = s.preset;
@@ -172,8 +169,6 @@ export function buildRequest(s, bad = new Set()) {
     put(vehicle, 'weight_n', 'weight', '/vehicle/weight_n');
     put(vehicle, 'buoyancy_n', 'buoyancy', '/vehicle/buoyancy_n');
   }
-  body.vehicle = vehicle;
-
   const thrust = {};
   if (s.thrustMode === 'actuator') {
     put(thrust, 'actuator_min_n', 'actMin', '/thrust/actuator_min_n');
@@ -183,13 +178,18 @@ export function buildRequest(s, bad = new Set()) {
     put(thrust, 'min_n', 'uMin', '/thrust/min_n');
     put(thrust, 'max_n', 'uMax', '/thrust/max_n');
   }
-  body.thrust = thrust;
-
   const start = {};
   put(start, 'depth_m', 'z0', '/start/depth_m');
   put(start, 'velocity_m_s', 'v0', '/start/velocity_m_s');
-  body.start = start;
+  return { vehicle, thrust, start };
+}
 
+// Plan: one leg -> POST /api/v1/plan, several -> POST /api/v1/schedule.
+export function buildPlanRequest(s, bad = new Set()) {
+  const errors = [];
+  const put = fieldWriter(s, bad, errors);
+  const schedule = isSchedule(s);
+  const body = missionParts(s, put);
   if (schedule) {
     body.legs = s.legs.map((_, i) => {
       const leg = {};
