@@ -320,7 +320,11 @@ test('a multi-leg schedule goes to /schedule and shows the per-leg table the API
   for (let i = 0; i < 3; i++) {
     const arrival = JSON.parse(await rows.nth(i).locator('td[data-col="arrival"]').getAttribute('data-value'));
     assert.equal(arrival, api.schedule.legs[i].arrival_s, `leg ${i + 1} arrival`);
-    assert.equal(await rows.nth(i).locator('td.text').textContent(), {
+    const leg = api.schedule.legs[i];
+    assert.equal(JSON.parse(await rows.nth(i).locator('td[data-col="kind"]').getAttribute('data-value')), leg.plan.kind);
+    assert.deepEqual(JSON.parse(await rows.nth(i).locator('td[data-col="switches"]').getAttribute('data-value')),
+      leg.plan.switch_times_s.map((t) => leg.start_s + t), `leg ${i + 1} switch times, from the schedule start`);
+    assert.equal(await rows.nth(i).locator('td[data-col="kind"]').textContent(), {
       accelerate_brake: 'accelerate → brake', accelerate_cruise_brake: 'accelerate → cruise → brake', at_target: 'at target (hover)',
     }[api.schedule.legs[i].plan.kind]);
   }

@@ -86,8 +86,8 @@ export function renderLegs(table, r, onZoom) {
   const rows = r.legs.map((l) => el('tr', { 'data-leg': String(l.index) },
     el('th', { scope: 'row' }, String(l.index + 1)),
     num(l.target), num(l.start), num(l.arrival, 'arrival'), num(l.plan.duration_s), num(l.dwell), num(l.end),
-    el('td', { class: 'text' }, planKind(l.plan.kind)),
-    el('td', { class: 'text' }, l.plan.switch_times_s.length ? l.plan.switch_times_s.map((t) => fmt(l.start + t)).join(', ') : '—'),
+    el('td', { class: 'text', 'data-col': 'kind', 'data-value': JSON.stringify(l.plan.kind) }, planKind(l.plan.kind)),
+    el('td', { class: 'text', 'data-col': 'switches', 'data-value': JSON.stringify(l.plan.switch_times_s.map((t) => l.start + t)) }, l.plan.switch_times_s.length ? l.plan.switch_times_s.map((t) => fmt(l.start + t)).join(', ') : '—'),
     num(l.plan.peak_speed_m_s), num(l.energy.impulse), num(l.energy.squared),
     el('td', {}, el('button', { type: 'button', class: 'tiny', title: `Zoom the plots to leg ${l.index + 1}`, onclick: () => onZoom(l) }, 'zoom'))));
   table.replaceChildren(head, el('tbody', {}, rows));
