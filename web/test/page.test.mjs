@@ -127,6 +127,12 @@ test('a dive planned on the page shows the duration, kind and switch times the A
   assert.equal(await cell('hover', 1), f.hover_thrust_n);
   assert.equal(await cell('net', 2), f.ascent.net_force_n);
   assert.ok(await page.isHidden('#legs-section'), 'a single plan has no leg table');
+  // An edit marks the result stale; undoing it does not.
+  assert.ok(await page.isHidden('#stale'));
+  await page.fill('#z0', '1');
+  assert.ok(await page.isVisible('#stale'), 'edited inputs: the result is marked stale');
+  await page.fill('#z0', '0');
+  assert.ok(await page.isHidden('#stale'));
 });
 
 test('every plot has drawn its curve (canvas pixels of the series colour)', async () => {
@@ -169,6 +175,7 @@ test('minimum thrust above the net buoyancy: the server message next to the thru
   assert.equal(await page.evaluate(() => document.activeElement.id), 'uMin', 'focus moves to the field');
   assert.ok(await page.isHidden('#banner'), 'a field error needs no banner');
   assert.ok(await page.isHidden('#panel-plan'), 'no stale result is shown');
+  assert.match(await page.textContent('#empty'), /Designed min u₁ N/, 'the results area lists the invalid input');
   // Fixed, the error goes.
   await page.fill('#uMin', '-30');
   assert.equal(await plan(page), 'ok');

@@ -78,7 +78,28 @@ function renderPlanPanel(res) {
 function showPanel(id, visible) {
   PANELS[id].section.hidden = !visible;
   $('empty').hidden = Object.keys(PANELS).some((k) => !PANELS[k].section.hidden);
-  if ($('empty').hidden === false) $('empty').textContent = 'No result: see the marked inputs or the message above.';
+}
+
+// With no result, the results area lists the marked inputs: each entry focuses its input.
+function listInvalid() {
+  const empty = $('empty');
+  const marked = [...form.querySelectorAll('[aria-invalid="true"]')];
+  empty.replaceChildren(marked.length > 0 ? 'No result. Invalid inputs:' : 'No result: see the message above.');
+  if (marked.length === 0) return;
+  const ul = document.createElement('ul');
+  ul.className = 'invalid-list';
+  for (const input of marked) {
+    const li = document.createElement('li');
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'link';
+    b.textContent = (input.labels?.[0]?.textContent ?? input.querySelector('legend')?.textContent ?? input.id).replace(/\s+/g, ' ').trim();
+    b.addEventListener('click', () => input.focus());
+    const msg = $(`${input.id}-err`)?.textContent ?? '';
+    li.append(b, ` ${msg}`);
+    ul.append(li);
+  }
+  empty.append(ul);
 }
 
 // Runs a panel's action on the current inputs. `focus`: move the focus to the first invalid input
@@ -122,6 +143,7 @@ function fail(id, problem, toInput, focus) {
   PANELS[id].clear();
   showPanel(id, false);
   const first = showProblem(form, banner, problem, toInput);
+  listInvalid();
   if (focus) (first && first.tagName !== 'FIELDSET' ? first : banner.hidden ? null : banner)?.focus();
   updateStale();
 }

@@ -8,7 +8,8 @@ export function fmt(x, sig = 4) {
   if (x === 0) return '0';
   const ax = Math.abs(x);
   if (ax >= 1e-3 && ax < 1e6) return String(Number(x.toPrecision(sig)));
-  return x.toExponential(sig - 1).replace('e+', 'e');
+  const [m, e] = x.toExponential(sig - 1).split('e');
+  return `${Number(m)}e${Number(e)}`;
 }
 
 // A value with its unit, e.g. "5.948 s".
