@@ -5,5 +5,6 @@ source "$(dirname "$0")/lib.sh"
 apt_ensure "${HEAVE_BUILD_PACKAGES[@]}"
 heave_configure_and_build
 (cd "$HEAVE_BUILD" && ctest --output-on-failure -j "$(nproc)" --timeout 600)
+"$HEAVE_ROOT/scripts/test_web.sh"
 "$HEAVE_ROOT/scripts/test_robustness.sh"
 echo "heave: all tests passed"
