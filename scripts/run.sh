@@ -5,5 +5,5 @@ source "$(dirname "$0")/lib.sh"
 apt_ensure "${HEAVE_BUILD_PACKAGES[@]}"
 heave_configure_and_build
 heave_web_build --omit=dev
-echo "heave: open http://127.0.0.1:8080/ (Ctrl-C stops)" >&2
+echo "heave: starting; open the address it prints below (Ctrl-C stops)" >&2
 exec "$HEAVE_BUILD/server/heave" serve --web-root "$HEAVE_ROOT/web/dist" "$@"
