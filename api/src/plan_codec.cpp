@@ -125,10 +125,13 @@ void write_plan(JsonWriter& w, const Plan& plan) {
   w.end_object();
 }
 
-void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c) {
+void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c, const ThrustForm& thrust) {
   w.begin_object();
   w.field("hover_thrust_n", f.hover_thrust).field("length_scale_m", f.length_scale);
   w.key("designed_thrust").begin_object().field("min_n", c.thrust.min).field("max_n", c.thrust.max).end_object();
+  if (thrust.actuator) {
+    w.key("actuator_thrust").begin_object().field("min_n", thrust.actuator_min).field("max_n", thrust.actuator_max).end_object();
+  }
   w.key("descent");
   write_direction(w, f.descent);
   w.key("ascent");
@@ -159,8 +162,10 @@ std::string plan_response(const PlanRequest& req, const Plan& plan) {
   w.begin_object();
   w.key("plan");
   write_plan(w, plan);
+  // For an arrive-by plan, the report is of the speed limit the planner chose.
+  const Constraints used{req.constraints.thrust, plan.speed_limit()};
   w.key("feasibility");
-  write_feasibility(w, TimeOptimalPlanner(req.model, req.constraints).feasibility(), req.constraints);
+  write_feasibility(w, TimeOptimalPlanner(req.model, used).feasibility(), used, req.thrust_form);
   if (req.samples > 0) {
     w.key("samples");
     write_samples(w, 0.0, plan.duration(), req.samples, [&](double t) { return plan.at(t); });
@@ -175,7 +180,7 @@ std::string schedule_response(const ScheduleRequest& req, const Schedule& s) {
   w.key("schedule");
   write_schedule(w, s);
   w.key("feasibility");
-  write_feasibility(w, TimeOptimalPlanner(req.model, req.constraints).feasibility(), req.constraints);
+  write_feasibility(w, TimeOptimalPlanner(req.model, req.constraints).feasibility(), req.constraints, req.thrust_form);
   if (req.samples > 0) {
     w.key("samples");
     write_samples(w, 0.0, s.duration(), req.samples, [&](double t) { return s.at(t); });

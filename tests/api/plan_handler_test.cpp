@@ -65,6 +65,8 @@ TEST(PlanHandler, PhysicalPresetAndActuatorFormsGiveTheSameVehicle) {
   EXPECT_NEAR(ok(physical)["plan"]["duration_s"].get<double>(), coeff["plan"]["duration_s"].get<double>(), 1e-12);
   EXPECT_NEAR(ok(preset)["plan"]["duration_s"].get<double>(), coeff["plan"]["duration_s"].get<double>(), 1e-12);
   EXPECT_EQ(ok(preset)["feasibility"]["designed_thrust"]["max_n"], 30.0);
+  EXPECT_EQ(ok(preset)["feasibility"]["actuator_thrust"]["max_n"], 40.0);
+  EXPECT_FALSE(coeff["feasibility"].contains("actuator_thrust"));
 }
 
 TEST(PlanHandler, ArriveByReturnsTheSlowestPlanThatStillArrivesInTime) {
@@ -75,6 +77,9 @@ TEST(PlanHandler, ArriveByReturnsTheSlowestPlanThatStillArrivesInTime) {
   EXPECT_LE(res["plan"]["duration_s"].get<double>(), 2 * t_min);
   EXPECT_NEAR(res["plan"]["duration_s"].get<double>(), 2 * t_min, 1e-9 * t_min);
   EXPECT_LT(res["plan"]["speed_limit_m_s"].get<double>(), 0.3);
+  // The feasibility report is of the limit found.
+  EXPECT_EQ(res["feasibility"]["descent"]["speed_limit_binds"], true);
+  EXPECT_EQ(res["feasibility"]["descent"]["cruise_speed_m_s"], res["plan"]["speed_limit_m_s"]);
   req["arrive_by_s"] = 0.5 * t_min;
   const json p = refused(req);
   EXPECT_EQ(fields(p), std::vector<std::string>{"/arrive_by_s"});

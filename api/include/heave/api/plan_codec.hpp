@@ -47,7 +47,9 @@ void check_mission(const MissionRead& m, std::vector<FieldError>& errors);
 
 // Writers: each writes one JSON value (an object) at the writer's position.
 void write_plan(JsonWriter& w, const Plan& plan);
-void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c);
+// `thrust` says whether the request gave actuator limits, which are then echoed beside the designed
+// bounds.
+void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c, const ThrustForm& thrust);
 void write_schedule(JsonWriter& w, const Schedule& s);
 // Uniform samples over [t0, t1] inclusive (count >= 2; one sample when t1 == t0) of any function
 // t -> Sample, as columns.
