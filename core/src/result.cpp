@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "heave/limits.hpp"
+#include "heave/simulation_limits.hpp"
 
 namespace heave {
 namespace {
@@ -17,6 +18,7 @@ std::string num(double v) {
 
 std::string message(ReturnCode code) {
   const ValidRange& r = kValidRange;
+  const SimulationLimits& s = kSimulationLimits;
   switch (code) {
     case ReturnCode::Ok: return "ok";
     case ReturnCode::NonFiniteInput: return "an input is not a finite number";
@@ -54,6 +56,56 @@ std::string message(ReturnCode code) {
       return "a schedule may have at most " + std::to_string(r.max_legs) + " legs";
     case ReturnCode::DurationTooLong:
       return "the manoeuvre would last longer than " + num(r.duration) + " s";
+    case ReturnCode::ReferenceInvalid:
+      return "the reference is empty, or its duration is negative or its filter rate not above 0";
+    case ReturnCode::ToleranceOutOfRange:
+      return "the arrival tolerance must be above 0 and at most " + num(r.depth) +
+             " m, and the steady-state window at least 0 s";
+    case ReturnCode::HorizonOutOfRange:
+      return "the simulated horizon must be above 0 and at most " + num(s.max_horizon) +
+             " s, and the settle time between 0 and " + num(s.max_settle_time) + " s";
+    case ReturnCode::PlantStepOutOfRange:
+      return "the plant step must be between " + num(s.min_plant_step) + " and " + num(s.max_plant_step) + " s";
+    case ReturnCode::TooManyPlantSteps:
+      return "a run may take at most " + std::to_string(s.max_plant_steps) +
+             " plant steps: shorten the horizon or lengthen the plant step";
+    case ReturnCode::ControllerRateOutOfRange:
+      return "the controller rate must be above 0 and at most " + num(s.max_controller_rate) + " Hz";
+    case ReturnCode::SensorRateInvalid:
+      return "the sensor rate must be at most the controller rate and divide it a whole number of times "
+             "(0 samples at every controller tick)";
+    case ReturnCode::SensorOutOfRange:
+      return "sensor noise and bias must be at least 0 and at most " + num(r.depth) +
+             " m in magnitude, and the velocity estimator bandwidth above 0";
+    case ReturnCode::ActuatorOutOfRange:
+      return "the actuator limits must satisfy min < max within " + num(r.force) +
+             " N in magnitude, and its time constant and rate limit must be at least 0";
+    case ReturnCode::DisturbanceOutOfRange:
+      return "disturbance forces must not exceed " + num(r.force) +
+             " N in magnitude, frequencies must be at least 0 with the band's minimum not above its maximum, "
+             "a buoyancy change must not end before it starts, and the random disturbance may have 1 to " +
+             std::to_string(s.max_disturbance_components) + " components";
+    case ReturnCode::DisturbanceTooFast:
+      return "a disturbance frequency leaves fewer than " + num(s.min_steps_per_period) +
+             " plant steps per period: lower it or shorten the plant step";
+    case ReturnCode::ControllerOutOfRange:
+      return "controller gains must be at least 0 and finite (forces at most " + num(r.force) +
+             " N), lambda above 0, and the boundary layer above 0 unless sign switching is chosen";
+    case ReturnCode::UncertaintyOutOfRange:
+      return "uncertainty bounds must be at least 0 (forces at most " + num(r.force) +
+             " N), and the largest inertia at least the nominal inertia";
+    case ReturnCode::SeriesTooLong:
+      return "the time series may have at most " + std::to_string(s.max_series_points) + " points";
+    case ReturnCode::RunsOutOfRange:
+      return "the number of Monte-Carlo runs must be between 1 and " + std::to_string(s.max_monte_carlo_runs);
+    case ReturnCode::MonteCarloTooExpensive:
+      return "runs times plant steps per run may be at most " + std::to_string(s.max_monte_carlo_steps) +
+             ": fewer runs, a shorter horizon or a longer plant step";
+    case ReturnCode::SpreadOutOfRange:
+      return "parameter spreads must be at least 0, relative ones below 1, and every drawn vehicle within "
+             "the model's valid range";
+    case ReturnCode::ThreadsOutOfRange:
+      return "at most " + std::to_string(s.max_threads) + " threads (0 uses every core)";
   }
   return "unknown error";
 }
@@ -79,6 +131,24 @@ std::string_view name(ReturnCode code) {
     case ReturnCode::ScheduleEmpty: return "schedule_empty";
     case ReturnCode::ScheduleTooLong: return "schedule_too_long";
     case ReturnCode::DurationTooLong: return "duration_too_long";
+    case ReturnCode::ReferenceInvalid: return "reference_invalid";
+    case ReturnCode::ToleranceOutOfRange: return "tolerance_out_of_range";
+    case ReturnCode::HorizonOutOfRange: return "horizon_out_of_range";
+    case ReturnCode::PlantStepOutOfRange: return "plant_step_out_of_range";
+    case ReturnCode::TooManyPlantSteps: return "too_many_plant_steps";
+    case ReturnCode::ControllerRateOutOfRange: return "controller_rate_out_of_range";
+    case ReturnCode::SensorRateInvalid: return "sensor_rate_invalid";
+    case ReturnCode::SensorOutOfRange: return "sensor_out_of_range";
+    case ReturnCode::ActuatorOutOfRange: return "actuator_out_of_range";
+    case ReturnCode::DisturbanceOutOfRange: return "disturbance_out_of_range";
+    case ReturnCode::DisturbanceTooFast: return "disturbance_too_fast";
+    case ReturnCode::ControllerOutOfRange: return "controller_out_of_range";
+    case ReturnCode::UncertaintyOutOfRange: return "uncertainty_out_of_range";
+    case ReturnCode::SeriesTooLong: return "series_too_long";
+    case ReturnCode::RunsOutOfRange: return "runs_out_of_range";
+    case ReturnCode::MonteCarloTooExpensive: return "monte_carlo_too_expensive";
+    case ReturnCode::SpreadOutOfRange: return "spread_out_of_range";
+    case ReturnCode::ThreadsOutOfRange: return "threads_out_of_range";
   }
   return "unknown";
 }

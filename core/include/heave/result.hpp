@@ -26,7 +26,30 @@ enum class ReturnCode {
   ScheduleEmpty,         // a schedule with no legs
   ScheduleTooLong,       // more legs than kValidRange.max_legs
   DurationTooLong,       // the plan would last longer than kValidRange.duration
+  // The closed-loop simulator (simulation.hpp, monte_carlo.hpp); its limits are in kSimulationLimits.
+  ReferenceInvalid,          // an empty reference, or a baseline with a negative duration or a rate <= 0
+  ToleranceOutOfRange,       // arrival tolerance not > 0, or the steady-state window negative
+  HorizonOutOfRange,         // horizon not in (0, max_horizon], or settle time not in [0, max_settle_time]
+  PlantStepOutOfRange,       // plant step not in [min_plant_step, max_plant_step]
+  TooManyPlantSteps,         // a run would take more than max_plant_steps plant steps
+  ControllerRateOutOfRange,  // controller rate not in (0, max_controller_rate]
+  SensorRateInvalid,         // sensor rate above the controller rate, or not dividing it a whole number of times
+  SensorOutOfRange,          // sensor noise or bias negative or beyond kValidRange.depth, estimator bandwidth not > 0
+  ActuatorOutOfRange,        // actuator limits not min < max within kValidRange.force, lag or rate limit negative
+  DisturbanceOutOfRange,     // a force beyond kValidRange.force, negative frequency, inverted band, ramp ending
+                             // before it starts, or more than max_disturbance_components components
+  DisturbanceTooFast,        // a disturbance sinusoid with fewer than min_steps_per_period plant steps per period
+  ControllerOutOfRange,      // a gain negative or beyond range, lambda not > 0, boundary layer not > 0
+  UncertaintyOutOfRange,     // an uncertainty bound negative or beyond range, or a_max below the nominal inertia
+  SeriesTooLong,             // more time-series points than max_series_points
+  RunsOutOfRange,            // Monte-Carlo runs not in [1, max_monte_carlo_runs]
+  MonteCarloTooExpensive,    // runs times plant steps per run above max_monte_carlo_steps
+  SpreadOutOfRange,          // a parameter spread negative, a relative one >= 1, or drawn models out of kValidRange
+  ThreadsOutOfRange,         // thread count above max_threads
 };
+
+// The last code: tests iterate over [Ok, kLastReturnCode].
+inline constexpr ReturnCode kLastReturnCode = ReturnCode::ThreadsOutOfRange;
 
 // A sentence for a user, quoting the limits of kValidRange; no trailing period.
 std::string message(ReturnCode code);

@@ -1,0 +1,192 @@
+// Monte-Carlo runs over the truth; the sampling, seeding and statistics are in heave/monte_carlo.hpp.
+#include "heave/monte_carlo.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+#include "heave/limits.hpp"
+#include "heave/random.hpp"
+
+namespace heave {
+namespace {
+
+ConfigCheck fail(ReturnCode code, std::string_view field) { return {code, field}; }
+
+HeaveModel truth(const MonteCarloConfig& c, double xa, double xb, double xn) {
+  const HeaveModel& m = c.base.nominal;
+  const ParameterSpread& s = c.spread;
+  return {m.inertia * (1.0 + s.inertia * xa), m.drag * (1.0 + s.drag * xb), m.net_buoyancy + s.net_buoyancy * xn};
+}
+
+// Linear interpolation between order statistics at rank p (n - 1); infinities stay infinite.
+double percentile(const std::vector<double>& sorted, double p) {
+  const double rank = p * static_cast<double>(sorted.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  const double frac = rank - static_cast<double>(lo);
+  if (frac == 0 || sorted[lo] == sorted[hi]) return sorted[lo];
+  if (std::isinf(sorted[hi])) return sorted[hi];
+  return sorted[lo] + frac * (sorted[hi] - sorted[lo]);
+}
+
+}  // namespace
+
+std::string_view name(Sampling s) {
+  switch (s) {
+    case Sampling::Uniform: return "uniform";
+    case Sampling::Corners: return "corners";
+  }
+  return "unknown";
+}
+
+ConfigCheck validate(const Reference& reference, const MonteCarloConfig& c) {
+  const SimulationLimits& lim = kSimulationLimits;
+  if (!(c.runs >= 1 && c.runs <= lim.max_monte_carlo_runs)) return fail(ReturnCode::RunsOutOfRange, "runs");
+  if (!(c.threads >= 0 && c.threads <= lim.max_threads)) return fail(ReturnCode::ThreadsOutOfRange, "threads");
+  if (c.sampling != Sampling::Uniform && c.sampling != Sampling::Corners) {
+    return fail(ReturnCode::SpreadOutOfRange, "sampling");
+  }
+  if (static_cast<std::size_t>(c.worst_by) >= kMetricCount) return fail(ReturnCode::SpreadOutOfRange, "worst_by");
+  const ParameterSpread& s = c.spread;
+  if (!std::isfinite(s.inertia)) return fail(ReturnCode::NonFiniteInput, "spread.inertia");
+  if (!std::isfinite(s.drag)) return fail(ReturnCode::NonFiniteInput, "spread.drag");
+  if (!std::isfinite(s.net_buoyancy)) return fail(ReturnCode::NonFiniteInput, "spread.net_buoyancy");
+  if (!(s.inertia >= 0 && s.inertia < 1)) return fail(ReturnCode::SpreadOutOfRange, "spread.inertia");
+  if (!(s.drag >= 0 && s.drag < 1)) return fail(ReturnCode::SpreadOutOfRange, "spread.drag");
+  if (!(s.net_buoyancy >= 0 && s.net_buoyancy <= kValidRange.force)) {
+    return fail(ReturnCode::SpreadOutOfRange, "spread.net_buoyancy");
+  }
+  // The base as a simulation (its plant is replaced, so check it with the nominal model in its place).
+  SimulationConfig base = c.base;
+  base.plant = c.base.nominal;
+  if (ConfigCheck k = validate(reference, base); !k.ok()) return k;
+  // Every drawn truth lies in the box whose corners are these: the ranges are intervals, so the corners
+  // suffice.
+  for (int corner = 0; corner < 8; ++corner) {
+    const HeaveModel m = truth(c, corner & 1 ? 1.0 : -1.0, corner & 2 ? 1.0 : -1.0, corner & 4 ? 1.0 : -1.0);
+    if (m.validate() != ReturnCode::Ok) return fail(ReturnCode::SpreadOutOfRange, "spread");
+  }
+  const SimulationGrid g = grid(reference, base);
+  if (!(static_cast<double>(g.plant_steps) * static_cast<double>(c.runs) <=
+        static_cast<double>(lim.max_monte_carlo_steps))) {
+    return fail(ReturnCode::MonteCarloTooExpensive, "runs");
+  }
+  return {};
+}
+
+RunInputs run_inputs(const MonteCarloConfig& c, std::int64_t index) {
+  RunInputs in;
+  in.index = index;
+  in.seed = derive_seed(c.seed, static_cast<std::uint64_t>(index));
+  Random rng(in.seed);
+  // Always draw everything in the same order, so switching one kind of variation off leaves the others'
+  // values unchanged.
+  const double ua = rng.uniform(-1.0, 1.0), ub = rng.uniform(-1.0, 1.0), un = rng.uniform(-1.0, 1.0);
+  const double phase = 2.0 * std::numbers::pi * rng.uniform();
+  const std::uint64_t disturbance_seed = rng.next();
+  const std::uint64_t noise_seed = rng.next();
+  if (c.sampling == Sampling::Corners) {
+    const auto corner = static_cast<unsigned>(index % 8);
+    in.plant = truth(c, corner & 1u ? 1.0 : -1.0, corner & 2u ? 1.0 : -1.0, corner & 4u ? 1.0 : -1.0);
+  } else {
+    in.plant = truth(c, ua, ub, un);
+  }
+  in.sine_phase = c.vary_disturbance ? phase : c.base.disturbance.sine.phase;
+  in.disturbance_seed = c.vary_disturbance ? disturbance_seed : c.base.disturbance.random.seed;
+  in.noise_seed = c.vary_noise ? noise_seed : c.base.sensor.seed;
+  return in;
+}
+
+SimulationConfig run_config(const MonteCarloConfig& c, std::int64_t index) {
+  const RunInputs in = run_inputs(c, index);
+  SimulationConfig s = c.base;
+  s.plant = in.plant;
+  s.disturbance.sine.phase = in.sine_phase;
+  s.disturbance.random.seed = in.disturbance_seed;
+  s.sensor.seed = in.noise_seed;
+  return s;
+}
+
+MonteCarloResult run_monte_carlo(const Reference& reference, const MonteCarloConfig& config) {
+  MonteCarloResult out;
+  if (const ConfigCheck k = validate(reference, config); !k.ok()) {
+    out.code = k.code;
+    out.field = k.field;
+    return out;
+  }
+  const auto n = static_cast<std::size_t>(config.runs);
+  out.runs.resize(n);
+  std::vector<SlidingModeReport> reports(n);
+  std::vector<ReturnCode> codes(n, ReturnCode::Ok);
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
+      const auto index = static_cast<std::int64_t>(i);
+      SimulationConfig c = run_config(config, index);
+      c.series_points = 0;  // metrics do not depend on it
+      const SimulationResult r = simulate(reference, c);
+      MonteCarloRun& run = out.runs[i];
+      run.inputs = run_inputs(config, index);
+      run.metrics = r.metrics;
+      run.bound_held = r.sliding_mode.valid && r.sliding_mode.bound_held;
+      run.guarantee_applies = r.sliding_mode.valid && r.sliding_mode.guarantee_applies;
+      reports[i] = r.sliding_mode;
+      codes[i] = r.code;
+    }
+  };
+  unsigned wanted = config.threads > 0 ? static_cast<unsigned>(config.threads) : std::thread::hardware_concurrency();
+  wanted = std::clamp<unsigned>(wanted, 1u, static_cast<unsigned>(std::min<std::size_t>(n, 1u << 16)));
+  std::vector<std::thread> workers;
+  workers.reserve(wanted - 1);
+  for (unsigned t = 1; t < wanted; ++t) {
+    try {
+      workers.emplace_back(work);
+    } catch (...) {
+      break;  // the system refused a thread: fewer workers, same results
+    }
+  }
+  work();
+  for (std::thread& w : workers) w.join();
+  out.threads = static_cast<int>(workers.size() + 1);
+
+  for (std::size_t i = 0; i < n; ++i) {
+    if (codes[i] != ReturnCode::Ok) {
+      out.code = codes[i];
+      out.field = "spread";
+      return out;
+    }
+  }
+  // Statistics, in index order: independent of the thread count.
+  std::vector<double> values(n);
+  for (std::size_t m = 0; m < kMetricCount; ++m) {
+    const auto metric = static_cast<Metric>(m);
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      values[i] = value(out.runs[i].metrics, metric);
+      sum += values[i];
+    }
+    std::sort(values.begin(), values.end());
+    out.summary[m] = {metric, values.front(), sum / static_cast<double>(n), percentile(values, 0.5),
+                      percentile(values, 0.95), values.back()};
+  }
+  std::size_t worst = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const MonteCarloRun& r = out.runs[i];
+    out.arrived += r.metrics.arrived ? 1 : 0;
+    out.saturated += r.metrics.time_saturated > 0 ? 1 : 0;
+    out.bound_held += r.bound_held ? 1 : 0;
+    out.guarantee_applies += r.guarantee_applies ? 1 : 0;
+    if (value(r.metrics, config.worst_by) > value(out.runs[worst].metrics, config.worst_by)) worst = i;
+  }
+  out.worst.index = static_cast<std::int64_t>(worst);
+  out.worst.inputs = out.runs[worst].inputs;
+  out.worst.config = run_config(config, out.worst.index);
+  out.worst.metrics = out.runs[worst].metrics;
+  out.worst.sliding_mode = reports[worst];
+  return out;
+}
+
+}  // namespace heave

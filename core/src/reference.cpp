@@ -1,0 +1,385 @@
+// References and the fastest baselines; the derivations are in heave/reference.hpp.
+#include "heave/reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "heave/limits.hpp"
+#include "heave/planner.hpp"
+
+namespace heave {
+namespace {
+
+// Quintic p(s) = 10 s^3 - 15 s^4 + 6 s^5 and its derivatives.
+double q0(double s) { return s * s * s * (10.0 + s * (-15.0 + 6.0 * s)); }
+double q1(double s) { return 30.0 * s * s * (1.0 - s) * (1.0 - s); }
+double q2(double s) { return 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s); }
+
+// The filtered step's range in x = w t beyond which every term is below 1e-15 of its scale.
+constexpr double kFilterSpan = 40.0;
+
+// The maximum of f on [lo, hi]: the best of `samples` + 1 equally spaced points, then golden-section
+// refinement on the two intervals around it. Exact to rounding for a function with fewer critical
+// points than samples, and never below the best sample.
+template <class F>
+double maximum(F&& f, double lo, double hi, int samples = 2048) {
+  int best_i = 0;
+  double best = f(lo);
+  for (int i = 1; i <= samples; ++i) {
+    const double v = f(lo + (hi - lo) * i / samples);
+    if (v > best) {
+      best = v;
+      best_i = i;
+    }
+  }
+  double a = lo + (hi - lo) * std::max(0, best_i - 1) / samples;
+  double b = lo + (hi - lo) * std::min(samples, best_i + 1) / samples;
+  constexpr double kInvPhi = 0.6180339887498949;
+  double c = b - kInvPhi * (b - a), d = a + kInvPhi * (b - a);
+  double fc = f(c), fd = f(d);
+  for (int it = 0; it < 200 && b - a > 1e-15 * (1.0 + std::abs(a) + std::abs(b)); ++it) {
+    if (fc > fd) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - kInvPhi * (b - a);
+      fc = f(c);
+    } else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + kInvPhi * (b - a);
+      fd = f(d);
+    }
+  }
+  return std::max({best, fc, fd});
+}
+
+template <class F>
+double minimum(F&& f, double lo, double hi) {
+  return -maximum([&](double x) { return -f(x); }, lo, hi);
+}
+
+// Net forces of a rest-to-rest travel of sign `dir`: along it and against it [N].
+struct Forces {
+  double accelerate, brake;
+};
+Forces forces(const HeaveModel& m, const ThrustLimits& t, double dir) {
+  const double f2 = t.max - m.net_buoyancy, f1 = m.net_buoyancy - t.min;
+  return dir > 0 ? Forces{f2, f1} : Forces{f1, f2};
+}
+
+ReturnCode check_design(const HeaveModel& model, const ThrustLimits& thrust, double z0, double ze) {
+  if (const ReturnCode c = validate(model, thrust); c != ReturnCode::Ok) return c;
+  if (!std::isfinite(z0) || !std::isfinite(ze)) return ReturnCode::NonFiniteInput;
+  if (std::abs(z0) > kValidRange.depth || std::abs(ze) > kValidRange.depth) return ReturnCode::DepthOutOfRange;
+  return ReturnCode::Ok;
+}
+
+// Along the arcs of a plan, |z''| and z'^2 (and z'|z'|) are affine in the squared speed ratio, which is
+// monotone over each arc: every extremum of a combination of them is at a phase end. `each` sees the
+// (velocity, acceleration) pairs at both ends of every phase and the hover after the plan.
+template <class F>
+void plan_extremes(const Plan& plan, F&& each) {
+  for (const Phase& p : plan.phases()) {
+    double z, v, a;
+    p.arc.evaluate(0.0, z, v, a);
+    each(v, a);
+    p.arc.evaluate(p.arc.duration, z, v, a);
+    each(v, a);
+  }
+  each(0.0, 0.0);  // hover at the target
+}
+
+template <class F>
+void reference_extremes(const Schedule& s, F&& each) {
+  for (const ScheduledLeg& leg : s.legs()) plan_extremes(leg.plan, each);
+  each(0.0, 0.0);
+}
+
+}  // namespace
+
+std::string_view name(ReferenceKind kind) {
+  switch (kind) {
+    case ReferenceKind::None: return "none";
+    case ReferenceKind::Step: return "step";
+    case ReferenceKind::Quintic: return "quintic";
+    case ReferenceKind::FilteredStep: return "filtered_step";
+    case ReferenceKind::Plan: return "plan";
+    case ReferenceKind::Schedule: return "schedule";
+  }
+  return "unknown";
+}
+
+ReferencePoint QuinticReference::at(double t) const {
+  const double d = target_depth - start_depth;
+  if (!(duration > 0)) return {t < 0 ? start_depth : target_depth, 0.0, 0.0};
+  if (t <= 0) return {start_depth, 0.0, 0.0};
+  if (t >= duration) return {target_depth, 0.0, 0.0};
+  const double s = t / duration;
+  return {start_depth + d * q0(s), d / duration * q1(s), d / (duration * duration) * q2(s)};
+}
+
+ReferencePoint FilteredStepReference::at(double t) const {
+  const double d = target_depth - start_depth;
+  if (t <= 0 || d == 0) return {t <= 0 ? start_depth : target_depth, 0.0, 0.0};
+  const double w = natural_frequency;
+  const double x = w * t;
+  const double e = std::exp(-x);
+  // 1 - (1 + x) e^-x without cancellation for small x: -expm1(-x) - x e^-x.
+  return {start_depth + d * (-std::expm1(-x) - x * e), d * w * x * e, d * w * w * (1.0 - x) * e};
+}
+
+double FilteredStepReference::settling_time(double step, double natural_frequency, double tolerance) {
+  const double d = std::abs(step);
+  if (d <= tolerance) return 0.0;
+  // (1 + x) e^-x = r decreases from 1 at x = 0: bisection on ln form x - ln(1 + x) = -ln r, bracketed by
+  // x - ln(1 + x) >= x/2 for x >= 2.52.
+  const double target = -std::log(tolerance / d);
+  double lo = 0.0, hi = std::max(3.0, 2.0 * target);
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid - std::log1p(mid) < target) lo = mid; else hi = mid;
+  }
+  return hi / natural_frequency;
+}
+
+ReturnCode Reference::validate() const {
+  const auto depths = [](double a, double b) {
+    if (!std::isfinite(a) || !std::isfinite(b)) return ReturnCode::NonFiniteInput;
+    if (std::abs(a) > kValidRange.depth || std::abs(b) > kValidRange.depth) return ReturnCode::DepthOutOfRange;
+    return ReturnCode::Ok;
+  };
+  switch (kind()) {
+    case ReferenceKind::None: return ReturnCode::ReferenceInvalid;
+    case ReferenceKind::Step: {
+      const StepReference& s = *step();
+      return depths(s.start_depth, s.target_depth);
+    }
+    case ReferenceKind::Quintic: {
+      const QuinticReference& q = *quintic();
+      if (const ReturnCode c = depths(q.start_depth, q.target_depth); c != ReturnCode::Ok) return c;
+      if (!std::isfinite(q.duration)) return ReturnCode::NonFiniteInput;
+      if (q.duration < 0 || q.duration > kValidRange.duration) return ReturnCode::ReferenceInvalid;
+      if (q.duration == 0 && q.start_depth != q.target_depth) return ReturnCode::ReferenceInvalid;
+      return ReturnCode::Ok;
+    }
+    case ReferenceKind::FilteredStep: {
+      const FilteredStepReference& f = *filtered_step();
+      if (const ReturnCode c = depths(f.start_depth, f.target_depth); c != ReturnCode::Ok) return c;
+      if (!std::isfinite(f.natural_frequency) || !std::isfinite(f.duration)) return ReturnCode::NonFiniteInput;
+      if (f.duration < 0 || f.natural_frequency < 0) return ReturnCode::ReferenceInvalid;
+      if (f.natural_frequency == 0 && f.start_depth != f.target_depth) return ReturnCode::ReferenceInvalid;
+      return ReturnCode::Ok;
+    }
+    case ReferenceKind::Plan:
+    case ReferenceKind::Schedule: return ReturnCode::Ok;  // made by the planner, which validated them
+  }
+  return ReturnCode::ReferenceInvalid;
+}
+
+double Reference::start_depth() const {
+  switch (kind()) {
+    case ReferenceKind::Step: return step()->start_depth;
+    case ReferenceKind::Quintic: return quintic()->start_depth;
+    case ReferenceKind::FilteredStep: return filtered_step()->start_depth;
+    case ReferenceKind::Plan: return plan()->start().depth;
+    case ReferenceKind::Schedule:
+      return schedule()->legs().empty() ? 0.0 : schedule()->legs().front().plan.start().depth;
+    case ReferenceKind::None: break;
+  }
+  return 0.0;
+}
+
+double Reference::target_depth() const {
+  switch (kind()) {
+    case ReferenceKind::Step: return step()->target_depth;
+    case ReferenceKind::Quintic: return quintic()->target_depth;
+    case ReferenceKind::FilteredStep: return filtered_step()->target_depth;
+    case ReferenceKind::Plan: return plan()->target_depth();
+    case ReferenceKind::Schedule:
+      return schedule()->legs().empty() ? 0.0 : schedule()->legs().back().plan.target_depth();
+    case ReferenceKind::None: break;
+  }
+  return 0.0;
+}
+
+double Reference::duration() const {
+  switch (kind()) {
+    case ReferenceKind::Step: return 0.0;
+    case ReferenceKind::Quintic: return quintic()->duration;
+    case ReferenceKind::FilteredStep: return filtered_step()->duration;
+    case ReferenceKind::Plan: return plan()->duration();
+    case ReferenceKind::Schedule: {
+      // Arrival at the last target: the end of the last leg's plan (its dwell is hover).
+      const auto legs = schedule()->legs();
+      return legs.empty() ? 0.0 : legs.back().arrival_time();
+    }
+    case ReferenceKind::None: break;
+  }
+  return 0.0;
+}
+
+void Reference::events(double horizon, std::vector<double>& out) const {
+  const std::size_t first = out.size();
+  const auto add = [&](double t) {
+    if (t > 0 && t < horizon) out.push_back(t);
+  };
+  const auto add_plan = [&](const Plan& p, double offset) {
+    for (const Phase& ph : p.phases()) {
+      // The first instant at which the schedule evaluates the next phase: offset + end_time can round
+      // to a time whose local time t - offset is an ulp short of end_time.
+      double t = offset + ph.end_time;
+      while (t - offset < ph.end_time) t = std::nextafter(t, kInfinity);
+      add(t);
+    }
+  };
+  switch (kind()) {
+    case ReferenceKind::Quintic: add(quintic()->duration); break;
+    case ReferenceKind::Plan: add_plan(*plan(), 0.0); break;
+    case ReferenceKind::Schedule:
+      for (const ScheduledLeg& leg : schedule()->legs()) {
+        add(leg.start_time);
+        add_plan(leg.plan, leg.start_time);
+      }
+      break;
+    default: break;
+  }
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()), out.end());
+}
+
+double Reference::peak_of(double wa, double wv) const {
+  switch (kind()) {
+    case ReferenceKind::Plan:
+    case ReferenceKind::Schedule: {
+      double peak = 0;
+      const auto each = [&](double v, double a) { peak = std::max(peak, wa * std::abs(a) + wv * v * v); };
+      if (const Plan* p = plan()) plan_extremes(*p, each); else reference_extremes(*schedule(), each);
+      return peak;
+    }
+    case ReferenceKind::Quintic: {
+      const QuinticReference& q = *quintic();
+      if (!(q.duration > 0)) return 0.0;
+      const double d = std::abs(q.target_depth - q.start_depth), t = q.duration;
+      return maximum([&](double s) { return wa * d / (t * t) * std::abs(q2(s)) + wv * d * d / (t * t) * q1(s) * q1(s); },
+                     0.0, 1.0);
+    }
+    case ReferenceKind::FilteredStep: {
+      const FilteredStepReference& f = *filtered_step();
+      const double d = std::abs(f.target_depth - f.start_depth), w = f.natural_frequency;
+      if (d == 0) return 0.0;
+      return maximum(
+          [&](double x) {
+            const double e = std::exp(-x);
+            return wa * d * w * w * std::abs(1.0 - x) * e + wv * d * d * w * w * x * x * e * e;
+          },
+          0.0, kFilterSpan);
+    }
+    default: return 0.0;  // a step: z_d' = z_d'' = 0 for t > 0
+  }
+}
+
+double Reference::peak_speed() const { return std::sqrt(peak_of(0.0, 1.0)); }
+double Reference::peak_acceleration() const { return peak_of(1.0, 0.0); }
+
+ThrustLimits Reference::feedforward_range(const HeaveModel& m) const {
+  const auto u = [&](double v, double a) { return m.inertia * a + m.drag * v * std::abs(v) + m.net_buoyancy; };
+  switch (kind()) {
+    case ReferenceKind::Plan:
+    case ReferenceKind::Schedule: {
+      ThrustLimits r{kInfinity, -kInfinity};
+      const auto each = [&](double v, double a) {
+        const double x = u(v, a);
+        r.min = std::min(r.min, x);
+        r.max = std::max(r.max, x);
+      };
+      if (const Plan* p = plan()) plan_extremes(*p, each); else reference_extremes(*schedule(), each);
+      return r;
+    }
+    case ReferenceKind::Quintic: {
+      const QuinticReference& q = *quintic();
+      const double d = q.target_depth - q.start_depth, t = q.duration;
+      if (!(t > 0) || d == 0) return {m.net_buoyancy, m.net_buoyancy};
+      const auto g = [&](double s) { return m.inertia * d / (t * t) * q2(s) + m.drag * d * std::abs(d) / (t * t) * q1(s) * q1(s); };
+      return {m.net_buoyancy + std::min(0.0, minimum(g, 0.0, 1.0)), m.net_buoyancy + std::max(0.0, maximum(g, 0.0, 1.0))};
+    }
+    case ReferenceKind::FilteredStep: {
+      const FilteredStepReference& f = *filtered_step();
+      const double d = f.target_depth - f.start_depth, w = f.natural_frequency;
+      if (d == 0) return {m.net_buoyancy, m.net_buoyancy};
+      const auto h = [&](double x) {
+        const double e = std::exp(-x);
+        return w * w * (m.inertia * d * (1.0 - x) * e + m.drag * d * std::abs(d) * x * x * e * e);
+      };
+      return {m.net_buoyancy + std::min(0.0, minimum(h, 0.0, kFilterSpan)),
+              m.net_buoyancy + std::max(0.0, maximum(h, 0.0, kFilterSpan))};
+    }
+    default: return {m.net_buoyancy, m.net_buoyancy};
+  }
+}
+
+QuinticDesign fastest_quintic(const HeaveModel& model, const ThrustLimits& thrust, double z0, double ze) {
+  QuinticDesign out;
+  out.code = check_design(model, thrust, z0, ze);
+  if (out.code != ReturnCode::Ok) return out;
+  out.reference = {z0, ze, 0.0};
+  const double d = std::abs(ze - z0);
+  if (d == 0) return out;
+  const Forces f = forces(model, thrust, ze > z0 ? 1.0 : -1.0);
+  // Along the travel: g > 0 accelerates (needs f.accelerate), g < 0 brakes (needs f.brake).
+  const auto g = [&](double s) { return model.inertia * q2(s) + model.drag * d * q1(s) * q1(s); };
+  const double g_max = maximum(g, 0.0, 1.0), g_min = minimum(g, 0.0, 1.0);
+  out.reference.duration = std::sqrt(d * std::max(g_max / f.accelerate, -g_min / f.brake));
+  if (!(out.reference.duration <= kValidRange.duration)) out.code = ReturnCode::DurationTooLong;
+  return out;
+}
+
+FilteredStepDesign fastest_filtered_step(const HeaveModel& model, const ThrustLimits& thrust, double z0, double ze,
+                                         double tolerance) {
+  FilteredStepDesign out;
+  out.code = check_design(model, thrust, z0, ze);
+  if (out.code != ReturnCode::Ok) return out;
+  if (!std::isfinite(tolerance)) {
+    out.code = ReturnCode::NonFiniteInput;
+    return out;
+  }
+  if (!(tolerance > 0 && tolerance <= kValidRange.depth)) {
+    out.code = ReturnCode::ToleranceOutOfRange;
+    return out;
+  }
+  out.reference = {z0, ze, 0.0, 0.0};
+  const double d = std::abs(ze - z0);
+  if (d == 0) return out;
+  const Forces f = forces(model, thrust, ze > z0 ? 1.0 : -1.0);
+  const auto h = [&](double x) {
+    const double e = std::exp(-x);
+    return model.inertia * (1.0 - x) * e + model.drag * d * x * x * e * e;
+  };
+  const double h_max = maximum(h, 0.0, kFilterSpan), h_min = minimum(h, 0.0, kFilterSpan);
+  const double w2 = std::min(f.accelerate / (d * h_max), f.brake / (d * -h_min));
+  out.reference.natural_frequency = std::sqrt(w2);
+  out.reference.duration = FilteredStepReference::settling_time(d, out.reference.natural_frequency, tolerance);
+  if (!(out.reference.duration <= kValidRange.duration)) out.code = ReturnCode::DurationTooLong;
+  return out;
+}
+
+BaselineComparison compare_baselines(const HeaveModel& model, const ThrustLimits& thrust, double z0, double ze,
+                                     double tolerance) {
+  BaselineComparison out;
+  const PlanResult plan = TimeOptimalPlanner(model, Constraints{thrust}).plan({z0, 0.0}, ze);
+  const QuinticDesign q = fastest_quintic(model, thrust, z0, ze);
+  const FilteredStepDesign f = fastest_filtered_step(model, thrust, z0, ze, tolerance);
+  for (const ReturnCode c : {plan.code, q.code, f.code}) {
+    if (c != ReturnCode::Ok) {
+      out.code = c;
+      return out;
+    }
+  }
+  out.time_optimal = plan.plan.duration();
+  out.quintic = q.reference.duration;
+  out.filtered_step = f.reference.duration;
+  return out;
+}
+
+}  // namespace heave

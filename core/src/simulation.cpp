@@ -1,0 +1,361 @@
+// The closed-loop simulation loop; the model and the order of events are in heave/simulation.hpp.
+#include "heave/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace heave {
+namespace {
+
+// One classical RK4 step of length h of a z'' = F(t) - N - b z'|z'| with the force F = T + d known at
+// the stage times: f0 at the start, fm at the midpoint, f1 at the end.
+inline void rk4_step(double& z, double& v, double h, double f0, double fm, double f1, double inv_a, double b,
+                     double n) {
+  const double k1 = (f0 - n - b * v * std::abs(v)) * inv_a;
+  const double v2 = v + 0.5 * h * k1;
+  const double k2 = (fm - n - b * v2 * std::abs(v2)) * inv_a;
+  const double v3 = v + 0.5 * h * k2;
+  const double k3 = (fm - n - b * v3 * std::abs(v3)) * inv_a;
+  const double v4 = v + h * k3;
+  const double k4 = (f1 - n - b * v4 * std::abs(v4)) * inv_a;
+  const double h6 = h * (1.0 / 6.0);
+  z += h6 * (v + 2.0 * v2 + 2.0 * v3 + v4);
+  v += h6 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+template <class Controller>
+class Loop {
+ public:
+  Loop(const Reference& reference, const SimulationConfig& config, const SimulationGrid& grid, Controller& controller,
+       SimulationResult& out)
+      : ref_(reference),
+        cfg_(config),
+        grid_(grid),
+        ctl_(controller),
+        out_(out),
+        thruster_(config.actuator),
+        disturbance_(config.disturbance),
+        sensor_(config.sensor),
+        estimator_(config.estimator, config.nominal, grid.controller_period * static_cast<double>(grid.ticks_per_sample)),
+        inv_a_(1.0 / config.plant.inertia),
+        b_(config.plant.drag),
+        n_(config.plant.net_buoyancy),
+        target_(reference.target_depth()) {
+    const double travel = target_ - reference.start_depth();
+    sigma_ = travel > 0 ? 1.0 : travel < 0 ? -1.0 : 0.0;
+    steady_from_ = grid.horizon - config.metrics.steady_window;
+    tolerance_ = config.metrics.arrival_tolerance;
+    half_ = 0.5 * grid.plant_step;
+    decay_half_ = thruster_.decay(half_);
+    sample_period_ = grid.controller_period * static_cast<double>(grid.ticks_per_sample);
+    if (config.series_points > 0) {
+      const std::int64_t p = config.series_points;
+      stride_ = p == 1 ? grid.controller_ticks + 1 : std::max<std::int64_t>(1, (grid.controller_ticks + p - 2) / (p - 1));
+      reserve(static_cast<std::size_t>(p));
+    }
+    if (config.sync_to_reference) reference.events(grid.horizon, events_);
+  }
+
+  void run() {
+    const SimulationGrid& g = grid_;
+    if (cfg_.start_at_reference) {
+      const ReferencePoint r0 = ref_.at(0.0);
+      z_ = r0.depth;
+      v_ = r0.velocity;
+    } else {
+      z_ = cfg_.initial.depth;
+      v_ = cfg_.initial.velocity;
+    }
+    thrust_ = cfg_.initial_thrust;
+    d_ = disturbance_.at(0.0);
+    ref_now_ = observe(0.0, 0.0, z_);
+
+    const double period = g.controller_period;
+    const double eps = 1e-9 * period;
+    std::size_t next_event = 0;
+    for (std::int64_t k = 0; k < g.controller_ticks; ++k) {
+      const double t0 = static_cast<double>(k) * period;
+      const double t1 = k + 1 == g.controller_ticks ? g.horizon : static_cast<double>(k + 1) * period;
+      if (k % DisturbanceModel::kReanchorTicks == 0) disturbance_.anchor(t0, half_);
+      tick(t0, k % g.ticks_per_sample == 0, stride_ > 0 && k % stride_ == 0);
+      double start = t0;
+      bool split = false;
+      while (next_event < events_.size() && events_[next_event] < t1 - eps) {
+        const double te = events_[next_event++];
+        if (te <= start + eps) continue;
+        hold(start, te, false);
+        start = te;
+        split = true;
+        tick(start, g.ticks_per_sample == 1, false);
+      }
+      const bool regular = !split && std::abs((t1 - t0) - period) <= eps;
+      hold(start, t1, regular);
+    }
+    if (stride_ > 0 && cfg_.series_points >= 2) record(g.horizon);
+    finish();
+  }
+
+ private:
+  // The controller's tick at time t: estimate, control, saturate. `sample`: a depth sample is due.
+  void tick(double t, bool sample, bool record_it) {
+    const bool first = ticks_ == 0;
+    const double dt = first ? 0.0 : t - last_tick_;
+    if (!first) estimator_.predict(dt, command_);
+    if (sample) {
+      measured_ = sensor_.sample(z_);
+      if (first) {
+        estimator_.start(measured_, ref_now_.velocity);
+      } else {
+        estimator_.correct(measured_, t - last_sample_);
+      }
+      last_sample_ = t;
+    }
+    estimator_.set_true_velocity(v_);
+
+    ControlInput in;
+    in.time = t;
+    in.dt = dt;
+    in.depth = estimator_.depth();
+    in.velocity = estimator_.velocity();
+    in.reference = ref_now_;
+    in.saturated = saturated_;
+    const ControlOutput o = ctl_.update(in);
+    raw_ = o.thrust;
+    const double c = thruster_.saturate(raw_);
+    saturated_ = c != raw_;
+    any_saturated_ = any_saturated_ || saturated_;
+    if (!first) variation_ += std::abs(c - command_);
+    command_ = c;
+    if (first && cfg_.hold_first_command) thrust_ = c;
+    sliding_ = o.sliding;
+    if (first) first_sliding_ = o.sliding;
+    max_sliding_ = std::max(max_sliding_, std::abs(o.sliding));
+    gain_max_ = std::max(gain_max_, o.gain);
+    max_velocity_error_ = std::max(max_velocity_error_, std::abs(estimator_.velocity() - v_));
+    if (record_it) record(t);
+    last_tick_ = t;
+    ++ticks_;
+  }
+
+  // Integrates the plant over the hold [ta, tb] under the held command. A regular hold uses the grid's
+  // step and the precomputed decay and phasor rotation; a split or final hold its own.
+  void hold(double ta, double tb, bool regular) {
+    std::int64_t n;
+    double h, half, decay;
+    if (regular) {
+      n = grid_.steps_per_tick;
+      h = grid_.plant_step;
+      half = half_;
+      decay = decay_half_;
+    } else {
+      n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((tb - ta) / cfg_.plant_step - 1e-9)));
+      h = (tb - ta) / static_cast<double>(n);
+      half = 0.5 * h;
+      decay = thruster_.decay(half);
+      disturbance_.anchor(ta, half);
+    }
+    if (saturated_) time_saturated_ += tb - ta;
+    const double c = command_;
+    const double h6 = h * (1.0 / 6.0);
+    // The state in locals over the hold: the compiler keeps them in registers.
+    double z = z_, v = v_, d = d_;
+    // A thruster without lag or rate limit jumps to the new command at the start of the hold.
+    double thrust = thruster_.start(thrust_, c);
+    for (std::int64_t j = 1; j <= n; ++j) {
+      const double ts = ta + static_cast<double>(j - 1) * h;
+      const double te = j == n ? tb : ta + static_cast<double>(j) * h;
+      const double tm = thruster_.advance(thrust, c, half, decay);
+      const double dm = disturbance_.advance(ts + half);
+      const double t1 = thruster_.advance(tm, c, half, decay);
+      const double d1 = disturbance_.advance(te);
+      rk4_step(z, v, h, thrust + d, tm + dm, t1 + d1, inv_a_, b_, n_);
+      // Simpson's rule on the stage values of the applied thrust.
+      impulse_ += h6 * (std::abs(thrust) + 4.0 * std::abs(tm) + std::abs(t1));
+      squared_ += h6 * (thrust * thrust + 4.0 * tm * tm + t1 * t1);
+      thrust = t1;
+      d = d1;
+      ref_now_ = observe(te, h, z);
+    }
+    z_ = z;
+    v_ = v;
+    thrust_ = thrust;
+    d_ = d;
+    steps_ += n;
+    if (!regular) disturbance_.anchor(tb, half_);
+  }
+
+  // The metrics' sample at time t, the end of a plant step of length h; returns the reference there.
+  ReferencePoint observe(double t, double h, double z) {
+    const ReferencePoint r = ref_.at(t);
+    const double e = z - r.depth;
+    max_error_ = std::max(max_error_, std::abs(e));
+    error_squared_ += e * e * h;
+    const double dz = z - target_;
+    overshoot_ = std::max(overshoot_, sigma_ != 0 ? sigma_ * dz : std::abs(dz));
+    if (std::abs(dz) > tolerance_) {
+      inside_since_ = -1.0;
+    } else if (inside_since_ < 0) {
+      inside_since_ = t;
+    }
+    if (t > steady_from_) {
+      steady_sum_ += dz * h;
+      steady_time_ += h;
+    }
+    return r;
+  }
+
+  void reserve(std::size_t p) {
+    TimeSeries& s = out_.series;
+    for (std::vector<double>* c : {&s.time, &s.depth, &s.reference_depth, &s.velocity, &s.reference_velocity,
+                                   &s.thrust_command, &s.thrust_applied, &s.error, &s.sliding, &s.measured_depth,
+                                   &s.estimated_velocity}) {
+      c->reserve(p);
+    }
+  }
+
+  void record(double t) {
+    TimeSeries& s = out_.series;
+    s.time.push_back(t);
+    s.depth.push_back(z_);
+    s.reference_depth.push_back(ref_now_.depth);
+    s.velocity.push_back(v_);
+    s.reference_velocity.push_back(ref_now_.velocity);
+    s.thrust_command.push_back(raw_);
+    s.thrust_applied.push_back(thrust_);
+    s.error.push_back(z_ - ref_now_.depth);
+    s.sliding.push_back(sliding_);
+    s.measured_depth.push_back(measured_);
+    s.estimated_velocity.push_back(estimator_.velocity());
+  }
+
+  void finish() {
+    Metrics& m = out_.metrics;
+    const double horizon = grid_.horizon;
+    m.arrived = inside_since_ >= 0;
+    m.arrival_time = m.arrived ? inside_since_ : kInfinity;
+    m.reference_duration = ref_.duration();
+    m.overshoot = std::max(0.0, overshoot_);
+    m.max_error = max_error_;
+    m.rms_error = std::sqrt(error_squared_ / horizon);
+    m.steady_state_error = steady_time_ > 0 ? steady_sum_ / steady_time_ : z_ - target_;
+    m.max_sliding = max_sliding_;
+    m.time_saturated = time_saturated_;
+    m.chattering = variation_ / horizon;
+    m.thrust_impulse = impulse_;
+    m.thrust_squared = squared_;
+    m.max_velocity_estimate_error = max_velocity_error_;
+    out_.plant_steps = steps_;
+    out_.controller_ticks = ticks_;
+    out_.disturbance_bound = disturbance_.bound();
+  }
+
+ public:
+  // For the sliding-mode report.
+  double first_sliding() const { return first_sliding_; }
+  double gain_max() const { return gain_max_; }
+  bool any_saturated() const { return any_saturated_; }
+  std::int64_t ticks_per_sample() const { return grid_.ticks_per_sample; }
+
+ private:
+  const Reference& ref_;
+  const SimulationConfig& cfg_;
+  const SimulationGrid& grid_;
+  Controller& ctl_;
+  SimulationResult& out_;
+  ThrusterModel thruster_;
+  DisturbanceModel disturbance_;
+  DepthSensor sensor_;
+  VelocityEstimator estimator_;
+  std::vector<double> events_;
+
+  const double inv_a_, b_, n_, target_;
+  double sigma_ = 0, steady_from_ = 0, tolerance_ = 0, half_ = 0, decay_half_ = 0, sample_period_ = 0;
+  std::int64_t stride_ = 0;
+
+  // Plant, thruster, disturbance and reference at the current time.
+  double z_ = 0, v_ = 0, thrust_ = 0, d_ = 0;
+  ReferencePoint ref_now_;
+  // Controller side.
+  double command_ = 0, raw_ = 0, sliding_ = 0, measured_ = 0, last_tick_ = 0, last_sample_ = 0;
+  bool saturated_ = false, any_saturated_ = false;
+  std::int64_t ticks_ = 0, steps_ = 0;
+  // Accumulators.
+  double max_error_ = 0, error_squared_ = 0, overshoot_ = 0, inside_since_ = -1, steady_sum_ = 0, steady_time_ = 0;
+  double max_sliding_ = 0, first_sliding_ = 0, gain_max_ = 0, time_saturated_ = 0, variation_ = 0;
+  double impulse_ = 0, squared_ = 0, max_velocity_error_ = 0;
+};
+
+bool within(double value, double bound) { return value <= bound * (1.0 + 1e-9) + 1e-12; }
+
+void report(const Reference& ref, const SimulationConfig& cfg, const SlidingModeController& smc,
+            const Loop<SlidingModeController>& loop, SimulationResult& out) {
+  SlidingModeReport& r = out.sliding_mode;
+  const SlidingModeController::Config& c = smc.config();
+  const Uncertainty& u = c.uncertainty;
+  r.valid = true;
+  r.gain_required = ref.peak_of(u.inertia, u.drag) + u.net_buoyancy + u.disturbance + smc.inertia_max() * u.eta;
+  r.gain_max = loop.gain_max();
+  r.error_bound = smc.error_bound();
+  const ThrustLimits ff = ref.feedforward_range(cfg.nominal);
+  r.feedforward_min = ff.min;
+  r.feedforward_max = ff.max;
+  r.margin_low = ff.min - cfg.actuator.min;
+  r.margin_high = cfg.actuator.max - ff.max;
+  const bool fixed = c.gain_mode == SlidingModeController::GainMode::Fixed;
+  const double designed_gain = fixed ? c.gain : r.gain_required;
+  r.margin_covers_gain = std::min(r.margin_low, r.margin_high) >= designed_gain;
+  r.gain_covers_bounds = !fixed || c.gain >= r.gain_required;
+  const HeaveModel& a = cfg.plant;
+  const HeaveModel& n = cfg.nominal;
+  r.bounds_cover_truth = within(std::abs(a.inertia - n.inertia), u.inertia) &&
+                         within(std::abs(a.drag - n.drag), u.drag) &&
+                         within(std::abs(a.net_buoyancy - n.net_buoyancy), u.net_buoyancy) &&
+                         within(a.inertia, smc.inertia_max()) && within(out.disturbance_bound, u.disturbance);
+  const double layer = c.switching == SlidingModeController::Switching::Sign ? 0.0 : c.boundary_layer;
+  r.starts_in_layer = std::abs(loop.first_sliding()) <= layer;
+  r.sensing_exact = cfg.sensor.noise == 0 && cfg.sensor.bias == 0 && loop.ticks_per_sample() == 1 &&
+                    cfg.estimator.kind == VelocityEstimator::Kind::TrueVelocity;
+  r.actuator_ideal = ThrusterModel(cfg.actuator).ideal();
+  r.command_within_actuator = !loop.any_saturated();
+  r.guarantee_applies = r.gain_covers_bounds && r.bounds_cover_truth && r.starts_in_layer && r.sensing_exact &&
+                        r.actuator_ideal && r.command_within_actuator;
+  r.bound_held = out.metrics.max_error <= r.error_bound;
+}
+
+}  // namespace
+
+SimulationResult simulate(const Reference& reference, const SimulationConfig& config) {
+  SimulationResult out;
+  const ConfigCheck check = validate(reference, config);
+  if (!check.ok()) {
+    out.code = check.code;
+    out.field = check.field;
+    return out;
+  }
+  out.grid = grid(reference, config);
+  switch (config.controller) {
+    case ControllerKind::SlidingMode: {
+      SlidingModeController c(config.sliding_mode, config.nominal);
+      Loop<SlidingModeController> loop(reference, config, out.grid, c, out);
+      loop.run();
+      report(reference, config, c, loop, out);
+      break;
+    }
+    case ControllerKind::Pid: {
+      PidController c(config.pid, config.nominal, config.actuator.min, config.actuator.max);
+      Loop<PidController> loop(reference, config, out.grid, c, out);
+      loop.run();
+      break;
+    }
+    case ControllerKind::Feedforward: {
+      FeedforwardController c(config.nominal);
+      Loop<FeedforwardController> loop(reference, config, out.grid, c, out);
+      loop.run();
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace heave
