@@ -18,6 +18,8 @@ add_executable(heave_core_tests
   core/arrive_by_test.cpp
   core/schedule_test.cpp
   core/validation_test.cpp
+  core/reference_test.cpp
+  core/simulation_test.cpp
 )
 target_link_libraries(heave_core_tests PRIVATE heave_core heave_test_support heave_warnings
   nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -51,7 +51,10 @@ class Loop {
     sample_period_ = grid.controller_period * static_cast<double>(grid.ticks_per_sample);
     if (config.series_points > 0) {
       const std::int64_t p = config.series_points;
-      stride_ = p == 1 ? grid.controller_ticks + 1 : std::max<std::int64_t>(1, (grid.controller_ticks + p - 2) / (p - 1));
+      // The regular ticks floor(j N / (P - 1)), j = 0 .. P - 2, then the end: P points, evenly spread.
+      slots_ = std::min(p - 1, grid.controller_ticks);
+      if (p == 1) slots_ = 1;
+      next_record_ = 0;
       reserve(static_cast<std::size_t>(p));
     }
     if (config.sync_to_reference) reference.events(grid.horizon, events_);
@@ -78,7 +81,12 @@ class Loop {
       const double t0 = static_cast<double>(k) * period;
       const double t1 = k + 1 == g.controller_ticks ? g.horizon : static_cast<double>(k + 1) * period;
       if (k % DisturbanceModel::kReanchorTicks == 0) disturbance_.anchor(t0, half_);
-      tick(t0, k % g.ticks_per_sample == 0, stride_ > 0 && k % stride_ == 0);
+      const bool record_now = k == next_record_;
+      if (record_now) {
+        ++records_;
+        next_record_ = records_ < slots_ ? records_ * g.controller_ticks / slots_ : -1;
+      }
+      tick(t0, k % g.ticks_per_sample == 0, record_now);
       double start = t0;
       bool split = false;
       while (next_event < events_.size() && events_[next_event] < t1 - eps) {
@@ -92,7 +100,7 @@ class Loop {
       const bool regular = !split && std::abs((t1 - t0) - period) <= eps;
       hold(start, t1, regular);
     }
-    if (stride_ > 0 && cfg_.series_points >= 2) record(g.horizon);
+    if (cfg_.series_points >= 2) record(g.horizon);
     finish();
   }
 
@@ -271,7 +279,7 @@ class Loop {
 
   const double inv_a_, b_, n_, target_;
   double sigma_ = 0, steady_from_ = 0, tolerance_ = 0, half_ = 0, decay_half_ = 0, sample_period_ = 0;
-  std::int64_t stride_ = 0;
+  std::int64_t slots_ = 0, records_ = 0, next_record_ = -1;  // series decimation
 
   // Plant, thruster, disturbance and reference at the current time.
   double z_ = 0, v_ = 0, thrust_ = 0, d_ = 0;
