@@ -63,9 +63,9 @@ class Loop {
   void run() {
     const SimulationGrid& g = grid_;
     if (cfg_.start_at_reference) {
-      const ReferencePoint r0 = ref_.at(0.0);
-      z_ = r0.depth;
-      v_ = r0.velocity;
+      // Where the reference starts from (a step's z_d is already at its target at t = 0).
+      z_ = ref_.start_depth();
+      v_ = ref_.at(0.0).velocity;
     } else {
       z_ = cfg_.initial.depth;
       v_ = cfg_.initial.velocity;

@@ -66,8 +66,13 @@ std::string_view name(Metric m);  // "arrival_time", "overshoot", ...
 double value(const Metrics& metrics, Metric m);
 
 // What the sliding-mode controller's guarantee needs, and whether this run had it (heave-model.md
-// section 6). guarantee_applies is the conjunction of the conditions below it; when it is false the bound
-// error_bound is not promised, whatever bound_held says.
+// section 6). The theorem (s s' <= -eta |s| outside the layer, so |s| <= phi is kept and |e| <= error_bound)
+// holds on a run when the bounds hold for the truth, the gain covers them, the run starts in the layer,
+// and the control law is applied as computed: exact sensing, an ideal thruster, and a command that never
+// left the actuator range. guarantee_applies is the conjunction of those six; when it is false the bound
+// is not promised, whatever bound_held says. margin_covers_gain is the design-time check on the
+// reference (both margins >= K at e = 0): sufficient for the command to stay in range near the reference,
+// but conservative, since inside the layer only |s|/phi of K is used.
 struct SlidingModeReport {
   bool valid = false;              // the run used the sliding-mode controller
   double gain_required = 0;        // [N] max over the reference of K at e = 0:
@@ -85,7 +90,8 @@ struct SlidingModeReport {
   bool sensing_exact = false;      // noise-free, unbiased depth at every tick and the true velocity
   bool actuator_ideal = false;     // no lag and no rate limit
   bool command_within_actuator = false;  // the command never left the actuator range during the run
-  bool guarantee_applies = false;  // all seven conditions above
+  bool guarantee_applies = false;  // gain_covers_bounds, bounds_cover_truth, starts_in_layer, sensing_exact,
+                                   // actuator_ideal and command_within_actuator
   bool bound_held = false;         // max_error <= error_bound in this run
 };
 

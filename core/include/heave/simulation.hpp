@@ -45,7 +45,7 @@ struct SimulationConfig {
   HeaveModel plant;    // the truth: a [kg], b [kg/m], N [N]
   HeaveModel nominal;  // what the controller and the observer believe (normally what planned the reference)
 
-  bool start_at_reference = true;  // start at the reference's depth and velocity at t = 0
+  bool start_at_reference = true;  // start at the reference's start depth and its velocity at t = 0
   State initial;                   // the true initial state otherwise [m], [m/s]
 
   double horizon = 0;         // simulated time [s]; 0: the reference's duration plus settle_time
