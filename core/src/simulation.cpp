@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "heave/planner.hpp"
+
 namespace heave {
 namespace {
 
@@ -49,6 +51,8 @@ class Loop {
     half_ = 0.5 * grid.plant_step;
     decay_half_ = thruster_.decay(half_);
     sample_period_ = grid.controller_period * static_cast<double>(grid.ticks_per_sample);
+    const DisturbanceModel::Config& dc = config.disturbance;
+    constant_force_ = thruster_.ideal() && !disturbance_.oscillates() && dc.buoyancy_loss == 0;
     if (config.series_points > 0) {
       const std::int64_t p = config.series_points;
       // The regular ticks floor(j N / (P - 1)), j = 0 .. P - 2, then the end: P points, evenly spread.
@@ -86,7 +90,10 @@ class Loop {
         ++records_;
         next_record_ = records_ < slots_ ? records_ * g.controller_ticks / slots_ : -1;
       }
-      tick(t0, k % g.ticks_per_sample == 0, record_now);
+      // A countdown rather than k % ticks_per_sample: no integer division per tick.
+      const bool sample_now = --until_sample_ == 0;
+      if (sample_now) until_sample_ = g.ticks_per_sample;
+      tick(t0, sample_now, record_now);
       double start = t0;
       bool split = false;
       while (next_event < events_.size() && events_[next_event] < t1 - eps) {
@@ -168,26 +175,38 @@ class Loop {
     const double h6 = h * (1.0 / 6.0);
     // The state in locals over the hold: the compiler keeps them in registers.
     double z = z_, v = v_, d = d_;
-    // A thruster without lag or rate limit jumps to the new command at the start of the hold.
-    double thrust = thruster_.start(thrust_, c);
-    for (std::int64_t j = 1; j <= n; ++j) {
-      const double ts = ta + static_cast<double>(j - 1) * h;
-      const double te = j == n ? tb : ta + static_cast<double>(j) * h;
-      const double tm = thruster_.advance(thrust, c, half, decay);
-      const double dm = disturbance_.advance(ts + half);
-      const double t1 = thruster_.advance(tm, c, half, decay);
-      const double d1 = disturbance_.advance(te);
-      rk4_step(z, v, h, thrust + d, tm + dm, t1 + d1, inv_a_, b_, n_);
-      // Simpson's rule on the stage values of the applied thrust.
-      impulse_ += h6 * (std::abs(thrust) + 4.0 * std::abs(tm) + std::abs(t1));
-      squared_ += h6 * (thrust * thrust + 4.0 * tm * tm + t1 * t1);
-      thrust = t1;
-      d = d1;
-      ref_now_ = observe(te, h, z);
+    if (constant_force_) {
+      // Ideal thruster and a constant disturbance: the force is constant over the hold.
+      const double f = c + d;
+      for (std::int64_t j = 1; j <= n; ++j) {
+        rk4_step(z, v, h, f, f, f, inv_a_, b_, n_);
+        ref_now_ = observe(j == n ? tb : ta + static_cast<double>(j) * h, h, z);
+      }
+      impulse_ += (tb - ta) * std::abs(c);
+      squared_ += (tb - ta) * c * c;
+      thrust_ = c;
+    } else {
+      // A thruster without lag or rate limit jumps to the new command at the start of the hold.
+      double thrust = thruster_.start(thrust_, c);
+      for (std::int64_t j = 1; j <= n; ++j) {
+        const double ts = ta + static_cast<double>(j - 1) * h;
+        const double te = j == n ? tb : ta + static_cast<double>(j) * h;
+        const double tm = thruster_.advance(thrust, c, half, decay);
+        const double dm = disturbance_.advance(ts + half);
+        const double t1 = thruster_.advance(tm, c, half, decay);
+        const double d1 = disturbance_.advance(te);
+        rk4_step(z, v, h, thrust + d, tm + dm, t1 + d1, inv_a_, b_, n_);
+        // Simpson's rule on the stage values of the applied thrust.
+        impulse_ += h6 * (std::abs(thrust) + 4.0 * std::abs(tm) + std::abs(t1));
+        squared_ += h6 * (thrust * thrust + 4.0 * tm * tm + t1 * t1);
+        thrust = t1;
+        d = d1;
+        ref_now_ = observe(te, h, z);
+      }
+      thrust_ = thrust;
     }
     z_ = z;
     v_ = v;
-    thrust_ = thrust;
     d_ = d;
     steps_ += n;
     if (!regular) disturbance_.anchor(tb, half_);
@@ -278,8 +297,10 @@ class Loop {
   std::vector<double> events_;
 
   const double inv_a_, b_, n_, target_;
+  bool constant_force_ = false;  // ideal thruster and constant disturbance: the fast path of hold()
   double sigma_ = 0, steady_from_ = 0, tolerance_ = 0, half_ = 0, decay_half_ = 0, sample_period_ = 0;
   std::int64_t slots_ = 0, records_ = 0, next_record_ = -1;  // series decimation
+  std::int64_t until_sample_ = 1;                             // ticks to the next depth sample
 
   // Plant, thruster, disturbance and reference at the current time.
   double z_ = 0, v_ = 0, thrust_ = 0, d_ = 0;
@@ -362,6 +383,33 @@ SimulationResult simulate(const Reference& reference, const SimulationConfig& co
       loop.run();
       break;
     }
+  }
+  return out;
+}
+
+TrackingComparison compare_tracking(const ThrustLimits& designed, double start_depth, double target_depth,
+                                    const SimulationConfig& config) {
+  TrackingComparison out;
+  const auto fail = [&](ReturnCode code, std::string_view field) {
+    out.code = code;
+    out.field = field;
+    return out;
+  };
+  if (const ReturnCode c = validate(config.nominal, designed); c != ReturnCode::Ok) {
+    return fail(c, "designed");
+  }
+  out.durations = compare_baselines(config.nominal, designed, start_depth, target_depth,
+                                    config.metrics.arrival_tolerance);
+  if (!out.durations.ok()) return fail(out.durations.code, "reference");
+  const PlanResult plan = TimeOptimalPlanner(config.nominal, Constraints{designed}).plan({start_depth, 0.0}, target_depth);
+  const QuinticDesign q = fastest_quintic(config.nominal, designed, start_depth, target_depth);
+  const FilteredStepDesign f = fastest_filtered_step(config.nominal, designed, start_depth, target_depth,
+                                                     config.metrics.arrival_tolerance);
+  out.time_optimal = simulate(Reference(plan.plan), config);
+  out.quintic = simulate(Reference(q.reference), config);
+  out.filtered_step = simulate(Reference(f.reference), config);
+  for (const SimulationResult* r : {&out.time_optimal, &out.quintic, &out.filtered_step}) {
+    if (!r->ok()) return fail(r->code, r->field);
   }
   return out;
 }

@@ -264,6 +264,30 @@ TEST(Pid, LargeStepSaturatesAndWindsUpWhereTheTimeOptimalPlanDoesNot) {
   EXPECT_LT(planned.metrics.arrival_time, clamping.metrics.arrival_time - 3.0);
 }
 
+TEST(Comparison, TheTimeOptimalPlanArrivesFirstAndKeepsTheGuarantee) {
+  // Section 6's setting at its worst corner, the three references of a 10 m dive within +-20 N:
+  // the sliding-mode controller flies all three inside the bound, and the arrival order is the
+  // references' own (measured: 33.0 s, 57.0 s, 110.2 s at the 1 cm band).
+  const SimulationConfig c = test::section6_config(test::corner(kRemusModel, 7, 0.3), 2.0, 0.01);
+  const TrackingComparison t = compare_tracking({-20, 20}, 0.0, 10.0, c);
+  ASSERT_TRUE(t.ok()) << message(t.code) << " " << t.field;
+  EXPECT_EQ(t.time_optimal.metrics.reference_duration, t.durations.time_optimal);
+  EXPECT_EQ(t.quintic.metrics.reference_duration, t.durations.quintic);
+  EXPECT_EQ(t.filtered_step.metrics.reference_duration, t.durations.filtered_step);
+  for (const SimulationResult* r : {&t.time_optimal, &t.quintic, &t.filtered_step}) {
+    EXPECT_TRUE(r->metrics.arrived);
+    EXPECT_TRUE(r->sliding_mode.guarantee_applies);
+    EXPECT_LE(r->metrics.max_error, 0.005);
+    // Arrival within the band is close to the reference's own (within its 1 cm band and the error).
+    EXPECT_NEAR(r->metrics.arrival_time, r->metrics.reference_duration, 3.0);
+  }
+  EXPECT_LT(t.time_optimal.metrics.arrival_time, t.quintic.metrics.arrival_time - 20.0);
+  EXPECT_LT(t.quintic.metrics.arrival_time, t.filtered_step.metrics.arrival_time - 40.0);
+  // Bad designed bounds are named.
+  EXPECT_EQ(compare_tracking({20, -20}, 0.0, 10.0, c).field, "designed");
+  EXPECT_EQ(compare_tracking({-20, 20}, 0.0, 3e4, c).field, "reference");
+}
+
 TEST(Feedforward, OpenLoopDriftsAwayOnAWrongModel) {
   // The baseline without feedback: a 10 % buoyancy error alone leaves the vehicle drifting.
   const Reference ref(test::remus_plan(2.0, 20.0));

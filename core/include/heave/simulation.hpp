@@ -108,4 +108,19 @@ struct SimulationResult {
 // Runs one simulation. Deterministic: the same reference and config give the same numbers, bit for bit.
 SimulationResult simulate(const Reference& reference, const SimulationConfig& config);
 
+// The paper's argument in numbers (heave-model.md section 7): the time-optimal plan, the fastest quintic
+// and the fastest filtered step of one rest-to-rest depth change, all designed for config.nominal within
+// the same `designed` thrust bounds, flown by the same closed loop `config`. The filtered step's design
+// tolerance is config.metrics.arrival_tolerance, so all three arrive by the same definition. With
+// config.horizon = 0 each run lasts its own reference's duration plus config.settle_time.
+struct TrackingComparison {
+  ReturnCode code = ReturnCode::Ok;
+  std::string_view field;  // as in ConfigCheck; "designed" for the thrust bounds, "reference" for the depths
+  BaselineComparison durations;
+  SimulationResult time_optimal, quintic, filtered_step;
+  bool ok() const { return code == ReturnCode::Ok; }
+};
+TrackingComparison compare_tracking(const ThrustLimits& designed, double start_depth, double target_depth,
+                                    const SimulationConfig& config);
+
 }  // namespace heave
