@@ -5,3 +5,7 @@ target_link_libraries(heave_bench_planner PRIVATE heave_core heave_warnings benc
 
 add_executable(heave_bench_simulation bench_simulation.cpp)
 target_link_libraries(heave_bench_simulation PRIVATE heave_core heave_warnings benchmark::benchmark_main)
+
+# The deterministic tables of docs/simulation.md.
+add_executable(heave_simulation_figures simulation_figures.cpp)
+target_link_libraries(heave_simulation_figures PRIVATE heave_core heave_warnings)

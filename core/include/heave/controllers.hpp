@@ -46,7 +46,7 @@ struct ControlInput {
   double depth = 0;            // the estimate of z [m]
   double velocity = 0;         // the estimate of z' [m/s]
   ReferencePoint reference;    // z_d, z_d', z_d'' at t_k
-  bool saturated = false;      // the previous command was clipped by the actuator
+  bool saturated = false;      // the previous command was clipped by the actuator (beyond rounding)
 };
 
 struct ControlOutput {

@@ -10,7 +10,9 @@
 //   rms_error           sqrt(sum (z - z_d)^2 h / horizon) [m], h the plant step ending at each sample.
 //   steady_state_error  sum (z - z_e) h / sum h over the samples in the last steady_window seconds (signed) [m].
 //   max_sliding         max |s| the sliding-mode controller computed at its ticks [m/s] (0 for others).
-//   time_saturated      total length of the holds whose command lay outside the actuator limits [s].
+//   time_saturated      total length of the holds whose command lay outside the actuator limits by more than
+//                       1e-9 of the larger limit's magnitude (rounding of a command designed at the limit
+//                       does not count; the command is clipped either way) [s].
 //   chattering          sum over ticks of |c_k - c_{k-1}| / horizon [N/s], c the saturated command sent to the
 //                       thruster: its total variation per second.
 //   thrust_impulse      integral of |T| dt, T the applied thrust [N s] (Simpson's rule on each plant step).
