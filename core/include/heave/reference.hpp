@@ -92,12 +92,13 @@ class Reference {
   ReturnCode validate() const;
 
   ReferencePoint at(double t) const {
+    // get_if, not get: the index is known here, and get would add a throwing check per call.
     switch (value_.index()) {
-      case 1: return std::get<StepReference>(value_).at(t);
-      case 2: return std::get<QuinticReference>(value_).at(t);
-      case 3: return std::get<FilteredStepReference>(value_).at(t);
-      case 4: return point(std::get<Plan>(value_).at(t));
-      case 5: return point(std::get<Schedule>(value_).at(t));
+      case 1: return std::get_if<StepReference>(&value_)->at(t);
+      case 2: return std::get_if<QuinticReference>(&value_)->at(t);
+      case 3: return std::get_if<FilteredStepReference>(&value_)->at(t);
+      case 4: return point(std::get_if<Plan>(&value_)->at(t));
+      case 5: return point(std::get_if<Schedule>(&value_)->at(t));
       default: return {};
     }
   }
