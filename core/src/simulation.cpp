@@ -50,7 +50,6 @@ class Loop {
     tolerance_ = config.metrics.arrival_tolerance;
     half_ = 0.5 * grid.plant_step;
     decay_half_ = thruster_.decay(half_);
-    sample_period_ = grid.controller_period * static_cast<double>(grid.ticks_per_sample);
     saturation_tolerance_ = 1e-9 * std::max(std::abs(config.actuator.min), std::abs(config.actuator.max));
     const DisturbanceModel::Config& dc = config.disturbance;
     constant_force_ = thruster_.ideal() && !disturbance_.oscillates() && dc.buoyancy_loss == 0;
@@ -301,7 +300,7 @@ class Loop {
   const double inv_a_, b_, n_, target_;
   double saturation_tolerance_ = 0;  // [N]
   bool constant_force_ = false;  // ideal thruster and constant disturbance: the fast path of hold()
-  double sigma_ = 0, steady_from_ = 0, tolerance_ = 0, half_ = 0, decay_half_ = 0, sample_period_ = 0;
+  double sigma_ = 0, steady_from_ = 0, tolerance_ = 0, half_ = 0, decay_half_ = 0;
   std::int64_t slots_ = 0, records_ = 0, next_record_ = -1;  // series decimation
   std::int64_t until_sample_ = 1;                             // ticks to the next depth sample
 

@@ -1,6 +1,7 @@
 // Validation of a simulation request and its time grid. Every numeric input is checked to be finite and
 // within range, never clamped; the cost (plant steps) is checked against kSimulationLimits before anything
 // runs.
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 
@@ -152,8 +153,8 @@ SimulationGrid grid(const Reference& reference, const SimulationConfig& c) {
   g.horizon = c.horizon > 0 ? c.horizon : reference.duration() + c.settle_time;
   g.controller_period = 1.0 / c.controller_rate;
   // A tick lands on the horizon when the ratio is whole to rounding: no sliver of a hold at the end.
-  const double ticks = std::ceil(g.horizon / g.controller_period - 1e-9);
-  const double per_tick = std::ceil(g.controller_period / c.plant_step - 1e-9);
+  const double ticks = std::max(1.0, std::ceil(g.horizon / g.controller_period - 1e-9));
+  const double per_tick = std::max(1.0, std::ceil(g.controller_period / c.plant_step - 1e-9));
   g.controller_ticks = static_cast<std::int64_t>(std::min(ticks, 9e18));
   g.steps_per_tick = static_cast<std::int64_t>(std::min(per_tick, 9e18));
   g.plant_step = g.controller_period / per_tick;

@@ -496,6 +496,13 @@ TEST(Validation, BadConfigurationsAreRefusedWithTheirCodeAndField) {
   SimulationConfig sign = test::section6_config(kRemusModel, 1.0, 0.0);
   sign.sliding_mode.switching = SlidingModeController::Switching::Sign;
   EXPECT_TRUE(validate(ref, sign).ok());
+  // A horizon shorter than one controller period still runs one (short) hold.
+  SimulationConfig tiny = test::section6_config(kRemusModel, 1.0, 0.02);
+  tiny.horizon = 1e-7;
+  const SimulationResult t = simulate(ref, tiny);
+  EXPECT_TRUE(t.ok());
+  EXPECT_EQ(t.controller_ticks, 1);
+  EXPECT_EQ(t.plant_steps, 1);
   // The automatic horizon: reference plus settle time.
   SimulationConfig automatic = test::section6_config(kRemusModel, 1.0, 0.02);
   automatic.settle_time = 3.0;
