@@ -62,7 +62,7 @@ TEST(Validation, MarginInsideActuatorGivesDesignedBounds) {
 }
 
 TEST(Validation, EveryCodeHasAMessageAndAName) {
-  for (int i = 0; i <= static_cast<int>(ReturnCode::DurationTooLong); ++i) {
+  for (int i = 0; i <= static_cast<int>(kLastReturnCode); ++i) {
     const auto c = static_cast<ReturnCode>(i);
     EXPECT_FALSE(message(c).empty());
     EXPECT_NE(name(c), "unknown");
