@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Service robustness against a real `heave serve` on 127.0.0.1 (run by scripts/test.sh): the catalogue
+# of bad requests (tools/robustness/catalogue.json) with the status each must get, then a bounded soak
+# of mixed valid and invalid requests at concurrency with resident memory watched.
+#   HEAVE_SOAK_SECONDS (default 60), HEAVE_SOAK_CONCURRENCY (default 32)
+source "$(dirname "$0")/lib.sh"
+[ -x "$HEAVE_BUILD/server/heave" ] || heave_configure_and_build
+if ! command -v node >/dev/null 2>&1; then apt_ensure "${HEAVE_WEB_PACKAGES[@]}"; fi
+
+log="$(mktemp)"
+"$HEAVE_BUILD/server/heave" serve --host 127.0.0.1 --port 0 2>"$log" &
+server=$!
+trap 'kill "$server" 2>/dev/null || true; wait "$server" 2>/dev/null || true; rm -f "$log"' EXIT
+url=""
+for _ in $(seq 100); do
+  url="$(grep -o 'http://127\.0\.0\.1:[0-9]*' "$log" | head -n 1 || true)"
+  [ -n "$url" ] && break
+  sleep 0.1
+done
+[ -n "$url" ] || { cat "$log" >&2; echo "heave: the server did not start" >&2; exit 1; }
+
+echo "heave: bad-request catalogue against $url" >&2
+node "$HEAVE_ROOT/tools/robustness/catalogue.mjs" "$url"
+echo "heave: soak against $url for ${HEAVE_SOAK_SECONDS:-60} s" >&2
+HEAVE_ARTIFACTS="$HEAVE_ROOT/artifacts" node "$HEAVE_ROOT/tools/robustness/soak.mjs" "$url" "$server" \
+  "${HEAVE_SOAK_SECONDS:-60}" "${HEAVE_SOAK_CONCURRENCY:-32}"
+kill -TERM "$server"
+wait "$server"
+echo "heave: the server exited cleanly after the soak" >&2
