@@ -1,0 +1,333 @@
+#!/usr/bin/env bash
+# Deployment tests, run by scripts/test.sh after the C++ suites; each part can also run alone:
+#   scripts/test_deploy.sh [nginx] [image] [k8s]      (no argument: all of them)
+# nginx  Debian's nginx with docker/nginx.conf in front of two `heave serve` built from the tree, on
+#        127.0.0.1: requests are spread over both, gzip, the page cache, and no client request fails
+#        while one replica is stopped with SIGTERM in the middle of a client loop.
+# image  docker/Dockerfile built with buildah (base image by debootstrap, cached in podman's storage),
+#        run with podman: /healthz, POST /api/v1/plan through the published port, the health check,
+#        a non-root user, and a clean (status 0) and prompt exit on SIGTERM.
+# k8s    docker/k8s/*.yaml and docker/compose.yaml parsed and checked offline.
+# Everything listens on 127.0.0.1 ports 18300-18399; every loop is bounded in count and time.
+source "$(dirname "$0")/lib.sh"
+source "$HEAVE_ROOT/scripts/lib_containers.sh"
+
+PARTS=("$@")
+[ ${#PARTS[@]} -gt 0 ] || PARTS=(nginx image k8s)
+
+NGINX_PORT=18320 REPLICA_A_PORT=18321 REPLICA_B_PORT=18322 CONTAINER_PORT=18310
+IMAGE=localhost/heave:test
+BUILD_CACHE_IMAGE=localhost/heave:build-cache
+CONTAINER="heave-deploy-test-$$"
+PLAN_BODY='{"vehicle": {"preset": "remus-like"}, "thrust": {"min_n": -30, "max_n": 30}, "target_depth_m": 2, "samples": 50}'
+PLAN_DURATION='"duration_s":5.948291187992135'
+
+WORK=$(mktemp -d /tmp/heave-deploy.XXXXXX)
+chmod 0755 "$WORK"  # nginx's workers (nobody) read and write under it
+PIDS=()
+passed=0 skipped=0
+
+cleanup() {
+  local pid
+  for pid in "${PIDS[@]}"; do kill -TERM "$pid" 2>/dev/null && wait "$pid" 2>/dev/null; done
+  if command -v podman >/dev/null && podman container exists "$CONTAINER" 2>/dev/null; then
+    podman rm -f -t 0 "$CONTAINER" >/dev/null 2>&1
+  fi
+  if [ -n "${HEAVE_DEPLOY_KEEP:-}" ]; then echo "deploy: kept $WORK" >&2; else rm -rf "$WORK"; fi
+  return 0
+}
+trap cleanup EXIT
+
+fail() { echo "deploy: FAIL: $*" >&2; exit 1; }
+pass() { echo "deploy: ok (at ${SECONDS} s): $*"; }
+skip() {
+  echo "deploy: ******************************************************************" >&2
+  echo "deploy: SKIPPED: $*" >&2
+  echo "deploy: ******************************************************************" >&2
+  skipped=$((skipped + 1))
+}
+
+# port_free PORT: fails when something on this machine already listens on 127.0.0.1:PORT.
+port_free() {
+  if (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; then fail "port 127.0.0.1:$1 is already in use"; fi
+}
+
+# wait_http URL SECONDS: until URL answers 2xx.
+wait_http() {
+  local deadline=$((SECONDS + $2))
+  until curl -fsS -o /dev/null --max-time 2 "$1" 2>/dev/null; do
+    [ $SECONDS -lt $deadline ] || fail "$1 did not answer within $2 s"
+    sleep 0.2
+  done
+}
+
+# wait_exit PID SECONDS: waits for a child to end, its status in EXIT_STATUS; fails when it outlives
+# SECONDS.
+wait_exit() {
+  local deadline=$((SECONDS + $2))
+  while kill -0 "$1" 2>/dev/null; do
+    [ $SECONDS -lt $deadline ] || fail "process $1 still runs $2 s after the signal"
+    sleep 0.05
+  done
+  EXIT_STATUS=0
+  wait "$1" || EXIT_STATUS=$?
+}
+
+# post_plan URL [curl options...]: POST the plan request.
+post_plan() {
+  local url=$1; shift
+  curl -sS --max-time 10 -H 'Content-Type: application/json' --data "$PLAN_BODY" "$@" "$url"
+}
+
+# served_by LOG FROM_LINE PATH: the replica that answered each request for PATH logged after line
+# FROM_LINE (the last address of $upstream_addr: the one that answered after any retries).
+served_by() {
+  tail -n "+$(($2 + 1))" "$1" | { grep -F "\"POST $3 " || :; } \
+    | sed -E 's/.* upstream="([^"]*)".*/\1/; s/.*, //'
+}
+
+# ------------------------------------------------------------------------------------------------
+test_nginx() {
+  apt_ensure nginx curl
+  heave_configure_and_build >/dev/null
+  local heave="$HEAVE_BUILD/server/heave" d="$WORK/nginx"
+  for p in $NGINX_PORT $REPLICA_A_PORT $REPLICA_B_PORT; do port_free "$p"; done
+  mkdir -p "$d/conf" "$d/prefix/tmp" "$d/prefix/cache" "$d/www"
+  chmod -R a+rX "$d"
+  # The repository's configuration, with this test's two deployment includes beside it.
+  cp "$HEAVE_ROOT/docker/nginx.conf" "$d/conf/nginx.conf"
+  echo "listen 127.0.0.1:$NGINX_PORT;" >"$d/conf/heave-listen.conf"
+  printf 'server 127.0.0.1:%s max_fails=1 fail_timeout=5s;\n' $REPLICA_A_PORT $REPLICA_B_PORT \
+    >"$d/conf/heave-upstreams.conf"
+  # A static page of the test's own, to check gzip and the cache (the real page is web/'s).
+  { echo '<!doctype html><html><head><title>heave deploy test</title></head><body>'
+    for i in $(seq 1 40); do echo "<p>static line $i of the nginx cache test page</p>"; done
+    echo '</body></html>'; } >"$d/www/index.html"
+
+  "$heave" serve --host 127.0.0.1 --port $REPLICA_A_PORT --threads 32 --web-root "$d/www" 2>"$d/a.log" &
+  local replica_a=$!; PIDS+=("$replica_a")
+  "$heave" serve --host 127.0.0.1 --port $REPLICA_B_PORT --threads 32 --web-root "$d/www" 2>"$d/b.log" &
+  local replica_b=$!; PIDS+=("$replica_b")
+  local nginx_cmd=(nginx -e stderr -p "$d/prefix/" -c "$d/conf/nginx.conf")
+  "${nginx_cmd[@]}" -t 2>"$d/nginx-t.log" || { cat "$d/nginx-t.log" >&2; fail "nginx -t refused docker/nginx.conf"; }
+  "${nginx_cmd[@]}" -g 'daemon off;' 2>"$d/nginx.log" &
+  local nginx_pid=$!; PIDS+=("$nginx_pid")
+  wait_http "http://127.0.0.1:$REPLICA_A_PORT/healthz" 20
+  wait_http "http://127.0.0.1:$REPLICA_B_PORT/healthz" 20
+  wait_http "http://127.0.0.1:$NGINX_PORT/nginx-healthz" 20
+  local base="http://127.0.0.1:$NGINX_PORT" log="$d/prefix/access.log"
+
+  # 1. Load balancing: 200 plans, 4 at a time on kept-alive connections, spread over both.
+  post_plan "$base/api/v1/plan" | grep -qF "$PLAN_DURATION" || fail "POST /api/v1/plan through nginx: wrong answer"
+  local from; from=$(wc -l <"$log")
+  local args=() i
+  for i in $(seq 1 200); do args+=(-o /dev/null "$base/api/v1/plan"); done
+  curl -sS --no-progress-meter --parallel --parallel-max 4 --max-time 10 -w '%{http_code}\n' \
+    -H 'Content-Type: application/json' --data "$PLAN_BODY" "${args[@]}" >"$d/codes1" \
+    || fail "curl failed on the load-balancing loop"
+  [ "$(grep -c '^200$' "$d/codes1")" -eq 200 ] || fail "load balancing: not all 200 requests got 200: $(sort "$d/codes1" | uniq -c | tr '\n' ' ')"
+  sleep 0.2  # the log line of the last request
+  local on_a on_b
+  on_a=$(served_by "$log" "$from" /api/v1/plan | grep -cxF "127.0.0.1:$REPLICA_A_PORT" || :)
+  on_b=$(served_by "$log" "$from" /api/v1/plan | grep -cxF "127.0.0.1:$REPLICA_B_PORT" || :)
+  [ $((on_a + on_b)) -eq 200 ] || fail "load balancing: nginx logged $on_a + $on_b of 200 requests"
+  [ "$on_a" -ge 60 ] && [ "$on_b" -ge 60 ] || fail "load balancing: uneven spread, $on_a on A and $on_b on B"
+  pass "nginx spreads 200 plans over both replicas ($on_a on A, $on_b on B)"
+
+  # 2. gzip: a JSON answer is compressed for a client that accepts gzip, and only then.
+  post_plan "$base/api/v1/plan" -H 'Accept-Encoding: gzip' -D "$d/h-gz" -o "$d/plan.gz"
+  grep -qi '^content-encoding: gzip' "$d/h-gz" || fail "gzip: no Content-Encoding: gzip on a plan"
+  gunzip -c "$d/plan.gz" | grep -qF "$PLAN_DURATION" || fail "gzip: the body does not inflate to the plan"
+  post_plan "$base/api/v1/plan" -D "$d/h-plain" -o "$d/plan.json"
+  ! grep -qi '^content-encoding:' "$d/h-plain" || fail "gzip: compressed for a client that did not ask"
+  pass "nginx gzips JSON for clients that accept it (a plan: $(wc -c <"$d/plan.json") bytes, $(wc -c <"$d/plan.gz") gzipped)"
+
+  # 3. The static page is cached: MISS, then HIT without reaching a replica.
+  local status
+  status=$(curl -sS --max-time 10 -o "$d/page1" -D - "$base/" | tr -d '\r' | sed -n 's/^X-Cache-Status: //Ip')
+  [ "$status" = MISS ] || fail "page cache: first GET / was '$status', not MISS"
+  status=$(curl -sS --max-time 10 -H 'Accept-Encoding: gzip' -o "$d/page2.gz" -D "$d/h-page" "$base/" \
+           && tr -d '\r' <"$d/h-page" | sed -n 's/^X-Cache-Status: //Ip')
+  [ "$status" = HIT ] || fail "page cache: second GET / was '$status', not HIT"
+  grep -qi '^content-encoding: gzip' "$d/h-page" || fail "page cache: the cached page is not gzipped"
+  cmp -s "$d/page1" "$d/www/index.html" || fail "page cache: GET / is not the page"
+  gunzip -c "$d/page2.gz" | cmp -s - "$d/www/index.html" || fail "page cache: the gzipped page differs"
+  pass "nginx caches the static page (MISS, then HIT, gzipped)"
+
+  # 4. Fail-over: a client loop (batches of 100 plans, 4 connections) runs while replica A gets
+  # SIGTERM; it goes on for 300 more requests after A has exited. No request may fail.
+  args=()
+  for i in $(seq 1 100); do args+=(-o /dev/null "$base/api/v1/plan"); done
+  from=$(wc -l <"$log")
+  : >"$d/codes2"; : >"$d/rcs2"
+  (
+    deadline=$((SECONDS + 60))
+    for batch in $(seq 1 100); do
+      [ ! -e "$d/stop-client" ] && [ $SECONDS -lt $deadline ] || break
+      rc=0
+      curl -sS --no-progress-meter --parallel --parallel-max 4 --max-time 10 -w '%{http_code}\n' \
+        -H 'Content-Type: application/json' --data "$PLAN_BODY" "${args[@]}" >>"$d/codes2" 2>>"$d/client.err" || rc=$?
+      echo "$rc" >>"$d/rcs2"
+    done
+  ) &
+  local client=$!; PIDS+=("$client")
+  local deadline=$((SECONDS + 30))
+  until [ "$(wc -l <"$d/codes2")" -ge 200 ]; do
+    [ $SECONDS -lt $deadline ] || fail "fail-over: the client loop did not get going"
+    sleep 0.05
+  done
+  local t0=$EPOCHREALTIME
+  kill -TERM "$replica_a"
+  wait_exit "$replica_a" 5; local a_status=$EXIT_STATUS
+  local stop_ms=$(( (${EPOCHREALTIME/./} - ${t0/./}) / 1000 ))
+  [ "$a_status" -eq 0 ] || fail "fail-over: replica A exited with status $a_status on SIGTERM"
+  kill -0 "$client" 2>/dev/null || fail "fail-over: the client loop ended before replica A stopped"
+  local at_stop; at_stop=$(wc -l <"$d/codes2")
+  deadline=$((SECONDS + 30))
+  until [ "$(wc -l <"$d/codes2")" -ge $((at_stop + 300)) ]; do
+    kill -0 "$client" 2>/dev/null || fail "fail-over: the client loop ended early"
+    [ $SECONDS -lt $deadline ] || fail "fail-over: no progress after replica A stopped"
+    sleep 0.05
+  done
+  touch "$d/stop-client"
+  wait "$client" || fail "fail-over: the client loop failed"
+  local total; total=$(wc -l <"$d/codes2")
+  [ -s "$d/client.err" ] && { head -n 5 "$d/client.err" >&2; fail "fail-over: curl reported errors"; }
+  grep -qvx 0 "$d/rcs2" && fail "fail-over: curl exited non-zero: $(sort "$d/rcs2" | uniq -c | tr '\n' ' ')"
+  [ "$(grep -c '^200$' "$d/codes2")" -eq "$total" ] \
+    || fail "fail-over: failed requests: $(sort "$d/codes2" | uniq -c | tr '\n' ' ')"
+  sleep 0.2
+  served_by "$log" "$from" /api/v1/plan >"$d/served2"
+  [ "$(wc -l <"$d/served2")" -eq "$total" ] || fail "fail-over: nginx logged $(wc -l <"$d/served2") of $total requests"
+  local last_a after_a retried
+  last_a=$(grep -nxF "127.0.0.1:$REPLICA_A_PORT" "$d/served2" | tail -n 1 | cut -d: -f1)
+  [ -n "$last_a" ] || fail "fail-over: replica A served nothing of the loop before it was stopped"
+  after_a=$((total - last_a))
+  [ "$after_a" -ge 250 ] || fail "fail-over: only $after_a requests after A's last one"
+  retried=$(tail -n "+$((from + 1))" "$log" | grep -cE 'upstream="[^"]*, ' || :)
+  local slowest; slowest=$(tail -n "+$((from + 1))" "$log" | sed -nE 's/.* rt=([0-9.]+) .*/\1/p' | sort -g | tail -n 1)
+  awk -v t="$slowest" 'BEGIN { exit !(t < 1.0) }' || fail "fail-over: a request took $slowest s"
+  pass "no failed request in $total while replica A stopped (exit 0 in ${stop_ms} ms; $after_a answered by B after A's last; $retried retried by nginx; slowest $slowest s)"
+
+  # 5. Both replicas down: the cached page is still served, the API says 502 at once.
+  kill -TERM "$replica_b"
+  wait_exit "$replica_b" 5; local b_status=$EXIT_STATUS
+  [ "$b_status" -eq 0 ] || fail "replica B exited with status $b_status on SIGTERM"
+  status=$(curl -sS --max-time 10 -o "$d/page3" -D - "$base/" | tr -d '\r' | sed -n 's/^X-Cache-Status: //Ip')
+  [ "$status" = HIT ] || [ "$status" = STALE ] || fail "page cache: with no replica, GET / was '$status'"
+  cmp -s "$d/page3" "$d/www/index.html" || fail "page cache: with no replica, GET / is not the page"
+  local code; code=$(post_plan "$base/api/v1/plan" -o /dev/null -w '%{http_code}')
+  [ "$code" = 502 ] || fail "with no replica, POST /api/v1/plan gave $code, not 502"
+  pass "with no replica up: the page from the cache ($status), the API 502"
+
+  kill -QUIT "$nginx_pid"
+  wait_exit "$nginx_pid" 10; local n_status=$EXIT_STATUS
+  [ "$n_status" -eq 0 ] || fail "nginx exited with status $n_status"
+  grep -E '\[(emerg|alert|crit)\]' "$d/nginx.log" && fail "nginx logged errors"
+  passed=$((passed + 1))
+}
+
+# ------------------------------------------------------------------------------------------------
+test_image() {
+  apt_ensure "${HEAVE_CONTAINER_PACKAGES[@]}" debootstrap curl
+  if ! podman info >"$WORK/podman-info.log" 2>&1; then
+    skip "podman cannot run on this machine ($(tail -n 1 "$WORK/podman-info.log")): the image was not built nor run"
+    return 0
+  fi
+  local t_base=$SECONDS
+  "$HEAVE_ROOT/scripts/container_base.sh"
+  t_base=$((SECONDS - t_base))
+  if ! podman run --rm --network none docker.io/library/debian:bookworm-slim true >"$WORK/podman-run.log" 2>&1; then
+    skip "podman cannot start a container here ($(grep -v '^time=' "$WORK/podman-run.log" | tail -n 1)): the image was not built nor run"
+    return 0
+  fi
+
+  # The web stage must be switched on once the page is in the tree (see docker/Dockerfile).
+  if [ -f "$HEAVE_ROOT/web/package.json" ] && grep -qx 'FROM web-none AS web' "$HEAVE_ROOT/docker/Dockerfile"; then
+    fail "web/package.json exists but docker/Dockerfile still builds no page: change 'FROM web-none AS web' to 'FROM web-npm AS web' (and HEAVE_WEB_DIST if the build does not write web/dist)"
+  fi
+
+  local t_build=$SECONDS bud=(buildah bud --isolation chroot --format docker --layers --pull=never -f docker/Dockerfile)
+  (cd "$HEAVE_ROOT" && "${bud[@]}" --target build -t "$BUILD_CACHE_IMAGE" . && "${bud[@]}" -t "$IMAGE" .) \
+    >"$WORK/build.log" 2>&1 || { grep -v '^ *[0-9]*/[0-9]* Test *#\|^ *Start ' "$WORK/build.log" | tail -n 40 >&2; fail "the image did not build"; }
+  t_build=$((SECONDS - t_build))
+  grep -h '^runtime packages:' "$WORK/build.log" | tail -n 1
+  grep -qE '^100% tests passed' "$WORK/build.log" || fail "ctest did not run in the build stage"
+  podman image prune -f >/dev/null  # earlier builds' layers
+
+  local size; size=$(podman image inspect --format '{{.Size}}' "$IMAGE")
+  [ "$size" -lt 150000000 ] || fail "the image weighs $size bytes, more than 150 MB"
+  [ "$(podman image inspect --format '{{.Config.User}}' "$IMAGE")" = 10001:10001 ] || fail "the image does not run as user 10001"
+  [ "$(podman image inspect --format '{{json .Config.Entrypoint}} {{json .Config.Cmd}}' "$IMAGE")" = \
+    '["/usr/local/bin/heave"] ["serve","--host","0.0.0.0"]' ] || fail "the image's default command is not heave serve --host 0.0.0.0"
+  podman image inspect --format '{{json .Config.ExposedPorts}}' "$IMAGE" | grep -qF '"8080/tcp"' || fail "the image exposes no 8080"
+  podman image inspect --format '{{json .Config.Healthcheck}}' "$IMAGE" | grep -qF '/healthz' || fail "the image has no HEALTHCHECK on /healthz"
+  pass "image built in $t_build s (base image $t_base s): $(awk -v s="$size" 'BEGIN { printf "%.1f MB", s / 1e6 }'), user 10001, EXPOSE 8080, HEALTHCHECK"
+
+  # Run it as hardened as Kubernetes will (read-only root, no capabilities), no --init: heave is
+  # PID 1 and must handle SIGTERM itself.
+  port_free $CONTAINER_PORT
+  run_container
+  local base="http://127.0.0.1:$CONTAINER_PORT"
+  curl -fsS --max-time 5 "$base/healthz" | grep -qF '"ok"' || fail "GET /healthz in the container"
+  curl -fsS --max-time 5 "$base/readyz" | grep -qF '"ready"' || fail "GET /readyz in the container"
+  post_plan "$base/api/v1/plan" -f | grep -qF "$PLAN_DURATION" || fail "POST /api/v1/plan in the container: wrong answer"
+  podman healthcheck run "$CONTAINER" >"$WORK/hc.log" 2>&1 || { cat "$WORK/hc.log" >&2; fail "the image's HEALTHCHECK reports unhealthy"; }
+  [ "$(podman exec "$CONTAINER" id -u)" = 10001 ] || fail "the container does not run as uid 10001"
+  pass "container serves /healthz, /readyz and POST /api/v1/plan on 127.0.0.1:$CONTAINER_PORT, healthy, uid 10001"
+
+  stop_container 3000
+  podman logs "$CONTAINER" 2>&1 | grep -q 'listening on http://0.0.0.0:8080' || fail "the container's log lacks the listening line"
+  podman rm "$CONTAINER" >/dev/null
+  pass "container exits with status 0 in $STOP_MS ms on SIGTERM"
+
+  # Again with a client that keeps an idle keep-alive connection open: heave (cpp-httplib) waits
+  # for it up to its keep-alive timeout (5 s) before it exits.
+  run_container
+  local idle
+  exec {idle}<>"/dev/tcp/127.0.0.1/$CONTAINER_PORT"
+  printf 'GET /healthz HTTP/1.1\r\nHost: localhost\r\n\r\n' >&"$idle"
+  local line; read -r -t 5 line <&"$idle" || fail "no answer on the keep-alive connection"
+  [[ $line == 'HTTP/1.1 200 '* ]] || fail "keep-alive connection: '$line'"
+  stop_container 8000
+  exec {idle}>&-
+  podman rm "$CONTAINER" >/dev/null
+  pass "with an idle keep-alive client open, it exits with status 0 in $STOP_MS ms on SIGTERM"
+  passed=$((passed + 1))
+}
+
+# run_container: starts the image as $CONTAINER on 127.0.0.1:$CONTAINER_PORT and waits for /healthz.
+run_container() {
+  podman run -d --name "$CONTAINER" --read-only --cap-drop ALL --security-opt no-new-privileges \
+    --health-interval disable -p "127.0.0.1:$CONTAINER_PORT:8080" "$IMAGE" >/dev/null 2>"$WORK/run.log" \
+    || { cat "$WORK/run.log" >&2; fail "podman run failed"; }
+  wait_http "http://127.0.0.1:$CONTAINER_PORT/healthz" 30
+}
+
+# stop_container MAX_MS: SIGTERM to $CONTAINER; it must exit with status 0 within MAX_MS (in STOP_MS).
+stop_container() {
+  local t0=$EPOCHREALTIME status
+  podman kill --signal TERM "$CONTAINER" >/dev/null
+  status=$(timeout 15 podman wait "$CONTAINER") || fail "the container did not stop within 15 s of SIGTERM"
+  STOP_MS=$(( (${EPOCHREALTIME/./} - ${t0/./}) / 1000 ))
+  [ "$status" = 0 ] || fail "the container exited with status $status on SIGTERM"
+  [ "$STOP_MS" -lt "$1" ] || fail "the container took $STOP_MS ms to stop on SIGTERM (limit $1 ms)"
+}
+
+# ------------------------------------------------------------------------------------------------
+test_k8s() {
+  echo "deploy: k8s part not written yet" >&2
+}
+
+cd "$HEAVE_ROOT"
+t_all=$SECONDS
+for part in "${PARTS[@]}"; do
+  case "$part" in
+    nginx) test_nginx ;;
+    image) test_image ;;
+    k8s) test_k8s ;;
+    *) fail "unknown part '$part' (nginx, image, k8s)" ;;
+  esac
+done
+echo "deploy: parts took $((SECONDS - t_all)) s"
+echo "deploy: $passed passed, 0 failed, $skipped skipped"
