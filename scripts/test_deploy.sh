@@ -1,24 +1,30 @@
 #!/usr/bin/env bash
 # Deployment tests, run by scripts/test.sh after the C++ suites; each part can also run alone:
-#   scripts/test_deploy.sh [nginx] [image] [k8s]      (no argument: all of them)
+#   scripts/test_deploy.sh [nginx] [image] [compose] [manifests]     (no argument: all of them)
 # nginx  Debian's nginx with docker/nginx.conf in front of two `heave serve` built from the tree, on
 #        127.0.0.1: requests are spread over both, gzip, the page cache, and no client request fails
 #        while one replica is stopped with SIGTERM in the middle of a client loop.
 # image  docker/Dockerfile built with buildah (base image by debootstrap, cached in podman's storage),
 #        run with podman: /healthz, POST /api/v1/plan through the published port, the health check,
 #        a non-root user, and a clean (status 0) and prompt exit on SIGTERM.
-# k8s    docker/k8s/*.yaml and docker/compose.yaml parsed and checked offline.
+# compose  docker/compose.yaml brought up with its one command (Debian's docker-compose against
+#        `podman system service`): three replicas behind nginx, requests spread over all three,
+#        every replica exits with status 0 on `stop`.
+# manifests  docker/k8s/*.yaml against the Kubernetes API schemas and the deployment's own rules
+#        (scripts/deploy/validate_k8s.mjs), docker/compose.yaml against the compose schema; offline.
 # Everything listens on 127.0.0.1 ports 18300-18399; every loop is bounded in count and time.
 source "$(dirname "$0")/lib.sh"
 source "$HEAVE_ROOT/scripts/lib_containers.sh"
 
 PARTS=("$@")
-[ ${#PARTS[@]} -gt 0 ] || PARTS=(nginx image k8s)
+[ ${#PARTS[@]} -gt 0 ] || PARTS=(nginx image compose manifests)
 
-NGINX_PORT=18320 REPLICA_A_PORT=18321 REPLICA_B_PORT=18322 CONTAINER_PORT=18310
+NGINX_PORT=18320 REPLICA_A_PORT=18321 REPLICA_B_PORT=18322 CONTAINER_PORT=18310 COMPOSE_PORT=18340
 IMAGE=localhost/heave:test
 BUILD_CACHE_IMAGE=localhost/heave:build-cache
 CONTAINER="heave-deploy-test-$$"
+COMPOSE=(docker-compose -p "heave-deploy-test-$$" -f "$HEAVE_ROOT/docker/compose.yaml")
+COMPOSE_UP=
 PLAN_BODY='{"vehicle": {"preset": "remus-like"}, "thrust": {"min_n": -30, "max_n": 30}, "target_depth_m": 2, "samples": 50}'
 PLAN_DURATION='"duration_s":5.948291187992135'
 
@@ -29,6 +35,7 @@ passed=0 skipped=0
 
 cleanup() {
   local pid
+  if [ -n "$COMPOSE_UP" ]; then "${COMPOSE[@]}" down -t 5 >/dev/null 2>&1; fi
   for pid in "${PIDS[@]}"; do kill -TERM "$pid" 2>/dev/null && wait "$pid" 2>/dev/null; done
   if command -v podman >/dev/null && podman container exists "$CONTAINER" 2>/dev/null; then
     podman rm -f -t 0 "$CONTAINER" >/dev/null 2>&1
@@ -230,17 +237,9 @@ test_nginx() {
 # ------------------------------------------------------------------------------------------------
 test_image() {
   apt_ensure "${HEAVE_CONTAINER_PACKAGES[@]}" debootstrap curl
-  if ! podman info >"$WORK/podman-info.log" 2>&1; then
-    skip "podman cannot run on this machine ($(tail -n 1 "$WORK/podman-info.log")): the image was not built nor run"
-    return 0
-  fi
   local t_base=$SECONDS
-  "$HEAVE_ROOT/scripts/container_base.sh"
+  podman_usable "the image was not built nor run" || return 0
   t_base=$((SECONDS - t_base))
-  if ! podman run --rm --network none docker.io/library/debian:bookworm-slim true >"$WORK/podman-run.log" 2>&1; then
-    skip "podman cannot start a container here ($(grep -v '^time=' "$WORK/podman-run.log" | tail -n 1)): the image was not built nor run"
-    return 0
-  fi
 
   # The web stage must be switched on once the page is in the tree (see docker/Dockerfile).
   if [ -f "$HEAVE_ROOT/web/package.json" ] && grep -qx 'FROM web-none AS web' "$HEAVE_ROOT/docker/Dockerfile"; then
@@ -278,7 +277,7 @@ test_image() {
 
   stop_container 3000
   podman logs "$CONTAINER" 2>&1 | grep -q 'listening on http://0.0.0.0:8080' || fail "the container's log lacks the listening line"
-  podman rm "$CONTAINER" >/dev/null
+  podman rm "$CONTAINER" >/dev/null 2>>"$WORK/podman.log"
   pass "container exits with status 0 in $STOP_MS ms on SIGTERM"
 
   # Again with a client that keeps an idle keep-alive connection open: heave (cpp-httplib) waits
@@ -291,7 +290,7 @@ test_image() {
   [[ $line == 'HTTP/1.1 200 '* ]] || fail "keep-alive connection: '$line'"
   stop_container 8000
   exec {idle}>&-
-  podman rm "$CONTAINER" >/dev/null
+  podman rm "$CONTAINER" >/dev/null 2>>"$WORK/podman.log"
   pass "with an idle keep-alive client open, it exits with status 0 in $STOP_MS ms on SIGTERM"
   passed=$((passed + 1))
 }
@@ -307,16 +306,97 @@ run_container() {
 # stop_container MAX_MS: SIGTERM to $CONTAINER; it must exit with status 0 within MAX_MS (in STOP_MS).
 stop_container() {
   local t0=$EPOCHREALTIME status
-  podman kill --signal TERM "$CONTAINER" >/dev/null
-  status=$(timeout 15 podman wait "$CONTAINER") || fail "the container did not stop within 15 s of SIGTERM"
+  # (podman 4.3 logs that it cannot remove a health-check timer without systemd: into podman.log)
+  podman kill --signal TERM "$CONTAINER" >/dev/null 2>>"$WORK/podman.log"
+  status=$(timeout 15 podman wait "$CONTAINER" 2>>"$WORK/podman.log") || fail "the container did not stop within 15 s of SIGTERM"
   STOP_MS=$(( (${EPOCHREALTIME/./} - ${t0/./}) / 1000 ))
   [ "$status" = 0 ] || fail "the container exited with status $status on SIGTERM"
   [ "$STOP_MS" -lt "$1" ] || fail "the container took $STOP_MS ms to stop on SIGTERM (limit $1 ms)"
 }
 
 # ------------------------------------------------------------------------------------------------
-test_k8s() {
-  echo "deploy: k8s part not written yet" >&2
+# podman_usable WHAT: true when podman runs and starts a container from the base image (built if
+# missing); otherwise says SKIPPED, loudly, with the reason and WHAT was not tested, and is false.
+podman_usable() {
+  if ! podman info >"$WORK/podman-info.log" 2>&1; then
+    skip "podman cannot run on this machine ($(tail -n 1 "$WORK/podman-info.log")): $1"
+    return 1
+  fi
+  "$HEAVE_ROOT/scripts/container_base.sh"
+  if ! podman run --rm --network none docker.io/library/debian:bookworm-slim true >"$WORK/podman-run.log" 2>&1; then
+    skip "podman cannot start a container here ($(grep -v '^time=' "$WORK/podman-run.log" | tail -n 1)): $1"
+    return 1
+  fi
+}
+
+test_compose() {
+  apt_ensure "${HEAVE_CONTAINER_PACKAGES[@]}" debootstrap docker-compose golang-github-containernetworking-plugin-dnsname curl
+  podman_usable "docker/compose.yaml was not brought up" || return 0
+  port_free $COMPOSE_PORT
+  # Docker's API on a socket of this test's own, served by podman.
+  BUILDAH_ISOLATION=chroot podman system service --time=0 "unix://$WORK/podman.sock" >"$WORK/podman-service.log" 2>&1 &
+  PIDS+=("$!")
+  export DOCKER_HOST="unix://$WORK/podman.sock"
+  local deadline=$((SECONDS + 20))
+  until curl -fsS --max-time 2 --unix-socket "$WORK/podman.sock" http://d/_ping >/dev/null 2>&1; do
+    [ $SECONDS -lt $deadline ] || { cat "$WORK/podman-service.log" >&2; fail "podman system service did not answer"; }
+    sleep 0.2
+  done
+
+  local t_up=$SECONDS
+  COMPOSE_UP=1
+  HEAVE_HTTP_PORT=$COMPOSE_PORT "${COMPOSE[@]}" up -d --build >"$WORK/compose-up.log" 2>&1 \
+    || { grep -v '^ *[0-9]*/[0-9]* Test *#\|^ *Start ' "$WORK/compose-up.log" | tail -n 30 >&2; fail "docker-compose up failed"; }
+  t_up=$((SECONDS - t_up))
+  local base="http://127.0.0.1:$COMPOSE_PORT"
+  wait_http "$base/nginx-healthz" 30
+  wait_http "$base/healthz" 30
+  local replicas; replicas=$("${COMPOSE[@]}" ps -q heave | wc -l)
+  [ "$replicas" -eq 3 ] || fail "compose started $replicas heave replicas, not 3"
+
+  local args=() i
+  for i in $(seq 1 90); do args+=(-o /dev/null "$base/api/v1/plan"); done
+  curl -sS --no-progress-meter --parallel --parallel-max 3 --max-time 10 -w '%{http_code}\n' \
+    -H 'Content-Type: application/json' --data "$PLAN_BODY" "${args[@]}" >"$WORK/compose-codes" \
+    || fail "curl failed on the compose deployment"
+  [ "$(grep -c '^200$' "$WORK/compose-codes")" -eq 90 ] \
+    || fail "compose: not all 90 plans got 200: $(sort "$WORK/compose-codes" | uniq -c | tr '\n' ' ')"
+  sleep 0.5
+  "${COMPOSE[@]}" logs --no-color nginx 2>/dev/null | grep -F '"POST /api/v1/plan ' \
+    | sed -E 's/.* upstream="([^"]*)".*/\1/; s/.*, //' | sort | uniq -c >"$WORK/compose-spread"
+  local used min
+  used=$(wc -l <"$WORK/compose-spread")
+  min=$(awk 'NR == 1 || $1 < m { m = $1 } END { print m + 0 }' "$WORK/compose-spread")
+  [ "$used" -eq 3 ] && [ "$min" -ge 15 ] \
+    || fail "compose: plans not spread over the 3 replicas: $(tr -s ' \n' ' ' <"$WORK/compose-spread")"
+  pass "compose up --build in $t_up s: 90 plans through nginx spread over 3 replicas ($(awk '{ printf "%s ", $1 }' "$WORK/compose-spread"))"
+
+  local ids; ids=$("${COMPOSE[@]}" ps -q heave)
+  "${COMPOSE[@]}" stop -t 10 >"$WORK/compose-stop.log" 2>&1 || fail "docker-compose stop failed"
+  local id code
+  for id in $ids; do
+    code=$(podman inspect --format '{{.State.ExitCode}}' "$id")
+    [ "$code" = 0 ] || fail "compose: replica $id exited with status $code on stop"
+  done
+  "${COMPOSE[@]}" down -t 5 >"$WORK/compose-down.log" 2>&1 || fail "docker-compose down failed"
+  COMPOSE_UP=
+  podman image prune -f >/dev/null
+  pass "compose stop: the 3 replicas exited with status 0; down removed them"
+  passed=$((passed + 1))
+}
+
+# ------------------------------------------------------------------------------------------------
+test_manifests() {
+  apt_ensure docker-compose
+  command -v node >/dev/null && command -v npm >/dev/null || apt_ensure nodejs npm
+  local checks="$HEAVE_ROOT/scripts/deploy"
+  if [ ! -d "$checks/node_modules" ] || [ "$checks/package-lock.json" -nt "$checks/node_modules" ]; then
+    (cd "$checks" && npm ci --no-audit --no-fund --loglevel=error >/dev/null) || fail "npm ci in scripts/deploy failed"
+  fi
+  node "$checks/validate_k8s.mjs" "$HEAVE_ROOT/docker/k8s" || fail "docker/k8s: the manifests have problems (above)"
+  docker-compose -f "$HEAVE_ROOT/docker/compose.yaml" config -q || fail "docker/compose.yaml is not a valid compose file"
+  pass "docker/k8s manifests and docker/compose.yaml valid"
+  passed=$((passed + 1))
 }
 
 cd "$HEAVE_ROOT"
@@ -325,8 +405,9 @@ for part in "${PARTS[@]}"; do
   case "$part" in
     nginx) test_nginx ;;
     image) test_image ;;
-    k8s) test_k8s ;;
-    *) fail "unknown part '$part' (nginx, image, k8s)" ;;
+    compose) test_compose ;;
+    manifests) test_manifests ;;
+    *) fail "unknown part '$part' (nginx, image, compose, manifests)" ;;
   esac
 done
 echo "deploy: parts took $((SECONDS - t_all)) s"
