@@ -36,7 +36,11 @@ RUN apt-get update -qq \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src/web
 COPY web/package.json web/package-lock.json web/.npmrc* ./
-RUN npm ci --no-audit --no-fund
+# Behind a TLS-intercepting proxy, give npm the proxy's CA as a build secret (it stays out of the
+# layers): --secret id=ca-certificates,src=/etc/ssl/certs/ca-certificates.crt
+RUN --mount=type=secret,id=ca-certificates \
+    if [ -s /run/secrets/ca-certificates ]; then export NPM_CONFIG_CAFILE=/run/secrets/ca-certificates; fi \
+ && npm ci --no-audit --no-fund
 COPY web/ ./
 # HEAVE_WEB_DIST: the directory `npm run build` writes, relative to web/.
 ARG HEAVE_WEB_DIST=dist

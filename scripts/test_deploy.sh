@@ -240,20 +240,7 @@ test_image() {
   local t_base=$SECONDS
   podman_usable "the image was not built nor run" || return 0
   t_base=$((SECONDS - t_base))
-
-  # The web stage must be switched on once the page is in the tree (see docker/Dockerfile).
-  if [ -f "$HEAVE_ROOT/web/package.json" ] && grep -qx 'FROM web-none AS web' "$HEAVE_ROOT/docker/Dockerfile"; then
-    fail "web/package.json exists but docker/Dockerfile still builds no page: change 'FROM web-none AS web' to 'FROM web-npm AS web' (and HEAVE_WEB_DIST if the build does not write web/dist)"
-  fi
-
-  local t_build=$SECONDS bud=(buildah bud --isolation chroot --format docker --layers --pull=never -f docker/Dockerfile)
-  (cd "$HEAVE_ROOT" && "${bud[@]}" --target build -t "$BUILD_CACHE_IMAGE" . && "${bud[@]}" -t "$IMAGE" .) \
-    >"$WORK/build.log" 2>&1 || { grep -v '^ *[0-9]*/[0-9]* Test *#\|^ *Start ' "$WORK/build.log" | tail -n 40 >&2; fail "the image did not build"; }
-  t_build=$((SECONDS - t_build))
-  grep -h '^runtime packages:' "$WORK/build.log" | tail -n 1
-  grep -qE '^100% tests passed' "$WORK/build.log" || fail "ctest did not run in the build stage"
-  podman image prune -f >/dev/null  # earlier builds' layers
-
+  build_image
   local size; size=$(podman image inspect --format '{{.Size}}' "$IMAGE")
   [ "$size" -lt 150000000 ] || fail "the image weighs $size bytes, more than 150 MB"
   [ "$(podman image inspect --format '{{.Config.User}}' "$IMAGE")" = 10001:10001 ] || fail "the image does not run as user 10001"
@@ -261,7 +248,7 @@ test_image() {
     '["/usr/local/bin/heave"] ["serve","--host","0.0.0.0"]' ] || fail "the image's default command is not heave serve --host 0.0.0.0"
   podman image inspect --format '{{json .Config.ExposedPorts}}' "$IMAGE" | grep -qF '"8080/tcp"' || fail "the image exposes no 8080"
   podman image inspect --format '{{json .Config.Healthcheck}}' "$IMAGE" | grep -qF '/healthz' || fail "the image has no HEALTHCHECK on /healthz"
-  pass "image built in $t_build s (base image $t_base s): $(awk -v s="$size" 'BEGIN { printf "%.1f MB", s / 1e6 }'), user 10001, EXPOSE 8080, HEALTHCHECK"
+  pass "image built in $T_BUILD s (base image $t_base s): $(awk -v s="$size" 'BEGIN { printf "%.1f MB", s / 1e6 }'), user 10001, EXPOSE 8080, HEALTHCHECK"
 
   # Run it as hardened as Kubernetes will (read-only root, no capabilities), no --init: heave is
   # PID 1 and must handle SIGTERM itself.
@@ -273,7 +260,14 @@ test_image() {
   post_plan "$base/api/v1/plan" -f | grep -qF "$PLAN_DURATION" || fail "POST /api/v1/plan in the container: wrong answer"
   podman healthcheck run "$CONTAINER" >"$WORK/hc.log" 2>&1 || { cat "$WORK/hc.log" >&2; fail "the image's HEALTHCHECK reports unhealthy"; }
   [ "$(podman exec "$CONTAINER" id -u)" = 10001 ] || fail "the container does not run as uid 10001"
-  pass "container serves /healthz, /readyz and POST /api/v1/plan on 127.0.0.1:$CONTAINER_PORT, healthy, uid 10001"
+  # The page: built by the web stage when it is switched on, else none (GET / is 404).
+  local page; page=$(curl -sS --max-time 5 -o "$WORK/page" -w '%{http_code} %{content_type}' "$base/")
+  if grep -qx 'FROM web-npm AS web' "$HEAVE_ROOT/docker/Dockerfile"; then
+    [[ $page == '200 text/html'* ]] && grep -qi '<html' "$WORK/page" || fail "the image serves no web page at / ($page)"
+  else
+    [[ $page == '404 '* ]] || fail "the image has no web stage switched on but GET / gave $page"
+  fi
+  pass "container serves /healthz, /readyz, POST /api/v1/plan and / ($page) on 127.0.0.1:$CONTAINER_PORT, healthy, uid 10001"
 
   stop_container 3000
   podman logs "$CONTAINER" 2>&1 | grep -q 'listening on http://0.0.0.0:8080' || fail "the container's log lacks the listening line"
@@ -293,6 +287,29 @@ test_image() {
   podman rm "$CONTAINER" >/dev/null 2>>"$WORK/podman.log"
   pass "with an idle keep-alive client open, it exits with status 0 in $STOP_MS ms on SIGTERM"
   passed=$((passed + 1))
+}
+
+# build_image: builds docker/Dockerfile as $IMAGE and localhost/heave:latest (compose's and the
+# Kubernetes manifests' name), once per run. The build stage is tagged too: it keeps its layers
+# (packages, compiled tree) cached for the next run, while older builds' layers are pruned.
+build_image() {
+  [ -z "${T_BUILD:-}" ] || return 0
+  # The web stage must be switched on once the page is in the tree (see docker/Dockerfile).
+  if [ -f "$HEAVE_ROOT/web/package.json" ] && grep -qx 'FROM web-none AS web' "$HEAVE_ROOT/docker/Dockerfile"; then
+    fail "web/package.json exists but docker/Dockerfile still builds no page: change 'FROM web-none AS web' to 'FROM web-npm AS web' (and HEAVE_WEB_DIST if the build does not write web/dist)"
+  fi
+  local bud=(buildah bud --isolation chroot --format docker --layers --pull=never -f docker/Dockerfile)
+  # npm in the web stage trusts what this machine trusts (a TLS-intercepting proxy's CA, say).
+  local ca=/etc/ssl/certs/ca-certificates.crt
+  [ ! -s "$ca" ] || bud+=(--secret "id=ca-certificates,src=$ca")
+  T_BUILD=$SECONDS
+  (cd "$HEAVE_ROOT" && "${bud[@]}" --target build -t "$BUILD_CACHE_IMAGE" . && "${bud[@]}" -t "$IMAGE" .) \
+    >"$WORK/build.log" 2>&1 || { grep -v '^ *[0-9]*/[0-9]* Test *#\|^ *Start ' "$WORK/build.log" | tail -n 40 >&2; fail "the image did not build"; }
+  T_BUILD=$((SECONDS - T_BUILD))
+  grep -h '^runtime packages:' "$WORK/build.log" | tail -n 1
+  grep -qE '^100% tests passed' "$WORK/build.log" || fail "ctest did not run in the build stage"
+  podman tag "$IMAGE" localhost/heave:latest
+  podman image prune -f >/dev/null  # earlier builds' layers
 }
 
 # run_container: starts the image as $CONTAINER on 127.0.0.1:$CONTAINER_PORT and waits for /healthz.
@@ -333,6 +350,9 @@ test_compose() {
   apt_ensure "${HEAVE_CONTAINER_PACKAGES[@]}" debootstrap docker-compose golang-github-containernetworking-plugin-dnsname curl
   podman_usable "docker/compose.yaml was not brought up" || return 0
   port_free $COMPOSE_PORT
+  # heave's image from buildah (docker-compose 1.29 cannot pass the build secret the web stage may
+  # need); `up` builds the rest (nginx's image) and starts everything.
+  build_image
   # Docker's API on a socket of this test's own, served by podman.
   BUILDAH_ISOLATION=chroot podman system service --time=0 "unix://$WORK/podman.sock" >"$WORK/podman-service.log" 2>&1 &
   PIDS+=("$!")
@@ -345,7 +365,7 @@ test_compose() {
 
   local t_up=$SECONDS
   COMPOSE_UP=1
-  HEAVE_HTTP_PORT=$COMPOSE_PORT "${COMPOSE[@]}" up -d --build >"$WORK/compose-up.log" 2>&1 \
+  HEAVE_HTTP_PORT=$COMPOSE_PORT "${COMPOSE[@]}" up -d >"$WORK/compose-up.log" 2>&1 \
     || { grep -v '^ *[0-9]*/[0-9]* Test *#\|^ *Start ' "$WORK/compose-up.log" | tail -n 30 >&2; fail "docker-compose up failed"; }
   t_up=$((SECONDS - t_up))
   local base="http://127.0.0.1:$COMPOSE_PORT"
@@ -369,7 +389,7 @@ test_compose() {
   min=$(awk 'NR == 1 || $1 < m { m = $1 } END { print m + 0 }' "$WORK/compose-spread")
   [ "$used" -eq 3 ] && [ "$min" -ge 15 ] \
     || fail "compose: plans not spread over the 3 replicas: $(tr -s ' \n' ' ' <"$WORK/compose-spread")"
-  pass "compose up --build in $t_up s: 90 plans through nginx spread over 3 replicas ($(awk '{ printf "%s ", $1 }' "$WORK/compose-spread"))"
+  pass "compose up in $t_up s: 90 plans through nginx spread over 3 replicas ($(awk '{ printf "%s ", $1 }' "$WORK/compose-spread"))"
 
   local ids; ids=$("${COMPOSE[@]}" ps -q heave)
   "${COMPOSE[@]}" stop -t 10 >"$WORK/compose-stop.log" 2>&1 || fail "docker-compose stop failed"
