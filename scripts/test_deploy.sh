@@ -306,8 +306,11 @@ build_image() {
   (cd "$HEAVE_ROOT" && "${bud[@]}" --target build -t "$BUILD_CACHE_IMAGE" . && "${bud[@]}" -t "$IMAGE" .) \
     >"$WORK/build.log" 2>&1 || { grep -v '^ *[0-9]*/[0-9]* Test *#\|^ *Start ' "$WORK/build.log" | tail -n 40 >&2; fail "the image did not build"; }
   T_BUILD=$((SECONDS - T_BUILD))
-  grep -h '^runtime packages:' "$WORK/build.log" | tail -n 1
-  grep -qE '^100% tests passed' "$WORK/build.log" || fail "ctest did not run in the build stage"
+  # ctest ran in the build stage, now or in the build whose layer is reused (same sources).
+  grep -qE '^100% tests passed' "$WORK/build.log" \
+    || grep -A 1 'STEP .*ctest --output-on-failure' "$WORK/build.log" | grep -q 'Using cache' \
+    || fail "ctest did not run in the build stage"
+  echo "deploy: runtime packages (ldd): $(podman run --rm --entrypoint cat "$BUILD_CACHE_IMAGE" /out/runtime-packages 2>/dev/null | tr '\n' ' ')"
   podman tag "$IMAGE" localhost/heave:latest
   podman image prune -f >/dev/null  # earlier builds' layers
 }
