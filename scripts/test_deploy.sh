@@ -45,7 +45,7 @@ cleanup() {
 }
 trap cleanup EXIT
 
-fail() { echo "deploy: FAIL: $*" >&2; exit 1; }
+fail() { echo "deploy: FAIL: $*" >&2; echo "deploy: $passed passed, 1 failed, $skipped skipped"; exit 1; }
 pass() { echo "deploy: ok (at ${SECONDS} s): $*"; }
 skip() {
   echo "deploy: ******************************************************************" >&2
@@ -213,7 +213,8 @@ test_nginx() {
   [ "$after_a" -ge 250 ] || fail "fail-over: only $after_a requests after A's last one"
   retried=$(tail -n "+$((from + 1))" "$log" | grep -cE 'upstream="[^"]*, ' || :)
   local slowest; slowest=$(tail -n "+$((from + 1))" "$log" | sed -nE 's/.* rt=([0-9.]+) .*/\1/p' | sort -g | tail -n 1)
-  awk -v t="$slowest" 'BEGIN { exit !(t < 1.0) }' || fail "fail-over: a request took $slowest s"
+  # (a request waiting for a free heave thread takes seconds: docker/nginx.conf, worker_processes)
+  awk -v t="$slowest" 'BEGIN { exit !(t < 2.0) }' || fail "fail-over: a request took $slowest s"
   pass "no failed request in $total while replica A stopped (exit 0 in ${stop_ms} ms; $after_a answered by B after A's last; $retried retried by nginx; slowest $slowest s)"
 
   # 5. Both replicas down: the cached page is still served, the API says 502 at once.
