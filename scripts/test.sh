@@ -7,4 +7,5 @@ heave_configure_and_build
 (cd "$HEAVE_BUILD" && ctest --output-on-failure -j "$(nproc)" --timeout 600)
 "$HEAVE_ROOT/scripts/test_web.sh"
 "$HEAVE_ROOT/scripts/test_robustness.sh"
+"$HEAVE_ROOT/scripts/test_deploy.sh"
 echo "heave: all tests passed"
