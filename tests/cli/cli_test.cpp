@@ -30,11 +30,24 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// One scratch directory per test process, removed when it exits.
+const fs::path& scratch() {
+  struct Dir {
+    fs::path path = fs::temp_directory_path() / ("heave_cli_test_" + std::to_string(::getpid()));
+    Dir() { fs::create_directories(path); }
+    ~Dir() {
+      std::error_code ignored;
+      fs::remove_all(path, ignored);
+    }
+  };
+  static const Dir dir;
+  return dir.path;
+}
+
 // Runs `heave ARGS` with `input` on standard input.
 CliRun heave(const std::string& args, const std::string& input = "") {
   static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() / ("heave_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path& dir = scratch();
   const std::string id = std::to_string(counter++);
   const fs::path in = dir / (id + ".in"), out = dir / (id + ".out"), err = dir / (id + ".err");
   std::ofstream(in) << input;
@@ -45,7 +58,7 @@ CliRun heave(const std::string& args, const std::string& input = "") {
 }
 
 std::string write_temp(const std::string& name, const std::string& content) {
-  const fs::path p = fs::temp_directory_path() / ("heave_cli_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p = scratch() / name;
   std::ofstream(p) << content;
   return p.string();
 }
