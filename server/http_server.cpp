@@ -1,97 +1,488 @@
-// Eigen must never be included after httplib.h (its <resolv.h> defines _res); this file includes
-// neither Eigen nor core headers that might.
+// The one translation unit of the server that includes httplib.h (Debian's cpp-httplib 0.11.4, see
+// docs/platform-notes in shared/). Eigen must never be included after httplib.h (its <resolv.h>
+// defines _res); this file includes neither Eigen nor core headers that might.
 #include "http_server.hpp"
 
 #include <httplib.h>
+#include <sys/socket.h>
 
-#include "heave/api/handlers.hpp"
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <optional>
+#include <thread>
+#include <unordered_map>
+
 #include "heave/api/limits.hpp"
-#include "heave/api/problem.hpp"
+#include "heave/limits.hpp"
+#include "http_headers.hpp"
+#include "metrics.hpp"
+#include "transport_problems.hpp"
 
 namespace heave::server {
 namespace {
 
-void send(httplib::Response& res, const api::Response& r) {
-  res.status = r.status;
-  res.set_content(r.body, r.content_type.c_str());
+using Clock = std::chrono::steady_clock;
+
+// Smaller bodies are sent uncompressed: gzip would cost more time than it saves bytes.
+constexpr std::size_t kCompressMinBytes = 1024;
+// The body of a refused request is read and discarded up to this size, so that the client, still
+// sending, receives the refusal rather than a reset connection, and the connection stays usable.
+// Beyond it the server answers at once and closes the connection.
+constexpr std::size_t kMaxDrainBytes = 8u << 20;
+
+// What the server knows of the request a worker thread is answering. httplib runs every callback
+// of one request (pre-routing, handler, error handler, post-routing, logger) on the same worker
+// thread, one request at a time, and its callbacks cannot carry state from one to the next.
+struct RequestContext {
+  bool active = false;
+  bool answered = false;  // the response is the server's own, not a bare status set by httplib
+  Clock::time_point start;
+  std::string request_id;
+  int route = 0;  // metrics label
+  const Route* post_route = nullptr;
+  std::optional<api::Response> refusal;  // to send once the request body has been drained
+};
+thread_local RequestContext t_request;
+
+// Exposes the listening socket for the backlog re-listen: Debian's library was built with a listen
+// backlog of 5, which overflows (1 s SYN-retry tails) with a few dozen clients connecting at once.
+class TunedServer : public httplib::Server {
+ public:
+  socket_t listening_socket() const { return svr_sock_; }
+};
+
+bool is_get(const httplib::Request& req) { return req.method == "GET" || req.method == "HEAD"; }
+
+// The methods whose body httplib reads (with a content-reader handler) rather than leave unread.
+bool reads_body(const httplib::Request& req) {
+  return req.method == "POST" || req.method == "PUT" || req.method == "PATCH" || req.method == "DELETE";
 }
 
-void send_problem(httplib::Response& res, const api::Problem& p) { send(res, api::problem_response(p)); }
+// Whether the request announces a body, which is then on the connection until read.
+bool has_body(const httplib::Request& req) {
+  if (req.has_header("Transfer-Encoding")) return true;
+  const std::string length = req.get_header_value("Content-Length");
+  return !length.empty() && length != "0";
+}
 
-bool json_content_type(const httplib::Request& req) {
-  const std::string ct = req.get_header_value("Content-Type");
-  return ct.rfind("application/json", 0) == 0 || ct.empty();
+std::optional<std::size_t> declared_length(const httplib::Request& req, bool& valid) {
+  valid = true;
+  if (!req.has_header("Content-Length")) return std::nullopt;
+  const std::string v = req.get_header_value("Content-Length");
+  std::size_t n = 0;
+  const auto r = std::from_chars(v.data(), v.data() + v.size(), n);
+  if (r.ec != std::errc() || r.ptr != v.data() + v.size()) {
+    valid = false;
+    return std::nullopt;
+  }
+  return n;
+}
+
+bool can_drain(const httplib::Request& req) {
+  if (!reads_body(req)) return false;
+  bool valid = true;
+  const std::optional<std::size_t> length = declared_length(req, valid);
+  return valid && (!length || *length <= kMaxDrainBytes);
+}
+
+// httplib hands callbacks a const reference to its own, non-const Request; rewriting Accept-Encoding
+// there is the only way in 0.11 to choose its response compression. It prefers brotli whenever "br"
+// appears, which is very slow on large bodies: offer it gzip or nothing.
+httplib::Request& mutable_request(const httplib::Request& req) { return const_cast<httplib::Request&>(req); }
+
+void negotiate_encoding(const httplib::Request& creq) {
+  httplib::Request& req = mutable_request(creq);
+  if (!req.has_header("Accept-Encoding")) return;
+  const bool gzip = accepts_gzip(req.get_header_value("Accept-Encoding"));
+  req.headers.erase("Accept-Encoding");
+  if (gzip) req.headers.emplace("Accept-Encoding", "gzip");
+}
+
+void skip_compression_if_small(const httplib::Request& req, std::size_t body_bytes) {
+  if (body_bytes < kCompressMinBytes) mutable_request(req).headers.erase("Accept-Encoding");
 }
 
 }  // namespace
 
 struct HttpServer::Impl {
+  struct PathEntry {
+    const Route* get = nullptr;
+    const Route* post = nullptr;
+    int label = 0;
+    std::string allow;  // the Allow header of a 405 and an OPTIONS answer
+  };
+
   ServerConfig config;
-  httplib::Server http;
+  ServiceLog log;
+  std::vector<Route> routes;
+  std::unordered_map<std::string, PathEntry> paths;
+  std::size_t max_body_bytes = api::kMaxBodyBytes;
+  int static_label = 0, unmatched_label = 0;
+  std::unique_ptr<Metrics> metrics;
+  RequestIdGenerator ids;
+  TunedServer http;
   int bound_port = -1;
+
+  std::atomic<bool> ready{true};
+  std::atomic<bool> stop_requested{false}, serve_called{false}, serve_returned{false}, listener_closed{false};
+
+  Impl(ServerConfig c, std::vector<Route> r, ServiceLog l);
+  void add_operational_routes();
+  void index_routes();
+  void configure_http();
+
+  // Request life cycle, in httplib's order.
+  httplib::Server::HandlerResponse pre_route(const httplib::Request& req, httplib::Response& res);
+  void read_body_and_answer(const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader);
+  httplib::Server::HandlerResponse on_error_status(const httplib::Request& req, httplib::Response& res);
+  void before_write(const httplib::Request& req, httplib::Response& res);
+  void after_write(const httplib::Request& req, const httplib::Response& res);
+
+  void begin_request(const httplib::Request& req);
+  std::optional<api::Response> refuse_post(const httplib::Request& req, const Route& route) const;
+  httplib::Server::HandlerResponse refuse(const httplib::Request& req, httplib::Response& res, api::Response r);
+  void send(const httplib::Request& req, httplib::Response& res, api::Response r);
+  void send_and_close(const httplib::Request& req, httplib::Response& res, api::Response r);
+  void access_log(const httplib::Request& req, int status, std::uint64_t bytes, std::int64_t duration_ns) const;
 };
 
-HttpServer::HttpServer(ServerConfig config) : impl_(std::make_unique<Impl>()) {
-  impl_->config = std::move(config);
-  httplib::Server& s = impl_->http;
-  const int threads = impl_->config.threads;
-  s.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<size_t>(threads)); };
-  s.set_tcp_nodelay(true);
-  s.set_keep_alive_max_count(1000);
-  s.set_payload_max_length(api::kMaxBodyBytes);
+HttpServer::Impl::Impl(ServerConfig c, std::vector<Route> r, ServiceLog l)
+    : config(std::move(c)), log(std::move(l)), routes(std::move(r)) {
+  add_operational_routes();
+  index_routes();
+  configure_http();
+}
 
-  const auto post = [&s](const char* path, api::Response (*handler)(std::string_view)) {
-    s.Post(path, [handler](const httplib::Request& req, httplib::Response& res) {
-      if (!json_content_type(req)) {
-        send_problem(res, api::Problem::of(415, "unsupported-media-type", "Unsupported content type",
-                                           "send the request as application/json, not " +
-                                               req.get_header_value("Content-Type")));
-        return;
-      }
-      send(res, handler(req.body));
-    });
-  };
-  post("/api/v1/plan", api::handle_plan);
-  post("/api/v1/schedule", api::handle_schedule);
-  s.Get("/api/v1/vehicles", [](const httplib::Request&, httplib::Response& res) { send(res, api::handle_vehicles()); });
-  s.Get("/api/v1/openapi.json", [](const httplib::Request&, httplib::Response& res) { send(res, api::handle_openapi()); });
-  s.Get("/healthz", [](const httplib::Request&, httplib::Response& res) { res.set_content("{\"status\":\"ok\"}", "application/json"); });
-  s.Get("/readyz", [](const httplib::Request&, httplib::Response& res) { res.set_content("{\"status\":\"ready\"}", "application/json"); });
+void HttpServer::Impl::add_operational_routes() {
+  routes.push_back(get("/healthz", [] { return api::Response{200, "application/json", R"({"status":"ok"})"}; }));
+  routes.push_back(get("/readyz", [this] {
+    return ready ? api::Response{200, "application/json", R"({"status":"ready"})"}
+                 : api::Response{503, "application/json", R"({"status":"draining"})"};
+  }));
+  routes.push_back(get("/metrics", [this] {
+    return api::Response{200, "text/plain; version=0.0.4; charset=utf-8", metrics->render(config.version)};
+  }));
+}
 
-  if (!impl_->config.web_root.empty()) s.set_mount_point("/", impl_->config.web_root);
-
-  s.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
-    if (res.status == 413) {
-      send_problem(res, api::Problem::of(413, "payload-too-large", "The request body is too large",
-                                         "the limit is " + std::to_string(api::kMaxBodyBytes) + " bytes"));
-    } else if (res.status == 404) {
-      send_problem(res, api::Problem::of(404, "not-found", "Not found", "no resource at " + req.path));
-    } else if (res.status == 405) {
-      send_problem(res, api::Problem::of(405, "method-not-allowed", "Method not allowed",
-                                         req.method + " is not allowed on " + req.path));
-    } else if (res.status >= 400 && res.body.empty()) {
-      send_problem(res, api::Problem::of(res.status, "http-error", "HTTP error", "status " + std::to_string(res.status)));
+void HttpServer::Impl::index_routes() {
+  std::vector<std::string> labels;
+  for (const Route& route : routes) {
+    auto [it, fresh] = paths.try_emplace(route.path);
+    PathEntry& e = it->second;
+    if (fresh) {
+      e.label = static_cast<int>(labels.size());
+      labels.push_back(route.path);
     }
+    (route.method == Method::Get ? e.get : e.post) = &route;
+    if (route.method == Method::Post) max_body_bytes = std::max(max_body_bytes, route.max_body_bytes);
+  }
+  for (auto& [path, e] : paths) {
+    e.allow = e.get && e.post ? "GET, HEAD, POST, OPTIONS" : e.get ? "GET, HEAD, OPTIONS" : "POST, OPTIONS";
+  }
+  static_label = static_cast<int>(labels.size());
+  labels.push_back("static");
+  unmatched_label = static_cast<int>(labels.size());
+  labels.push_back("unmatched");  // never the raw path: clients must not be able to create series
+  metrics = std::make_unique<Metrics>(std::move(labels));
+  metrics->set_ready(true);
+}
+
+void HttpServer::Impl::configure_http() {
+  httplib::Server& s = http;
+  const auto threads = static_cast<std::size_t>(std::max(config.threads, 1));
+  s.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  s.set_tcp_nodelay(true);  // else Nagle + delayed ACK hold every small response ~40 ms
+  // httplib's default sets SO_REUSEPORT, with which a second server binds the same port and silently
+  // takes half the connections. SO_REUSEADDR alone still allows a restart while old connections
+  // linger in TIME_WAIT.
+  s.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
-  s.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
-    send_problem(res, api::Problem::of(500, "internal-error", "Internal error", "the server failed on this request"));
+  s.set_keep_alive_max_count(static_cast<std::size_t>(std::max(config.keep_alive_max_requests, 1)));
+  s.set_keep_alive_timeout(config.keep_alive_timeout_s);
+  s.set_payload_max_length(std::max(max_body_bytes, kMaxDrainBytes));  // a second guard; lengths are checked before reading
+  s.set_default_headers({{"X-Content-Type-Options", "nosniff"}});
+
+  if (!config.web_root.empty()) {
+    s.set_mount_point("/", config.web_root, {{"Cache-Control", "no-cache"}});
+    s.set_file_request_handler([](const httplib::Request& req, httplib::Response& res) {
+      skip_compression_if_small(req, res.body.size());
+    });
+  }
+
+  s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) { return pre_route(req, res); });
+  // Every request with a body that reaches routing passed pre_route: a POST to its route, with its
+  // type and length checked, or a refusal waiting for its body to be drained.
+  const auto with_body = [this](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader) {
+    read_body_and_answer(req, res, reader);
+  };
+  s.Post(".*", with_body);
+  s.Put(".*", with_body);
+  s.Patch(".*", with_body);
+  s.Delete(".*", with_body);
+  s.set_error_handler(httplib::Server::HandlerWithResponse(
+      [this](const httplib::Request& req, httplib::Response& res) { return on_error_status(req, res); }));
+  s.set_exception_handler([this](const httplib::Request& req, httplib::Response& res, std::exception_ptr) {
+    send(req, res, internal_error());
+  });
+  s.set_post_routing_handler([this](const httplib::Request& req, httplib::Response& res) { before_write(req, res); });
+  s.set_logger([this](const httplib::Request& req, const httplib::Response& res) { after_write(req, res); });
+}
+
+void HttpServer::Impl::begin_request(const httplib::Request& req) {
+  RequestContext& t = t_request;
+  t.active = true;
+  t.answered = false;
+  t.start = Clock::now();
+  t.route = unmatched_label;
+  t.post_route = nullptr;
+  t.refusal.reset();
+  const std::string client_id = req.get_header_value("X-Request-Id");
+  t.request_id = is_sane_request_id(client_id) ? client_id : ids.next();
+  metrics->request_started();
+}
+
+httplib::Server::HandlerResponse HttpServer::Impl::pre_route(const httplib::Request& req, httplib::Response& res) {
+  using HR = httplib::Server::HandlerResponse;
+  begin_request(req);
+  negotiate_encoding(req);
+  RequestContext& t = t_request;
+
+  const auto it = paths.find(req.path);
+  if (it == paths.end()) {
+    if (is_get(req) && !config.web_root.empty() && !has_body(req)) {
+      t.route = static_label;
+      return HR::Unhandled;  // httplib serves the file, or 404 through on_error_status
+    }
+    return refuse(req, res, not_found(req.path));
+  }
+  const PathEntry& e = it->second;
+  t.route = e.label;
+
+  if (req.method == "OPTIONS" && !has_body(req)) {
+    t.answered = true;
+    res.status = 204;
+    res.set_header("Allow", e.allow);
+    return HR::Handled;
+  }
+  if (is_get(req) && e.get) {
+    send_and_close(req, res, e.get->handler({}));  // closes only if a body was sent with the GET
+    return HR::Handled;
+  }
+  if (req.method == "POST" && e.post) {
+    if (std::optional<api::Response> refusal = refuse_post(req, *e.post)) return refuse(req, res, std::move(*refusal));
+    t.post_route = e.post;
+    return HR::Unhandled;  // to read_body_and_answer
+  }
+  res.set_header("Allow", e.allow);
+  return refuse(req, res, method_not_allowed(req.method, req.path, e.allow));
+}
+
+// A refusal of a request without a body is sent now; with one, after draining the body (in
+// read_body_and_answer), or now and closing when the body is too large to drain.
+httplib::Server::HandlerResponse HttpServer::Impl::refuse(const httplib::Request& req, httplib::Response& res,
+                                                         api::Response r) {
+  if (has_body(req) && can_drain(req)) {
+    t_request.refusal = std::move(r);
+    return httplib::Server::HandlerResponse::Unhandled;
+  }
+  send_and_close(req, res, std::move(r));
+  return httplib::Server::HandlerResponse::Handled;
+}
+
+// Everything that can be refused from the headers alone, before a byte of the body is read.
+std::optional<api::Response> HttpServer::Impl::refuse_post(const httplib::Request& req, const Route& route) const {
+  // httplib would inflate a compressed body without any bound: refuse it.
+  const std::string encoding = req.get_header_value("Content-Encoding");
+  if (!encoding.empty() && encoding != "identity") return unsupported_content_encoding(encoding);
+  const std::string type = req.get_header_value("Content-Type");
+  if (const BodyType t = classify_body_type(type); t != BodyType::Json) return unsupported_media_type(t, type);
+  bool valid = true;
+  const std::optional<std::size_t> length = declared_length(req, valid);
+  if (!valid) return bad_request("the Content-Length header is not a number");
+  if (length && *length > route.max_body_bytes) return payload_too_large(length, route.max_body_bytes);
+  return std::nullopt;
+}
+
+void HttpServer::Impl::read_body_and_answer(const httplib::Request& req, httplib::Response& res,
+                                            const httplib::ContentReader& reader) {
+  RequestContext& t = t_request;
+  const Route* route = t.post_route;
+  if (route == nullptr && !t.refusal) {  // not through pre_route: cannot happen, but never serve unchecked
+    send_and_close(req, res, not_found(req.path));
+    return;
+  }
+  const std::size_t limit = route ? route->max_body_bytes : 0;
+  std::string body;
+  bool over_limit = false;
+  bool complete = true;
+  if (has_body(req)) {
+    bool valid = true;
+    if (const auto length = declared_length(req, valid); route && length) body.reserve(*length);
+    // A chunked body declares no length: the limit is enforced while reading (httplib 0.11 does
+    // not bound chunked bodies itself). Past the limit the body is drained, not kept.
+    std::size_t seen = 0;
+    complete = reader([&](const char* data, std::size_t n) {
+      seen += n;
+      if (seen > kMaxDrainBytes) return false;
+      if (t.refusal || over_limit) return true;
+      if (body.size() + n > limit) {
+        over_limit = true;
+        std::string().swap(body);
+        return true;
+      }
+      body.append(data, n);
+      return true;
+    });
+  }
+  api::Response r = t.refusal      ? std::move(*t.refusal)
+                    : over_limit   ? payload_too_large(std::nullopt, limit)
+                    : complete     ? route->handler(body)
+                                   : bad_request("the request body could not be read completely");
+  if (complete) send(req, res, std::move(r));
+  else send_and_close(req, res, std::move(r));
+}
+
+httplib::Server::HandlerResponse HttpServer::Impl::on_error_status(const httplib::Request& req, httplib::Response& res) {
+  if (t_request.active && t_request.answered) return httplib::Server::HandlerResponse::Unhandled;  // ours already
+  // A bare status from httplib: no route or file (404), unparsable HTTP (400), a URI over 8 KiB (414).
+  const int status = res.status;
+  send(req, res, status == 404 ? not_found(req.path) : http_error(status, max_body_bytes));
+  return httplib::Server::HandlerResponse::Handled;
+}
+
+void HttpServer::Impl::send(const httplib::Request& req, httplib::Response& res, api::Response r) {
+  t_request.answered = true;
+  skip_compression_if_small(req, r.body.size());
+  res.status = r.status;
+  res.headers.erase("Content-Type");
+  res.set_header("Content-Type", r.content_type);
+  res.body = std::move(r.body);  // no copy of large trajectories
+}
+
+// For a response given before the request body was read: the unread body is still on the
+// connection and would be parsed as the next request, so the connection ends with this response.
+// httplib 0.11 closes a connection when a content provider reports failure, after it has written
+// the whole body here.
+void HttpServer::Impl::send_and_close(const httplib::Request& req, httplib::Response& res, api::Response r) {
+  if (!has_body(req) || listener_closed) {  // when stopping, httplib ends the connection anyway
+    if (has_body(req)) res.set_header("Connection", "close");
+    send(req, res, std::move(r));
+    return;
+  }
+  t_request.answered = true;
+  res.status = r.status;
+  res.set_header("Connection", "close");
+  auto body = std::make_shared<std::string>(std::move(r.body));
+  const std::size_t size = body->size();
+  res.set_content_provider(size, r.content_type, [body](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+    sink.write(body->data() + offset, length);
+    return false;
   });
 }
+
+void HttpServer::Impl::before_write(const httplib::Request& req, httplib::Response& res) {
+  if (!t_request.active) begin_request(req);  // refused by httplib before routing (400, 414)
+  res.set_header("X-Request-Id", t_request.request_id);
+}
+
+void HttpServer::Impl::after_write(const httplib::Request& req, const httplib::Response& res) {
+  RequestContext& t = t_request;
+  if (!t.active) begin_request(req);
+  const std::int64_t ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t.start).count();
+  const std::uint64_t bytes = req.method == "HEAD" ? 0 : res.body.empty() ? res.content_length_ : res.body.size();
+  metrics->request_finished(t.route, Metrics::method_index(req.method), res.status, ns, bytes);
+  access_log(req, res.status, bytes, ns);
+  t.active = false;
+  t.answered = false;
+  t.post_route = nullptr;
+  t.refusal.reset();
+}
+
+void HttpServer::Impl::access_log(const httplib::Request& req, int status, std::uint64_t bytes, std::int64_t ns) const {
+  if (!log.logger || !log.logger->should_log(spdlog::level::info)) return;
+  constexpr std::size_t kMaxLoggedPath = 512;
+  LogLine line(log.format, "access");
+  line.field("method", req.method)
+      .field("path", std::string_view(req.path).substr(0, kMaxLoggedPath))
+      .field("status", status)
+      .field_fixed("duration_ms", static_cast<double>(ns) * 1e-6, 3)
+      .field("bytes", static_cast<unsigned long long>(bytes))
+      .field("request_id", t_request.request_id)
+      .field("remote", req.remote_addr);
+  log.logger->info(line.str());
+}
+
+HttpServer::HttpServer(ServerConfig config, std::vector<Route> routes, ServiceLog log)
+    : impl_(std::make_unique<Impl>(std::move(config), std::move(routes), std::move(log))) {}
 
 HttpServer::~HttpServer() { stop(); }
 
 bool HttpServer::bind() {
-  if (impl_->config.port == 0) {
-    impl_->bound_port = impl_->http.bind_to_any_port(impl_->config.host);
+  Impl& m = *impl_;
+  if (m.config.port == 0) {
+    m.bound_port = m.http.bind_to_any_port(m.config.host);
   } else {
-    impl_->bound_port = impl_->http.bind_to_port(impl_->config.host, impl_->config.port) ? impl_->config.port : -1;
+    m.bound_port = m.http.bind_to_port(m.config.host, m.config.port) ? m.config.port : -1;
   }
-  return impl_->bound_port > 0;
+  if (m.bound_port <= 0) return false;
+  // Linux lets listen() be called again on a listening socket to change its backlog.
+  if (::listen(m.http.listening_socket(), m.config.listen_backlog) != 0 && m.log.logger) {
+    m.log.logger->warn(LogLine(m.log.format, "listen_backlog_unchanged").field("backlog", m.config.listen_backlog).str());
+  }
+  return true;
 }
 
 int HttpServer::port() const { return impl_->bound_port; }
-bool HttpServer::serve() { return impl_->http.listen_after_bind(); }
-void HttpServer::stop() { impl_->http.stop(); }
+
+bool HttpServer::serve() {
+  Impl& m = *impl_;
+  m.serve_called = true;
+  bool ok = true;
+  if (!m.stop_requested) ok = m.http.listen_after_bind();
+  m.serve_returned = true;
+  return ok;
+}
+
+void HttpServer::begin_drain() {
+  impl_->ready = false;
+  impl_->metrics->set_ready(false);
+}
+
+void HttpServer::stop() {
+  Impl& m = *impl_;
+  begin_drain();
+  if (m.stop_requested.exchange(true)) return;
+  // httplib's stop() does nothing before listen_after_bind() has set is_running(): wait for that
+  // while serve() is on its way (serve() itself returns at once if it has not begun yet).
+  while (m.serve_called && !m.serve_returned && !m.http.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  m.listener_closed = true;
+  m.http.stop();
+}
+
 bool HttpServer::is_running() const { return impl_->http.is_running(); }
+bool HttpServer::is_ready() const { return impl_->ready; }
+const Metrics& HttpServer::metrics() const { return *impl_->metrics; }
+
+void HttpServer::log_startup() const {
+  const Impl& m = *impl_;
+  if (!m.log.logger) return;
+  LogLine line(m.log.format, "listening");
+  line.field("version", m.config.version)
+      .field("address", "http://" + m.config.host + ":" + std::to_string(m.bound_port))
+      .field("host", m.config.host)
+      .field("port", m.bound_port)
+      .field("threads", m.config.threads)
+      .field("web_root", m.config.web_root.empty() ? std::string_view("none") : std::string_view(m.config.web_root))
+      .field("max_body_bytes", static_cast<unsigned long long>(m.max_body_bytes))
+      .field("max_json_depth", api::kMaxJsonDepth)
+      .field("max_samples", api::kMaxSamples)
+      .field("max_legs", kValidRange.max_legs)
+      .field("keep_alive_max_requests", m.config.keep_alive_max_requests);
+  m.log.logger->info(line.str());
+}
 
 }  // namespace heave::server

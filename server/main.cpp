@@ -2,11 +2,17 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
+#include <atomic>
+#include <chrono>
 #include <thread>
 
 #include "cli_commands.hpp"
 #include "heave/api/handlers.hpp"
+#include "heave/api/limits.hpp"
+#include "heave/limits.hpp"
 #include "http_server.hpp"
+#include "log.hpp"
+#include "routes.hpp"
 
 #ifndef HEAVE_VERSION
 #define HEAVE_VERSION "0.0.0"
@@ -14,31 +20,52 @@
 
 namespace {
 
-// Serves until SIGTERM or SIGINT, which a dedicated thread receives with sigwait: stop() is then
-// called outside any signal handler, and in-flight requests finish.
-int serve(const heave::server::ServerConfig& config) {
+struct ServeOptions {
+  heave::server::ServerConfig server;
+  std::string log_level = "info";
+  std::string log_format = "text";
+  double drain_delay_s = 0;  // /readyz answers 503 this long before the listener closes
+};
+
+// Serves until SIGTERM or SIGINT, which a dedicated thread receives with sigwait: the shutdown then
+// runs outside any signal handler, and the requests in flight are answered before serve() returns.
+int serve(ServeOptions options) {
+  using namespace heave::server;
   sigset_t signals;
   sigemptyset(&signals);
   sigaddset(&signals, SIGTERM);
   sigaddset(&signals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);  // inherited by every thread started below
 
-  heave::server::HttpServer server(config);
+  const LogFormat format = parse_log_format(options.log_format).value_or(LogFormat::Text);
+  const ServiceLog log{make_logger(format, parse_log_level(options.log_level).value_or(spdlog::level::info)), format};
+  options.server.version = HEAVE_VERSION;
+  HttpServer server(options.server, api_routes(), log);
   if (!server.bind()) {
-    std::cerr << "heave: cannot listen on " << config.host << ":" << config.port << '\n';
+    log.logger->error(LogLine(format, "bind_failed")
+                          .field("address", options.server.host + ":" + std::to_string(options.server.port))
+                          .str());
     return 1;
   }
+  std::atomic<bool> serving_ended{false};
   std::thread waiter([&] {
     int sig = 0;
     sigwait(&signals, &sig);
+    if (serving_ended) return;
+    log.logger->info(LogLine(format, "draining")
+                         .field("signal", sig == SIGTERM ? "SIGTERM" : "SIGINT")
+                         .field("drain_delay_s", options.drain_delay_s)
+                         .str());
+    server.begin_drain();
+    std::this_thread::sleep_for(std::chrono::duration<double>(options.drain_delay_s));
     server.stop();
   });
-  std::cerr << "heave " << HEAVE_VERSION << " listening on http://" << config.host << ":" << server.port() << '\n';
+  server.log_startup();
   const bool ok = server.serve();
-  if (waiter.joinable()) {
-    pthread_kill(waiter.native_handle(), SIGTERM);  // wakes the waiter if serving ended otherwise
-    waiter.join();
-  }
+  serving_ended = true;
+  pthread_kill(waiter.native_handle(), SIGTERM);  // wakes the waiter if serving ended otherwise
+  waiter.join();
+  log.logger->info(LogLine(format, "stopped").field("clean", ok ? "true" : "false").str());
   return ok ? 0 : 1;
 }
 
@@ -48,6 +75,7 @@ int main(int argc, char** argv) {
   CLI::App app{"heave: time-optimal depth changes for underwater vehicles, and how well a robust "
                "controller flies them"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("heave ") + HEAVE_VERSION);
   app.fallthrough();
   bool pretty = false;
   app.add_flag("--pretty", pretty, "Indent JSON output");
@@ -61,16 +89,33 @@ int main(int argc, char** argv) {
   document("plan", "Plan the time-optimal depth change of a request (POST /api/v1/plan)", heave::api::handle_plan);
   document("schedule", "Plan a multi-leg depth schedule (POST /api/v1/schedule)", heave::api::handle_schedule);
 
-  heave::server::ServerConfig config;
+  ServeOptions serve_options;
+  heave::server::ServerConfig& config = serve_options.server;
   CLI::App* serve_cmd = app.add_subcommand("serve", "Serve the REST API and the web page");
   serve_cmd->add_option("--host", config.host, "Address to listen on")->envname("HEAVE_HOST")->capture_default_str();
   serve_cmd->add_option("--port", config.port, "Port (0: any free port)")
       ->envname("HEAVE_PORT")->check(CLI::Range(0, 65535))->capture_default_str();
-  serve_cmd->add_option("--threads", config.threads, "Worker threads")
-      ->envname("HEAVE_THREADS")->check(CLI::Range(1, 256))->capture_default_str();
+  serve_cmd->add_option("--threads", config.threads,
+                        "Worker threads; each serves one connection at a time, so at least the number of "
+                        "concurrent keep-alive clients")
+      ->envname("HEAVE_THREADS")->check(CLI::Range(1, 1024))->capture_default_str();
   serve_cmd->add_option("--web-root", config.web_root, "Directory of the built web page, served at /")
       ->envname("HEAVE_WEB_ROOT")->check(CLI::ExistingDirectory);
-  serve_cmd->callback([&] { std::exit(serve(config)); });
+  serve_cmd->add_option("--log-level", serve_options.log_level,
+                        "Least severe log level written; access lines are info")
+      ->envname("HEAVE_LOG_LEVEL")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
+      ->capture_default_str();
+  serve_cmd->add_option("--log-format", serve_options.log_format, "Log lines as text (key=value) or JSON")
+      ->envname("HEAVE_LOG_FORMAT")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
+  serve_cmd->add_option("--drain-delay", serve_options.drain_delay_s,
+                        "Seconds between SIGTERM and closing the listener, while /readyz answers 503")
+      ->envname("HEAVE_DRAIN_DELAY")->check(CLI::Range(0.0, 300.0))->capture_default_str();
+  serve_cmd->footer("Every option can also be given by the environment variable shown (Env:...). "
+                    "Limits: request body " + std::to_string(heave::api::kMaxBodyBytes) + " bytes, JSON nesting " +
+                    std::to_string(heave::api::kMaxJsonDepth) + ", " + std::to_string(heave::api::kMaxSamples) +
+                    " samples, " + std::to_string(heave::kValidRange.max_legs) + " legs.");
+  serve_cmd->callback([&] { std::exit(serve(serve_options)); });
 
   app.add_subcommand("vehicles", "List the vehicle presets (GET /api/v1/vehicles)")->callback([&] {
     std::exit(heave::cli::print_response(heave::api::handle_vehicles(), pretty));

@@ -36,3 +36,4 @@ target_link_libraries(heave_cli_tests PRIVATE heave_test_support heave_warnings 
 target_compile_definitions(heave_cli_tests PRIVATE HEAVE_BINARY="$<TARGET_FILE:heave>")
 add_dependencies(heave_cli_tests heave)
 gtest_discover_tests(heave_cli_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(server)

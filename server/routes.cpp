@@ -1,0 +1,16 @@
+#include "routes.hpp"
+
+namespace heave::server {
+
+// Adding an endpoint is one line here (and its operation in api/openapi.json, which the tests
+// enforce): limits, metrics, the access log and problem documents apply to it automatically.
+std::vector<Route> api_routes() {
+  return {
+      post("/api/v1/plan", api::handle_plan),
+      post("/api/v1/schedule", api::handle_schedule),
+      get("/api/v1/vehicles", api::handle_vehicles),
+      get("/api/v1/openapi.json", api::handle_openapi),
+  };
+}
+
+}  // namespace heave::server
