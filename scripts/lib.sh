@@ -25,6 +25,12 @@ apt_ensure() {
   fi
 }
 
+# Node.js and npm for tools/openapi: any node >= 18.17 (Debian 12 ships 18.19); installed from
+# Debian only when missing, so a node already installed otherwise is kept.
+heave_ensure_node() {
+  if ! command -v node >/dev/null || ! command -v npm >/dev/null; then apt_ensure nodejs npm; fi
+}
+
 heave_configure_and_build() {
   cmake -S "$HEAVE_ROOT" -B "$HEAVE_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DHEAVE_WERROR=ON "$@" >/dev/null
   cmake --build "$HEAVE_BUILD" -j "$(nproc)"

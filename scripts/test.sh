@@ -5,4 +5,5 @@ source "$(dirname "$0")/lib.sh"
 apt_ensure "${HEAVE_BUILD_PACKAGES[@]}"
 heave_configure_and_build
 (cd "$HEAVE_BUILD" && ctest --output-on-failure -j "$(nproc)" --timeout 600)
+"$HEAVE_ROOT/scripts/test_openapi.sh"
 echo "heave: all tests passed"

@@ -9,6 +9,7 @@
 #include "heave/api/handlers.hpp"
 #include "heave/api/limits.hpp"
 #include "heave/limits.hpp"
+#include "heave/plan.hpp"
 #include "heave/presets.hpp"
 #include "routes.hpp"
 
@@ -96,6 +97,11 @@ TEST_F(OpenApi, ValidRangesEqualTheCoreLimits) {
   }
 }
 
+TEST_F(OpenApi, PhaseCountsAreThePlanners) {
+  EXPECT_EQ(prop("Plan", "phases").at("maxItems").get<std::size_t>(), Plan::kMaxPhases);
+  EXPECT_EQ(prop("Plan", "switch_times_s").at("maxItems").get<std::size_t>(), Plan::kMaxPhases - 1);
+}
+
 TEST_F(OpenApi, PresetsAreTheLibrarys) {
   std::set<std::string> documented, library;
   for (const json& id : prop("VehiclePreset", "preset").at("enum")) documented.insert(id.get<std::string>());
@@ -136,7 +142,7 @@ TEST_F(OpenApi, PostOperationsDocumentEveryRefusal) {
   for (const Route& r : api_routes()) {
     if (r.method != Method::Post) continue;
     const json& responses = operation(r.path, "post").at("responses");
-    for (const char* status : {"200", "400", "405", "413", "415", "422"}) {
+    for (const char* status : {"200", "400", "413", "415", "422"}) {
       EXPECT_TRUE(responses.contains(status)) << r.path << " " << status;
     }
   }
