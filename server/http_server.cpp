@@ -225,8 +225,21 @@ void HttpServer::Impl::configure_http() {
   s.Delete(".*", with_body);
   s.set_error_handler(httplib::Server::HandlerWithResponse(
       [this](const httplib::Request& req, httplib::Response& res) { return on_error_status(req, res); }));
-  s.set_exception_handler([this](const httplib::Request& req, httplib::Response& res, std::exception_ptr) {
+  s.set_exception_handler([this](const httplib::Request& req, httplib::Response& res, std::exception_ptr error) {
     send(req, res, internal_error());
+    if (!log.logger) return;
+    std::string what = "unknown exception";
+    try {
+      std::rethrow_exception(error);
+    } catch (const std::exception& e) {
+      what = e.what();
+    } catch (...) {
+    }
+    log.logger->error(LogLine(log.format, "handler_exception")
+                          .field("path", req.path)
+                          .field("request_id", t_request.request_id)
+                          .field("what", what)
+                          .str());
   });
   s.set_post_routing_handler([this](const httplib::Request& req, httplib::Response& res) { before_write(req, res); });
   s.set_logger([this](const httplib::Request& req, const httplib::Response& res) { after_write(req, res); });

@@ -221,3 +221,28 @@ TEST_F(Errors, HostileInputsNeverGive500) {
 
 }  // namespace
 }  // namespace heave::server::test
+
+namespace heave::server::test {
+namespace {
+
+TEST(HandlerFailures, AThrowingHandlerGivesA500ProblemAndAnErrorLine) {
+  TestServerOptions options;
+  options.log_format = LogFormat::Json;
+  options.routes.push_back(post("/test/throws", [](std::string_view) -> api::Response { throw std::runtime_error("boom"); }));
+  TestServer server(std::move(options));
+  HttpClient client(server.port());
+  const json p = expect_problem(client.post("/test/throws", "{}"), 500);
+  EXPECT_EQ(p["type"], "urn:heave:problem:internal-error");
+  EXPECT_EQ(p["detail"].get<std::string>().find("boom"), std::string::npos);  // internals stay in the log
+  EXPECT_TRUE(eventually([&] {
+    for (const std::string& l : server.log_lines()) {
+      const json j = json::parse(l);
+      if (j["event"] == "handler_exception" && j["what"] == "boom" && j["level"] == "error") return true;
+    }
+    return false;
+  }));
+  EXPECT_EQ(client.get("/healthz").status, 200);
+}
+
+}  // namespace
+}  // namespace heave::server::test
