@@ -8,6 +8,7 @@ find_package(spdlog REQUIRED)
 
 # The HTTP service. Only http_server.cpp includes httplib.h.
 add_library(heave_http STATIC
+  buffered_sink.cpp
   http_headers.cpp
   http_server.cpp
   log.cpp

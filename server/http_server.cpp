@@ -496,6 +496,7 @@ void HttpServer::log_startup() const {
       .field("max_legs", kValidRange.max_legs)
       .field("keep_alive_max_requests", m.config.keep_alive_max_requests);
   m.log.logger->info(line.str());
+  m.log.logger->flush();  // whoever waits for the server to listen reads this line
 }
 
 }  // namespace heave::server

@@ -1,6 +1,8 @@
 #include "log.hpp"
 
-#include <spdlog/sinks/stdout_sinks.h>
+#include <unistd.h>
+
+#include "buffered_sink.hpp"
 
 #include <charconv>
 #include <cstdio>
@@ -73,13 +75,13 @@ std::optional<spdlog::level::level_enum> parse_log_level(std::string_view name) 
 }
 
 std::shared_ptr<spdlog::logger> make_logger(LogFormat format, spdlog::level::level_enum level, spdlog::sink_ptr sink) {
-  if (!sink) sink = std::make_shared<spdlog::sinks::stderr_sink_mt>();
+  if (!sink) sink = std::make_shared<BufferedFdSink>(STDERR_FILENO);
   auto logger = std::make_shared<spdlog::logger>("heave", std::move(sink));
   logger->set_pattern(format == LogFormat::Json ? R"({"time":"%Y-%m-%dT%H:%M:%S.%fZ","level":"%l",%v})"
                                                 : "%Y-%m-%dT%H:%M:%S.%fZ %l %v",
                       spdlog::pattern_time_type::utc);
   logger->set_level(level);
-  logger->flush_on(spdlog::level::trace);  // one line per write: nothing lost when the process is killed
+  logger->flush_on(spdlog::level::warn);  // problems are written at once; access lines in batches
   return logger;
 }
 

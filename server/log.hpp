@@ -16,7 +16,7 @@ enum class LogFormat { Text, Json };
 std::optional<LogFormat> parse_log_format(std::string_view name);   // "text" or "json"
 std::optional<spdlog::level::level_enum> parse_log_level(std::string_view name);  // trace ... off
 
-// A logger writing to `sink` (standard error when null) in `format`, with UTC timestamps.
+// A logger writing to `sink` (standard error, batched, when null) in `format`, with UTC timestamps.
 std::shared_ptr<spdlog::logger> make_logger(LogFormat format, spdlog::level::level_enum level,
                                             spdlog::sink_ptr sink = nullptr);
 

@@ -56,6 +56,7 @@ int serve(ServeOptions options) {
                          .field("signal", sig == SIGTERM ? "SIGTERM" : "SIGINT")
                          .field("drain_delay_s", options.drain_delay_s)
                          .str());
+    log.logger->flush();
     server.begin_drain();
     std::this_thread::sleep_for(std::chrono::duration<double>(options.drain_delay_s));
     server.stop();
@@ -66,6 +67,7 @@ int serve(ServeOptions options) {
   pthread_kill(waiter.native_handle(), SIGTERM);  // wakes the waiter if serving ended otherwise
   waiter.join();
   log.logger->info(LogLine(format, "stopped").field("clean", ok ? "true" : "false").str());
+  log.logger->flush();
   return ok ? 0 : 1;
 }
 

@@ -9,6 +9,7 @@ add_executable(heave_server_tests
   endpoints_test.cpp
   errors_test.cpp
   headers_test.cpp
+  log_test.cpp
   observability_test.cpp
   openapi_contract_test.cpp
   shutdown_test.cpp

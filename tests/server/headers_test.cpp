@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include "http_headers.hpp"
-#include "log.hpp"
 
 namespace heave::server {
 namespace {
@@ -49,27 +48,6 @@ TEST(RequestIds, GeneratedAre32HexDigitsAndDistinct) {
   EXPECT_NE(a, b);
   EXPECT_EQ(a.substr(0, 16), b.substr(0, 16));  // the process prefix
   EXPECT_TRUE(is_sane_request_id(a));
-}
-
-TEST(LogLines, TextQuotesValuesThatNeedIt) {
-  const std::string s = LogLine(LogFormat::Text, "access").field("path", "/a b").field("n", 3).field("id", "x1").str();
-  EXPECT_EQ(s, R"(access path="/a b" n=3 id=x1)");
-  EXPECT_EQ(LogLine(LogFormat::Text, "e").field("v", "a\nb").str(), R"(e v="a\nb")");
-  EXPECT_EQ(LogLine(LogFormat::Text, "e").field("empty", "").str(), R"(e empty="")");
-}
-
-TEST(LogLines, JsonMembersAreEscaped) {
-  const std::string s = LogLine(LogFormat::Json, "access").field("path", "/\"\\\x01").field_fixed("ms", 0.41199, 3).str();
-  EXPECT_EQ(s, R"("event":"access","path":"/\"\\\u0001","ms":0.412)");
-}
-
-TEST(LogOptions, ParseNames) {
-  EXPECT_EQ(parse_log_format("json"), LogFormat::Json);
-  EXPECT_FALSE(parse_log_format("xml"));
-  EXPECT_EQ(parse_log_level("warn"), spdlog::level::warn);
-  EXPECT_EQ(parse_log_level("error"), spdlog::level::err);
-  EXPECT_EQ(parse_log_level("off"), spdlog::level::off);
-  EXPECT_FALSE(parse_log_level("loud"));
 }
 
 }  // namespace
