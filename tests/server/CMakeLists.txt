@@ -18,6 +18,6 @@ add_executable(heave_server_tests
 )
 target_link_libraries(heave_server_tests PRIVATE heave_http heave_test_http_client heave_test_support heave_warnings
   nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(heave_server_tests PRIVATE HEAVE_BINARY="$<TARGET_FILE:heave>")
+target_compile_definitions(heave_server_tests PRIVATE HEAVE_BINARY="$<TARGET_FILE:heave>" HEAVE_VERSION="${PROJECT_VERSION}")
 add_dependencies(heave_server_tests heave)
 gtest_discover_tests(heave_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

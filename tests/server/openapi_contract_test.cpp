@@ -40,7 +40,7 @@ class OpenApi : public ::testing::Test {
 
 TEST_F(OpenApi, IsOpenApi31WithTheBuildsVersion) {
   EXPECT_EQ(doc["openapi"], "3.1.0");
-  EXPECT_EQ(doc["info"]["version"], "0.1.0");
+  EXPECT_EQ(doc["info"]["version"], HEAVE_VERSION);  // the project version (CMakeLists.txt)
   EXPECT_EQ(doc["jsonSchemaDialect"], "https://json-schema.org/draft/2020-12/schema");
 }
 

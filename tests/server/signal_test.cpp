@@ -135,5 +135,42 @@ TEST(Signals, ABusyPortExitsOne) {
   EXPECT_EQ(WEXITSTATUS(status), 1);
 }
 
+// Standard output and error of a shell command.
+std::string shell_output(const std::string& command) {
+  std::string out;
+  if (FILE* p = ::popen((command + " 2>&1").c_str(), "r")) {
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+    ::pclose(p);
+  }
+  return out;
+}
+
+std::string heave_output(const std::string& args) { return shell_output(std::string(HEAVE_BINARY) + " " + args); }
+
+TEST(Options, ServeHelpNamesEveryEnvironmentVariable) {
+  const std::string help = heave_output("serve --help");
+  for (const char* var : {"HEAVE_HOST", "HEAVE_PORT", "HEAVE_THREADS", "HEAVE_WEB_ROOT", "HEAVE_LOG_LEVEL",
+                          "HEAVE_LOG_FORMAT", "HEAVE_DRAIN_DELAY"}) {
+    EXPECT_NE(help.find(std::string("(Env:") + var + ")"), std::string::npos) << var << "\n" << help;
+  }
+  EXPECT_NE(help.find("1048576 bytes"), std::string::npos);
+  EXPECT_EQ(heave_output("--version"), std::string("heave ") + HEAVE_VERSION + "\n");
+}
+
+TEST(Options, EnvironmentVariablesConfigureTheServer) {
+  // Refused values prove the variables are read: a log format that does not exist, a busy port.
+  EXPECT_NE(shell_output("HEAVE_LOG_FORMAT=xml " + std::string(HEAVE_BINARY) + " serve").find("--log-format"),
+            std::string::npos);
+  ServeProcess first;
+  ASSERT_GT(first.port(), 0);
+  const std::string busy = "HEAVE_PORT=" + std::to_string(first.port()) + " HEAVE_LOG_FORMAT=json " + HEAVE_BINARY + " serve";
+  const std::string out = shell_output(busy);
+  EXPECT_NE(out.find(R"("event":"bind_failed")"), std::string::npos) << out;
+  std::string address = "127.0.0.1:";
+  address += std::to_string(first.port());
+  EXPECT_NE(out.find(address), std::string::npos) << out;
+}
+
 }  // namespace
 }  // namespace heave::server::test

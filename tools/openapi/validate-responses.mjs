@@ -1,8 +1,10 @@
 // Validates real responses of `heave serve` against api/openapi.json with a JSON Schema 2020-12
 // validator (ajv), so that the document cannot drift from the service:
 //   - starts the heave binary on an ephemeral port of 127.0.0.1 (its JSON startup line names the port),
-//   - sends every request example of the document and a list of cases covering every documented
-//     status, plus the transport's own refusals (404, 405),
+//   - sends every request example of the document, the refusals every POST operation shares (400,
+//     413, 415, 422, 405 for GET), and a list of cases for the limits and the other endpoints, plus
+//     the transport's own refusals (404, 405): documenting a new POST endpoint with an example
+//     covers it,
 //   - validates each response body against the schema of its operation, status and media type (or
 //     the Problem schema for paths and methods the document has no operation for), and each
 //     X-Request-Id header against its pattern,
@@ -86,29 +88,35 @@ const schedule = (legs) => ({
 const json = (value) => ({ body: JSON.stringify(value), type: 'application/json' });
 const limits = doc.info['x-heave-limits'];
 const cases = [];
+// Every POST operation: its request examples (200) and the refusals every POST route shares, so
+// that a new endpoint is covered by documenting it.
 for (const [path, item] of Object.entries(doc.paths)) {
-  const body = item.post?.requestBody?.content?.['application/json'];
+  if (!item.post) continue;
+  const body = item.post.requestBody?.content?.['application/json'];
   for (const [name, ex] of Object.entries(body?.examples ?? {})) {
     cases.push({ name: `example ${name}`, method: 'POST', path, ...json(ex.value), status: 200, requestSchema: body.schema });
   }
+  cases.push(
+    { name: 'malformed JSON', method: 'POST', path, body: '{"vehicle":', type: 'application/json', status: 400 },
+    { name: 'nested too deep', method: 'POST', path, body: `{"a":${'['.repeat(40)}${']'.repeat(40)}}`, type: 'application/json', status: 400 },
+    { name: 'unknown field', method: 'POST', path, ...json({ no_such_field: 1 }), status: 422 },
+    { name: 'body over the limit', method: 'POST', path, body: ' '.repeat(limits.max_body_bytes + 1), type: 'application/json', status: 413 },
+    { name: 'as text/plain', method: 'POST', path, body: '{}', type: 'text/plain', status: 415 },
+    { name: 'without Content-Type', method: 'POST', path, body: '{}', type: null, status: 415 },
+    { name: 'compressed', method: 'POST', path, body: '{}', type: 'application/json', headers: { 'Content-Encoding': 'gzip' }, status: 415 },
+    { name: 'GET on a POST route', method: 'GET', path, status: 405 },
+  );
 }
 cases.push(
   { name: 'plan at the sample limit', method: 'POST', path: '/api/v1/plan', ...json({ ...plan, samples: limits.max_samples }), status: 200 },
   { name: 'plan without samples', method: 'POST', path: '/api/v1/plan', ...json({ ...plan, samples: 0, max_speed_m_s: 0.3 }), status: 200 },
   { name: 'plan with charset', method: 'POST', path: '/api/v1/plan', body: JSON.stringify(plan), type: 'application/json; charset=utf-8', status: 200 },
-  { name: 'plan malformed', method: 'POST', path: '/api/v1/plan', body: '{"vehicle":', type: 'application/json', status: 400 },
-  { name: 'plan nested too deep', method: 'POST', path: '/api/v1/plan', body: `{"a":${'['.repeat(40)}${']'.repeat(40)}}`, type: 'application/json', status: 400 },
   { name: 'plan invalid values', method: 'POST', path: '/api/v1/plan', ...json({ ...plan, thrust: { min_n: 8, max_n: 30 } }), status: 422 },
   { name: 'plan many invalid fields', method: 'POST', path: '/api/v1/plan', ...json({ vehicle: { inertia_kg: -1 }, thrust: 3, samples: 1, extra: true }), status: 422 },
   { name: 'plan over the sample limit', method: 'POST', path: '/api/v1/plan', ...json({ ...plan, samples: limits.max_samples + 1 }), status: 422 },
-  { name: 'plan body over the limit', method: 'POST', path: '/api/v1/plan', body: ' '.repeat(limits.max_body_bytes + 1), type: 'application/json', status: 413 },
-  { name: 'plan as text/plain', method: 'POST', path: '/api/v1/plan', body: JSON.stringify(plan), type: 'text/plain', status: 415 },
-  { name: 'plan without Content-Type', method: 'POST', path: '/api/v1/plan', body: JSON.stringify(plan), type: null, status: 415 },
   { name: 'schedule at the leg limit', method: 'POST', path: '/api/v1/schedule', ...json(schedule(limits.max_legs)), status: 200 },
   { name: 'schedule over the leg limit', method: 'POST', path: '/api/v1/schedule', ...json(schedule(limits.max_legs + 1)), status: 422 },
-  { name: 'schedule malformed', method: 'POST', path: '/api/v1/schedule', body: '[1,', type: 'application/json', status: 400 },
-  { name: 'schedule body over the limit', method: 'POST', path: '/api/v1/schedule', body: ' '.repeat(limits.max_body_bytes + 10), type: 'application/json', status: 413 },
-  { name: 'schedule compressed', method: 'POST', path: '/api/v1/schedule', body: '{}', type: 'application/json', headers: { 'Content-Encoding': 'gzip' }, status: 415 },
+  { name: 'schedule not an object', method: 'POST', path: '/api/v1/schedule', body: '[1,2]', type: 'application/json', status: 422 },
   { name: 'vehicles', method: 'GET', path: '/api/v1/vehicles', status: 200 },
   { name: 'openapi', method: 'GET', path: '/api/v1/openapi.json', status: 200 },
   { name: 'healthz', method: 'GET', path: '/healthz', status: 200 },
@@ -116,7 +124,6 @@ cases.push(
   { name: 'metrics', method: 'GET', path: '/metrics', status: 200 },
   { name: 'unknown path', method: 'GET', path: '/api/v1/nothing', status: 404 },
   { name: 'unknown POST path', method: 'POST', path: '/api/v2/plan', ...json(plan), status: 404 },
-  { name: 'GET on a POST route', method: 'GET', path: '/api/v1/plan', status: 405 },
   { name: 'DELETE on a POST route', method: 'DELETE', path: '/api/v1/schedule', status: 405 },
   { name: 'POST on a GET route', method: 'POST', path: '/api/v1/vehicles', ...json({}), status: 405 },
   { name: 'client request id', method: 'GET', path: '/healthz', headers: { 'X-Request-Id': 'planner-7:run.3' }, status: 200, requestId: 'planner-7:run.3' },
