@@ -31,6 +31,14 @@ int count_responses(const std::string& raw) {
   return n;
 }
 
+// The whole response (head and Content-Length body) has arrived.
+bool response_complete(const std::string& r) {
+  const std::size_t head_end = r.find("\r\n\r\n");
+  const std::size_t at = r.find("Content-Length: ");
+  if (head_end == std::string::npos || at == std::string::npos) return false;
+  return r.size() >= head_end + 4 + std::stoul(r.substr(at + 16));
+}
+
 class Errors : public ::testing::Test {
  protected:
   TestServer server;
@@ -127,7 +135,9 @@ TEST_F(Errors, ChunkedBodiesOverTheLimitAre413) {
   const std::string request = "POST /api/v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
                               "Transfer-Encoding: chunked\r\n\r\n" +
                               std::string(chunk_head) + std::string(size, ' ') + "\r\n0\r\n\r\n";
-  const std::string raw = raw_exchange(server.port(), request);
+  RawConnection c(server.port());
+  c.send(request);
+  const std::string raw = c.receive(3000, response_complete);
   EXPECT_EQ(raw.rfind("HTTP/1.1 413 ", 0), 0u) << raw.substr(0, 200);
   EXPECT_NE(raw.find(std::to_string(api::kMaxBodyBytes)), std::string::npos);
 }
@@ -142,14 +152,6 @@ TEST_F(Errors, ChunkedBodiesWithinTheLimitAreServed) {
   const std::string raw = raw_exchange(server.port(), request);
   EXPECT_EQ(raw.rfind("HTTP/1.1 200 ", 0), 0u) << raw.substr(0, 200);
   EXPECT_NE(raw.find("\"duration_s\""), std::string::npos);
-}
-
-// The whole response (head and Content-Length body) has arrived.
-bool response_complete(const std::string& r) {
-  const std::size_t head_end = r.find("\r\n\r\n");
-  const std::size_t at = r.find("Content-Length: ");
-  if (head_end == std::string::npos || at == std::string::npos) return false;
-  return r.size() >= head_end + 4 + std::stoul(r.substr(at + 16));
 }
 
 TEST_F(Errors, ARefusedBodyIsDrainedNeverParsedAsTheNextRequest) {
@@ -191,7 +193,9 @@ TEST_F(Errors, KeepAliveGoesOnAfterARefusal) {
 }
 
 TEST_F(Errors, BrokenHttpIs400AsAProblem) {
-  const std::string raw = raw_exchange(server.port(), "BREW /pot HTTP/1.1\r\n\r\n");
+  RawConnection c(server.port());
+  c.send("BREW /pot HTTP/1.1\r\n\r\n");
+  const std::string raw = c.receive(3000, response_complete);
   EXPECT_EQ(raw.rfind("HTTP/1.1 400 ", 0), 0u) << raw;
   EXPECT_NE(raw.find("application/problem+json"), std::string::npos);
   EXPECT_NE(raw.find("X-Request-Id: "), std::string::npos);

@@ -43,6 +43,7 @@ struct HttpClient::Impl {
   httplib::Client client;
   Impl(const std::string& host, int port) : client(host, port) {
     client.set_keep_alive(true);
+    client.set_tcp_nodelay(true);  // else Nagle holds the body behind the headers for a delayed ACK (40 ms)
     client.set_read_timeout(10, 0);
     client.set_connection_timeout(5, 0);
   }
