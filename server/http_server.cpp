@@ -11,6 +11,7 @@
 #include <charconv>
 #include <chrono>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 #include <unordered_map>
 
@@ -175,7 +176,9 @@ void HttpServer::Impl::index_routes() {
       e.label = static_cast<int>(labels.size());
       labels.push_back(route.path);
     }
-    (route.method == Method::Get ? e.get : e.post) = &route;
+    const Route*& slot = route.method == Method::Get ? e.get : e.post;
+    if (slot != nullptr) throw std::invalid_argument("two routes for the same method and path: " + route.path);
+    slot = &route;
     if (route.method == Method::Post) max_body_bytes = std::max(max_body_bytes, route.max_body_bytes);
   }
   for (auto& [path, e] : paths) {

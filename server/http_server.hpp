@@ -31,7 +31,8 @@ struct ServiceLog {
 
 class HttpServer {
  public:
-  // Serves `routes` (normally api_routes()) plus /healthz, /readyz and /metrics.
+  // Serves `routes` (normally api_routes()) plus /healthz, /readyz and /metrics. Two routes with the
+  // same method and path throw std::invalid_argument.
   HttpServer(ServerConfig config, std::vector<Route> routes, ServiceLog log = {});
   ~HttpServer();
   HttpServer(const HttpServer&) = delete;

@@ -65,6 +65,14 @@ TEST(Shutdown, StopTwiceAndDestroyIsHarmless) {
   EXPECT_TRUE(server.stop());
 }
 
+TEST(Routes, TheSameMethodAndPathTwiceIsRefused) {
+  std::vector<Route> routes = api_routes();
+  routes.push_back(post("/api/v1/plan", api::handle_plan));
+  EXPECT_THROW(HttpServer(ServerConfig{}, routes), std::invalid_argument);
+  std::vector<Route> healthz = {get("/healthz", [] { return api::Response{}; })};  // clashes with the server's own
+  EXPECT_THROW(HttpServer(ServerConfig{}, healthz), std::invalid_argument);
+}
+
 TEST(Shutdown, BindFailsOnAPortInUse) {
   TestServer first;
   ServerConfig config;
