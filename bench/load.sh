@@ -6,7 +6,7 @@
 #   HEAVE_BENCH_LOG_LEVEL=warn bench/load.sh     without the access log
 # Prints a markdown table (requests/s, p50, p99) for docs/performance.md.
 source "$(dirname "$0")/../scripts/lib.sh"
-apt_ensure wrk nginx
+apt_ensure wrk nginx curl
 [ -x "$HEAVE_BUILD/server/heave" ] || heave_configure_and_build
 
 DURATION="${HEAVE_BENCH_DURATION:-10}"
