@@ -23,8 +23,9 @@ struct Route {
 };
 
 // POST with a JSON body: the handler signature of every api endpoint.
-inline Route post(std::string path, api::Response (*handler)(std::string_view)) {
-  return {Method::Post, std::move(path), handler, api::kMaxBodyBytes};
+inline Route post(std::string path, api::Response (*handler)(std::string_view),
+                  std::size_t max_body_bytes = api::kMaxBodyBytes) {
+  return {Method::Post, std::move(path), handler, max_body_bytes};
 }
 
 // GET without a body.
