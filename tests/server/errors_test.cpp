@@ -250,3 +250,22 @@ TEST(HandlerFailures, AThrowingHandlerGivesA500ProblemAndAnErrorLine) {
 
 }  // namespace
 }  // namespace heave::server::test
+
+namespace heave::server::test {
+namespace {
+
+TEST(RouteLimits, ARouteMayHaveItsOwnBodyLimit) {
+  TestServerOptions options;
+  options.routes.push_back(post("/test/small", [](std::string_view body) {
+    return api::Response{200, "application/json", std::to_string(body.size())};
+  }, 100));
+  TestServer server(std::move(options));
+  HttpClient client(server.port());
+  EXPECT_EQ(client.post("/test/small", std::string(100, ' ')).body, "100");
+  const json p = expect_problem(client.post("/test/small", std::string(101, ' ')), 413);
+  EXPECT_NE(p["detail"].get<std::string>().find("the limit is 100 bytes"), std::string::npos);
+  EXPECT_EQ(client.post("/api/v1/plan", std::string(101, ' ')).status, 400);  // others keep theirs
+}
+
+}  // namespace
+}  // namespace heave::server::test
