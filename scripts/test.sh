@@ -8,4 +8,5 @@ heave_configure_and_build
 "$HEAVE_ROOT/scripts/test_web.sh"
 "$HEAVE_ROOT/scripts/test_robustness.sh"
 "$HEAVE_ROOT/scripts/test_deploy.sh"
+"$HEAVE_ROOT/scripts/test_openapi.sh"
 echo "heave: all tests passed"
