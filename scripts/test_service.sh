@@ -5,7 +5,7 @@
 #   HEAVE_SOAK_SECONDS (default 60), HEAVE_SOAK_CONCURRENCY (default 32)
 source "$(dirname "$0")/lib.sh"
 [ -x "$HEAVE_BUILD/server/heave" ] || heave_configure_and_build
-if ! command -v node >/dev/null 2>&1; then apt_ensure "${HEAVE_WEB_PACKAGES[@]}"; fi
+heave_ensure_node
 
 log="$(mktemp)"
 "$HEAVE_BUILD/server/heave" serve --host 127.0.0.1 --port 0 2>"$log" &
