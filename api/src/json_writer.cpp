@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 
 namespace heave::api {
 
@@ -49,15 +50,32 @@ JsonWriter& JsonWriter::key(std::string_view k) {
   return *this;
 }
 
-void JsonWriter::number(double v) {
+namespace {
+
+// Writes v at p (room for 32 characters) and returns the end. Whole numbers below 1e5 in magnitude
+// (thrust bounds, zeros, counts) take the integer path, about ten times cheaper than the shortest
+// round-trip form of std::to_chars and identical to it for them.
+char* write_number(char* p, double v) {
   if (!std::isfinite(v)) {
-    out_.append("null");
-    return;
+    std::memcpy(p, "null", 4);
+    return p + 4;
   }
-  if (v == 0) v = 0;  // no "-0"
+  if (v == 0) {  // also -0: no "-0"
+    *p = '0';
+    return p + 1;
+  }
+  if (std::abs(v) < 1e5) {
+    const auto i = static_cast<long>(v);
+    if (static_cast<double>(i) == v) return std::to_chars(p, p + 32, i).ptr;
+  }
+  return std::to_chars(p, p + 32, v).ptr;
+}
+
+}  // namespace
+
+void JsonWriter::number(double v) {
   char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  out_.append(buf, res.ptr);
+  out_.append(buf, write_number(buf, v));
 }
 
 JsonWriter& JsonWriter::value(double v) {
@@ -157,13 +175,16 @@ JsonWriter& JsonWriter::raw(std::string_view json) {
 
 JsonWriter& JsonWriter::numbers(std::span<const double> values) {
   begin_array();
-  out_.reserve(out_.size() + values.size() * 20);
-  bool first = true;
-  for (const double v : values) {
-    if (!first) out_.push_back(',');
-    first = false;
-    number(v);
+  // Written straight into the string's storage: at most 24 characters and a comma per number.
+  const std::size_t start = out_.size();
+  out_.resize(start + values.size() * 25);
+  char* const begin = out_.data() + start;
+  char* p = begin;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) *p++ = ',';
+    p = write_number(p, values[i]);
   }
+  out_.resize(start + static_cast<std::size_t>(p - begin));
   first_.back() = values.empty();
   return end_array();
 }
