@@ -22,6 +22,7 @@ add_executable(heave_core_tests
   core/simulation_test.cpp
   core/controllers_test.cpp
   core/monte_carlo_test.cpp
+  core/monte_carlo_bands_test.cpp
 )
 target_link_libraries(heave_core_tests PRIVATE heave_core heave_test_support heave_warnings
   nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <thread>
 
 #include "heave/limits.hpp"
@@ -21,8 +22,14 @@ HeaveModel truth(const MonteCarloConfig& c, double xa, double xb, double xn) {
   return {m.inertia * (1.0 + s.inertia * xa), m.drag * (1.0 + s.drag * xb), m.net_buoyancy + s.net_buoyancy * xn};
 }
 
+// A strict weak order with NaN above everything (+infinity included): std::sort needs one, and a NaN
+// compared with < is not.
+bool nan_last_less(double a, double b) { return a < b || (!std::isnan(a) && std::isnan(b)); }
+
+void sort_values(std::span<double> values) { std::sort(values.begin(), values.end(), nan_last_less); }
+
 // Linear interpolation between order statistics at rank p (n - 1); infinities stay infinite.
-double percentile(const std::vector<double>& sorted, double p) {
+double percentile(std::span<const double> sorted, double p) {
   const double rank = p * static_cast<double>(sorted.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(rank));
   const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
@@ -46,6 +53,10 @@ ConfigCheck validate(const Reference& reference, const MonteCarloConfig& c) {
   const SimulationLimits& lim = kSimulationLimits;
   if (!(c.runs >= 1 && c.runs <= lim.max_monte_carlo_runs)) return fail(ReturnCode::RunsOutOfRange, "runs");
   if (!(c.threads >= 0 && c.threads <= lim.max_threads)) return fail(ReturnCode::ThreadsOutOfRange, "threads");
+  if (!(c.band_points >= 0 && c.band_points <= lim.max_band_points &&
+        static_cast<double>(c.band_points) * static_cast<double>(c.runs) <= static_cast<double>(lim.max_band_samples))) {
+    return fail(ReturnCode::BandsOutOfRange, "band_points");
+  }
   if (c.sampling != Sampling::Uniform && c.sampling != Sampling::Corners) {
     return fail(ReturnCode::SpreadOutOfRange, "sampling");
   }
@@ -121,20 +132,34 @@ MonteCarloResult run_monte_carlo(const Reference& reference, const MonteCarloCon
   out.runs.resize(n);
   std::vector<SlidingModeReport> reports(n);
   std::vector<ReturnCode> codes(n, ReturnCode::Ok);
+  // Band samples of run i at band time j for quantity q at (q * band_count + j) * n + i: each time's
+  // values over the runs are contiguous for the percentiles.
+  const auto band_count = static_cast<std::size_t>(series_size(grid(reference, config.base), config.band_points));
+  std::vector<double> band_values(3 * band_count * n);
+  out.bands.time.resize(band_count);
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
     for (std::size_t i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
       const auto index = static_cast<std::int64_t>(i);
       SimulationConfig c = run_config(config, index);
-      c.series_points = 0;  // metrics do not depend on it
+      c.series_points = config.band_points;  // metrics do not depend on it
       const SimulationResult r = simulate(reference, c);
+      if (r.ok() && r.series.size() == band_count) {
+        const std::vector<double>* columns[3] = {&r.series.depth, &r.series.error, &r.series.thrust_applied};
+        for (std::size_t q = 0; q < 3; ++q) {
+          for (std::size_t j = 0; j < band_count; ++j) band_values[(q * band_count + j) * n + i] = (*columns[q])[j];
+        }
+        if (i == 0) std::copy(r.series.time.begin(), r.series.time.end(), out.bands.time.begin());
+      } else if (r.ok()) {
+        codes[i] = ReturnCode::BandsOutOfRange;  // not reached: series_size() is the series' length
+      }
       MonteCarloRun& run = out.runs[i];
       run.inputs = run_inputs(config, index);
       run.metrics = r.metrics;
       run.bound_held = r.sliding_mode.valid && r.sliding_mode.bound_held;
       run.guarantee_applies = r.sliding_mode.valid && r.sliding_mode.guarantee_applies;
       reports[i] = r.sliding_mode;
-      codes[i] = r.code;
+      if (codes[i] == ReturnCode::Ok) codes[i] = r.code;
     }
   };
   unsigned wanted = config.threads > 0 ? static_cast<unsigned>(config.threads) : std::thread::hardware_concurrency();
@@ -155,7 +180,7 @@ MonteCarloResult run_monte_carlo(const Reference& reference, const MonteCarloCon
   for (std::size_t i = 0; i < n; ++i) {
     if (codes[i] != ReturnCode::Ok) {
       out.code = codes[i];
-      out.field = "spread";
+      out.field = codes[i] == ReturnCode::BandsOutOfRange ? "band_points" : "spread";
       return out;
     }
   }
@@ -168,7 +193,7 @@ MonteCarloResult run_monte_carlo(const Reference& reference, const MonteCarloCon
       values[i] = value(out.runs[i].metrics, metric);
       sum += values[i];
     }
-    std::sort(values.begin(), values.end());
+    sort_values(values);
     out.summary[m] = {metric, values.front(), sum / static_cast<double>(n), percentile(values, 0.5),
                       percentile(values, 0.95), values.back()};
   }
@@ -180,6 +205,17 @@ MonteCarloResult run_monte_carlo(const Reference& reference, const MonteCarloCon
     out.bound_held += r.bound_held ? 1 : 0;
     out.guarantee_applies += r.guarantee_applies ? 1 : 0;
     if (value(r.metrics, config.worst_by) > value(out.runs[worst].metrics, config.worst_by)) worst = i;
+  }
+  PercentileBand* bands[3] = {&out.bands.depth, &out.bands.error, &out.bands.thrust_applied};
+  for (std::size_t q = 0; q < 3; ++q) {
+    for (std::vector<double>* p : {&bands[q]->p5, &bands[q]->p50, &bands[q]->p95}) p->resize(band_count);
+    for (std::size_t j = 0; j < band_count; ++j) {
+      const std::span<double> at(band_values.data() + (q * band_count + j) * n, n);
+      sort_values(at);
+      bands[q]->p5[j] = percentile(at, 0.05);
+      bands[q]->p50[j] = percentile(at, 0.5);
+      bands[q]->p95[j] = percentile(at, 0.95);
+    }
   }
   out.worst.index = static_cast<std::int64_t>(worst);
   out.worst.inputs = out.runs[worst].inputs;

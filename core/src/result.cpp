@@ -106,6 +106,9 @@ std::string message(ReturnCode code) {
              "the model's valid range";
     case ReturnCode::ThreadsOutOfRange:
       return "at most " + std::to_string(s.max_threads) + " threads (0 uses every core)";
+    case ReturnCode::BandsOutOfRange:
+      return "the percentile bands may have at most " + std::to_string(s.max_band_points) +
+             " points, and runs times band points may be at most " + std::to_string(s.max_band_samples);
   }
   return "unknown error";
 }
@@ -149,6 +152,7 @@ std::string_view name(ReturnCode code) {
     case ReturnCode::MonteCarloTooExpensive: return "monte_carlo_too_expensive";
     case ReturnCode::SpreadOutOfRange: return "spread_out_of_range";
     case ReturnCode::ThreadsOutOfRange: return "threads_out_of_range";
+    case ReturnCode::BandsOutOfRange: return "bands_out_of_range";
   }
   return "unknown";
 }

@@ -59,7 +59,7 @@ class Loop {
       slots_ = std::min(p - 1, grid.controller_ticks);
       if (p == 1) slots_ = 1;
       next_record_ = 0;
-      reserve(static_cast<std::size_t>(p));
+      reserve(static_cast<std::size_t>(series_size(grid, p)));
     }
     if (config.sync_to_reference) reference.events(grid.horizon, events_);
   }
@@ -355,6 +355,11 @@ void report(const Reference& ref, const SimulationConfig& cfg, const SlidingMode
 }
 
 }  // namespace
+
+std::int64_t series_size(const SimulationGrid& grid, std::int64_t series_points) {
+  if (series_points < 2) return std::max<std::int64_t>(series_points, 0);
+  return std::min(series_points - 1, grid.controller_ticks) + 1;
+}
 
 SimulationResult simulate(const Reference& reference, const SimulationConfig& config) {
   SimulationResult out;

@@ -17,7 +17,15 @@
 //
 // Statistics. For every Metric: min, mean, P50, P95 and max over the runs, the percentiles by linear
 // interpolation between order statistics (rank p (n - 1), as numpy's default); a run that never arrived
-// has arrival time +infinity and counts as the slowest.
+// has arrival time +infinity and counts as the slowest. (A NaN, which only a diverging integration can
+// produce, sorts above +infinity instead of breaking the sort.)
+//
+// Bands. With band_points P > 0 every run also records the true depth, the tracking error z - z_d and
+// the applied thrust at the times its time series would have for series_points = P (the controller
+// ticks floor(j N / (P - 1)) and the end: the same times in every run, since the grid does not depend on
+// the truth), and the result gets their P5, P50 and P95 over the runs at each of those times, with the
+// interpolation of the summary. The recording is the series' own (one integer compare per tick); the
+// memory is 3 doubles per run and band time, bounded by max_band_samples.
 #include <array>
 #include <cstdint>
 #include <string_view>
@@ -53,6 +61,7 @@ struct MonteCarloConfig {
   bool vary_noise = true;        // a new sensor noise seed per run
   Metric worst_by = Metric::MaxError;  // which run is reported as the worst (largest value; first on ties)
   int threads = 0;           // 0: std::thread::hardware_concurrency()
+  std::int64_t band_points = 0;  // times of the percentile bands (see above); 0: no bands
 };
 
 // Everything that differs between run i and the base configuration.
@@ -77,6 +86,19 @@ struct MetricSummary {
   double min = 0, mean = 0, p50 = 0, p95 = 0, max = 0;
 };
 
+// P5, P50 and P95 over the runs of one quantity at each band time.
+struct PercentileBand {
+  std::vector<double> p5, p50, p95;
+};
+
+struct MonteCarloBands {
+  std::vector<double> time;       // [s] the band times, ascending, from 0 to the horizon
+  PercentileBand depth;           // true z [m]
+  PercentileBand error;           // z - z_d [m]
+  PercentileBand thrust_applied;  // the thruster's force [N]
+  std::size_t size() const { return time.size(); }
+};
+
 struct MonteCarloResult {
   ReturnCode code = ReturnCode::Ok;
   std::string_view field;  // as in ConfigCheck, with "runs", "seed", "spread.inertia", ... for the own fields
@@ -93,6 +115,7 @@ struct MonteCarloResult {
     Metrics metrics;
     SlidingModeReport sliding_mode;
   } worst;
+  MonteCarloBands bands;  // empty unless config.band_points > 0
   int threads = 0;  // used
   bool ok() const { return code == ReturnCode::Ok; }
 };

@@ -46,10 +46,11 @@ enum class ReturnCode {
   MonteCarloTooExpensive,    // runs times plant steps per run above max_monte_carlo_steps
   SpreadOutOfRange,          // a parameter spread negative, a relative one >= 1, or drawn models out of kValidRange
   ThreadsOutOfRange,         // thread count above max_threads
+  BandsOutOfRange,           // band points not in [0, max_band_points], or runs x band points above max_band_samples
 };
 
 // The last code: tests iterate over [Ok, kLastReturnCode].
-inline constexpr ReturnCode kLastReturnCode = ReturnCode::ThreadsOutOfRange;
+inline constexpr ReturnCode kLastReturnCode = ReturnCode::BandsOutOfRange;
 
 // A sentence for a user, quoting the limits of kValidRange; no trailing period.
 std::string message(ReturnCode code);

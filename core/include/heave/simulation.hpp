@@ -92,6 +92,10 @@ struct SimulationGrid {
 };
 SimulationGrid grid(const Reference& reference, const SimulationConfig& config);
 
+// The number of samples simulate() records in its time series on this grid: the regular ticks
+// floor(j N / (P - 1)) and the end, min(P - 1, controller_ticks) + 1 for P = series_points >= 2; P below 2.
+std::int64_t series_size(const SimulationGrid& grid, std::int64_t series_points);
+
 struct SimulationResult {
   ReturnCode code = ReturnCode::Ok;
   std::string_view field;  // see ConfigCheck

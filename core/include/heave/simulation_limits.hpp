@@ -17,6 +17,8 @@ struct SimulationLimits {
   std::int64_t max_monte_carlo_runs = 10'000;
   std::int64_t max_monte_carlo_steps = 1'000'000'000;  // plant steps summed over all runs of one request
   int max_threads = 64;                // worker threads of one Monte-Carlo request
+  std::int64_t max_band_points = 10'000;      // times of the Monte-Carlo percentile bands
+  std::int64_t max_band_samples = 10'000'000; // runs x band points: 3 doubles each are kept (240 MB)
   int max_disturbance_components = 64; // sinusoids of the band-limited random disturbance
   double min_steps_per_period = 10.0;  // plant steps per period of the fastest disturbance sinusoid
   double max_settle_time = 86400.0;    // time simulated after the reference ends when the horizon is automatic [s]
