@@ -4,12 +4,18 @@ configure_file(src/openapi_document.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_d
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json)
 
 add_library(heave_api
+  src/controller_codec.cpp
   src/handlers.cpp
   src/json_writer.cpp
   src/mission_codec.cpp
+  src/monte_carlo_codec.cpp
   src/plan_codec.cpp
   src/problem.cpp
   src/reader.cpp
+  src/simulation_fields.cpp
+  src/simulation_handlers.cpp
+  src/simulation_reader.cpp
+  src/simulation_writer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
 )
 target_include_directories(heave_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
   };
   document("plan", "Plan the time-optimal depth change of a request (POST /api/v1/plan)", heave::api::handle_plan);
   document("schedule", "Plan a multi-leg depth schedule (POST /api/v1/schedule)", heave::api::handle_schedule);
+  document("simulate", "Simulate a controller flying a reference (POST /api/v1/simulate)", heave::api::handle_simulate);
+  document("compare", "Fly the time-optimal plan and the two baselines (POST /api/v1/compare)", heave::api::handle_compare);
+  document("montecarlo", "Monte-Carlo runs over the unknown truth (POST /api/v1/montecarlo)", heave::api::handle_montecarlo);
 
   heave::server::ServerConfig config;
   CLI::App* serve_cmd = app.add_subcommand("serve", "Serve the REST API and the web page");

@@ -24,35 +24,18 @@ Response handle_plan(std::string_view body) {
   auto req = read<PlanRequest>(body, read_plan_request);
   if (auto* p = std::get_if<Problem>(&req)) return problem_response(*p);
   const PlanRequest& r = std::get<PlanRequest>(req);
-  const TimeOptimalPlanner planner(r.model, r.constraints);
-  PlanResult res = r.arrive_by ? planner.plan_arrive_by(r.start, r.target_depth, *r.arrive_by)
-                               : planner.plan(r.start, r.target_depth);
-  if (!res.ok()) {
-    FieldError e = field_error(res.code, r.vehicle_form, r.thrust_form, r.model, r.constraints, "/target_depth_m");
-    if (res.code == ReturnCode::DeadlineTooShort) {
-      const double t_min = planner.plan(r.start, r.target_depth).plan.duration();
-      e.field = "/arrive_by_s";
-      e.message = format_number(*r.arrive_by) + " s is shorter than the minimum time " + format_number(t_min) +
-                  " s of this depth change";
-    }
-    return problem_response(Problem::invalid({e}));
-  }
-  return {200, "application/json", plan_response(r, res.plan)};
+  const auto plan = make_plan(r);
+  if (const auto* e = std::get_if<FieldError>(&plan)) return problem_response(Problem::invalid({*e}));
+  return {200, "application/json", plan_response(r, std::get<Plan>(plan))};
 }
 
 Response handle_schedule(std::string_view body) {
   auto req = read<ScheduleRequest>(body, read_schedule_request);
   if (auto* p = std::get_if<Problem>(&req)) return problem_response(*p);
   const ScheduleRequest& r = std::get<ScheduleRequest>(req);
-  const TimeOptimalPlanner planner(r.model, r.constraints);
-  ScheduleResult res = plan_schedule(planner, r.start, r.legs);
-  if (!res.ok()) {
-    const std::string leg = json_pointer("/legs", res.failed_leg);
-    FieldError e = field_error(res.code, r.vehicle_form, r.thrust_form, r.model, r.constraints,
-                               leg + (res.code == ReturnCode::DwellOutOfRange ? "/dwell_s" : "/target_depth_m"));
-    return problem_response(Problem::invalid({e}));
-  }
-  return {200, "application/json", schedule_response(r, res.schedule)};
+  const auto schedule = make_schedule(r);
+  if (const auto* e = std::get_if<FieldError>(&schedule)) return problem_response(Problem::invalid({*e}));
+  return {200, "application/json", schedule_response(r, std::get<Schedule>(schedule))};
 }
 
 Response handle_vehicles() {

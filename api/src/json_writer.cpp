@@ -74,6 +74,14 @@ JsonWriter& JsonWriter::value(long long v) {
   return *this;
 }
 
+JsonWriter& JsonWriter::value(unsigned long long v) {
+  separate();
+  char buf[24];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out_.append(buf, res.ptr);
+  return *this;
+}
+
 JsonWriter& JsonWriter::value(bool v) {
   separate();
   out_.append(v ? "true" : "false");

@@ -81,17 +81,7 @@ std::variant<ScheduleRequest, Problem> read_schedule_request(const Json& doc) {
   ScheduleRequest req;
   const MissionRead mission = read_mission(root);
   req.start = read_start(root);
-  if (const Json* legs = root.array("legs", Need::Required, static_cast<std::size_t>(R.max_legs))) {
-    if (legs->empty()) root.error("legs", "needs at least one leg", "size");
-    for (std::size_t i = 0; i < legs->size(); ++i) {
-      ObjectReader leg(&(*legs)[i], json_pointer("/legs", i), errors);
-      if (!leg.is_object()) continue;
-      const auto target = leg.number("target_depth_m", Need::Required, {-R.depth}, {R.depth}, "m");
-      const auto dwell = leg.number("dwell_s", Need::Optional, {0}, {R.duration}, "s");
-      leg.no_other_fields();
-      if (target) req.legs.push_back({*target, dwell.value_or(0.0)});
-    }
-  }
+  req.legs = read_legs(root);
   req.samples = read_samples(root);
   root.no_other_fields();
   if (errors.empty()) check_mission(mission, errors);
@@ -101,6 +91,46 @@ std::variant<ScheduleRequest, Problem> read_schedule_request(const Json& doc) {
   req.vehicle_form = mission.vehicle_form;
   req.thrust_form = mission.thrust_form;
   return req;
+}
+
+std::vector<Leg> read_legs(ObjectReader& root) {
+  std::vector<Leg> out;
+  if (const Json* legs = root.array("legs", Need::Required, static_cast<std::size_t>(R.max_legs))) {
+    if (legs->empty()) root.error("legs", "needs at least one leg", "size");
+    for (std::size_t i = 0; i < legs->size(); ++i) {
+      ObjectReader leg(&(*legs)[i], json_pointer(root.pointer_of("legs"), i), root.errors());
+      if (!leg.is_object()) continue;
+      const auto target = leg.number("target_depth_m", Need::Required, {-R.depth}, {R.depth}, "m");
+      const auto dwell = leg.number("dwell_s", Need::Optional, {0}, {R.duration}, "s");
+      leg.no_other_fields();
+      if (target) out.push_back({*target, dwell.value_or(0.0)});
+    }
+  }
+  return out;
+}
+
+std::variant<Plan, FieldError> make_plan(const PlanRequest& r) {
+  const TimeOptimalPlanner planner(r.model, r.constraints);
+  PlanResult res = r.arrive_by ? planner.plan_arrive_by(r.start, r.target_depth, *r.arrive_by)
+                               : planner.plan(r.start, r.target_depth);
+  if (res.ok()) return std::move(res.plan);
+  FieldError e = field_error(res.code, r.vehicle_form, r.thrust_form, r.model, r.constraints, "/target_depth_m");
+  if (res.code == ReturnCode::DeadlineTooShort) {
+    const double t_min = planner.plan(r.start, r.target_depth).plan.duration();
+    e.field = "/arrive_by_s";
+    e.message = format_number(*r.arrive_by) + " s is shorter than the minimum time " + format_number(t_min) +
+                " s of this depth change";
+  }
+  return e;
+}
+
+std::variant<Schedule, FieldError> make_schedule(const ScheduleRequest& r) {
+  const TimeOptimalPlanner planner(r.model, r.constraints);
+  ScheduleResult res = plan_schedule(planner, r.start, r.legs);
+  if (res.ok()) return std::move(res.schedule);
+  const std::string leg = json_pointer("/legs", res.failed_leg);
+  return field_error(res.code, r.vehicle_form, r.thrust_form, r.model, r.constraints,
+                     leg + (res.code == ReturnCode::DwellOutOfRange ? "/dwell_s" : "/target_depth_m"));
 }
 
 void write_plan(JsonWriter& w, const Plan& plan) {

@@ -118,6 +118,24 @@ std::optional<long long> ObjectReader::integer(std::string_view key, Need need, 
   return v;
 }
 
+std::optional<std::uint64_t> ObjectReader::unsigned_integer(std::string_view key, Need need) {
+  const Json* j = get(key, need);
+  if (j == nullptr) return std::nullopt;
+  if (!j->is_number_integer()) {
+    error(key, "must be an integer between 0 and 18446744073709551615, not " + type_name(*j), "type");
+    return std::nullopt;
+  }
+  if (!j->is_number_unsigned()) {
+    error(key, "must be between 0 and 18446744073709551615 (got " + std::to_string(j->get<long long>()) + ")", "range");
+    return std::nullopt;
+  }
+  return j->get<std::uint64_t>();
+}
+
+void ObjectReader::not_applicable(std::string_view key, const std::string& reason) {
+  if (get(key, Need::Optional) != nullptr) error(key, reason, "not_applicable");
+}
+
 std::optional<bool> ObjectReader::boolean(std::string_view key, Need need) {
   const Json* j = get(key, need);
   if (j == nullptr) return std::nullopt;

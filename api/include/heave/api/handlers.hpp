@@ -16,6 +16,10 @@ Response problem_response(const struct Problem& p);
 
 Response handle_plan(std::string_view body);      // POST /api/v1/plan
 Response handle_schedule(std::string_view body);  // POST /api/v1/schedule
+// The closed-loop simulator (docs/simulation.md section 8); each is bounded in cost by limits.hpp.
+Response handle_simulate(std::string_view body);    // POST /api/v1/simulate
+Response handle_compare(std::string_view body);     // POST /api/v1/compare
+Response handle_montecarlo(std::string_view body);  // POST /api/v1/montecarlo
 Response handle_vehicles();                       // GET /api/v1/vehicles
 Response handle_openapi();                        // GET /api/v1/openapi.json
 

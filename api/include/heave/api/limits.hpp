@@ -1,7 +1,10 @@
 #pragma once
-// What one request may cost, in one place. Errors quote these numbers, tests/api checks that the
-// OpenAPI document states the same ones, and the README lists them.
+// What one request may cost, in one place. Errors quote these numbers, tests/api checks them against
+// the core's kSimulationLimits (each is at most the core's), and the README lists them.
 #include <cstddef>
+#include <cstdint>
+
+#include "heave/simulation_limits.hpp"
 
 namespace heave::api {
 
@@ -9,5 +12,35 @@ inline constexpr int kDefaultSamples = 200;     // samples of a trajectory when 
 inline constexpr int kMaxSamples = 20000;       // per trajectory in one response
 inline constexpr int kMaxJsonDepth = 16;        // nesting of a request document
 inline constexpr std::size_t kMaxBodyBytes = 1 << 20;  // request body [bytes] (HTTP 413 beyond)
+
+// The simulation endpoints answer synchronously, so their cost is bounded in plant steps (RK4 steps of
+// the true plant: horizon / min(plant step, controller period) per run), which is what the time of a run
+// grows with: about 30 to 65 ns each on the project's 2-core build machine (Release), so 2e7 steps
+// take 0.6 to 1.3 s.
+//
+// Fuzz builds (HEAVE_FUZZ_BUDGET, set by fuzz/CMakeLists.txt) divide the plant-step budgets by
+// kFuzzBudgetDivisor: under the sanitizers and libFuzzer's instrumentation a request at the full
+// budget would outlast the fuzzer's -timeout, a slowness the budget already bounds and the tests
+// measure, not a hang. Every other build uses the numbers as they are.
+#ifdef HEAVE_FUZZ_BUDGET
+inline constexpr std::int64_t kFuzzBudgetDivisor = 50;
+#else
+inline constexpr std::int64_t kFuzzBudgetDivisor = 1;
+#endif
+
+// Plant steps of one simulation (each of the three runs of /compare): the core's own bound.
+inline constexpr std::int64_t kMaxPlantStepsPerRun = kSimulationLimits.max_plant_steps / kFuzzBudgetDivisor;
+// Plant steps of a whole Monte-Carlo request, runs x steps per run (the core allows 1e9).
+inline constexpr std::int64_t kMaxMonteCarloPlantSteps = 200'000'000 / kFuzzBudgetDivisor;
+inline constexpr std::int64_t kMaxMonteCarloRuns = 10'000;
+inline constexpr std::int64_t kDefaultMonteCarloRuns = 100;
+// Samples of a simulated time series (the core allows 1e5), per run.
+inline constexpr std::int64_t kMaxSeriesPoints = 20'000;
+inline constexpr std::int64_t kDefaultSeriesPoints = 1'000;
+// Times of the Monte-Carlo percentile bands, and runs x band points (3 doubles each are kept while the
+// request runs: 48 MB at the bound).
+inline constexpr std::int64_t kMaxBandPoints = 2'000;
+inline constexpr std::int64_t kMaxBandSamples = 2'000'000;
+inline constexpr std::int64_t kDefaultBandPoints = 100;
 
 }  // namespace heave::api

@@ -34,6 +34,14 @@ struct ScheduleRequest {
 std::variant<PlanRequest, Problem> read_plan_request(const Json& doc);
 std::variant<ScheduleRequest, Problem> read_schedule_request(const Json& doc);
 
+// "legs": [{target_depth_m, dwell_s}], 1 to kValidRange.max_legs of them (required).
+std::vector<Leg> read_legs(ObjectReader& root);
+
+// The core's answer to a read request: the plan (or schedule), or the error naming the request field
+// at fault with the request's own numbers.
+std::variant<Plan, FieldError> make_plan(const PlanRequest& req);
+std::variant<Schedule, FieldError> make_schedule(const ScheduleRequest& req);
+
 // Reads the common "vehicle", "thrust", "max_speed_m_s" and checks them together with the core:
 // the planner, or the problem naming the field at fault.
 struct MissionRead {

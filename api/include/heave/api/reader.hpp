@@ -2,6 +2,7 @@
 // Reading request documents field by field: every problem is recorded with the JSON pointer of the
 // field and a reason that quotes the limit and unit, and reading goes on so that one response lists
 // every invalid field. Unknown fields are errors too: a typo must not be silently ignored.
+#include <cstdint>
 #include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -46,12 +47,18 @@ class ObjectReader {
 
   std::optional<double> number(std::string_view key, Need need, Bound lo, Bound hi, std::string_view unit);
   std::optional<long long> integer(std::string_view key, Need need, long long lo, long long hi);
+  // An integer in [0, 2^64 - 1], e.g. a random seed.
+  std::optional<std::uint64_t> unsigned_integer(std::string_view key, Need need);
   std::optional<bool> boolean(std::string_view key, Need need);
   std::optional<std::string> choice(std::string_view key, Need need, std::initializer_list<std::string_view> options);
   // A nested object; its reader records into the same error list.
   std::optional<ObjectReader> object(std::string_view key, Need need);
   // An array of at most max_items elements.
   const Json* array(std::string_view key, Need need, std::size_t max_items);
+
+  // A field of the API that does not apply here: marks `key` as known and, when it is present, records
+  // `reason` (code not_applicable) rather than ignoring it.
+  void not_applicable(std::string_view key, const std::string& reason);
 
   // Records an "unknown field" error for every key that was not read.
   void no_other_fields();
