@@ -32,8 +32,14 @@ add_executable(heave_api_tests
   api/json_writer_test.cpp
   api/plan_handler_test.cpp
   api/schedule_handler_test.cpp
+  api/simulate_handler_test.cpp
+  api/simulation_validation_test.cpp
+  api/compare_handler_test.cpp
+  api/montecarlo_handler_test.cpp
 )
 target_link_libraries(heave_api_tests PRIVATE heave_api heave_test_support heave_warnings GTest::gtest_main)
+# The validation test reads the core's sources for every field name its checks can return.
+target_compile_definitions(heave_api_tests PRIVATE HEAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(heave_api_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(heave_cli_tests cli/cli_test.cpp)

@@ -205,7 +205,11 @@ std::string config_pointer(std::string_view field, ReturnCode code, const Simula
     return m.target_depth ? "/target_depth_m" : "/reference";
   }
   if (field == "actuator.min") return req.form.actuator_min ? "/actuator/min_n" : thrust_pointer(m.thrust_form, true);
-  if (field == "actuator.max") return req.form.actuator_max ? "/actuator/max_n" : thrust_pointer(m.thrust_form, false);
+  if (field == "actuator.max") {
+    // min < max fails here: point at the end the request gave itself.
+    if (req.form.actuator_max) return "/actuator/max_n";
+    return req.form.actuator_min ? "/actuator/min_n" : thrust_pointer(m.thrust_form, false);
+  }
   if (field == "horizon") {
     if (code == ReturnCode::TooManyPlantSteps && !req.form.horizon) return "/simulation/plant_step_s";
     return "/simulation/horizon_s";
