@@ -3,7 +3,10 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "HEAVE_FUZZ needs clang (libFuzzer)")
 endif()
 
-set(HEAVE_FUZZ_HANDLERS plan schedule)
+set(HEAVE_FUZZ_HANDLERS plan schedule simulate compare montecarlo)
+# The simulation endpoints' plant-step budgets are divided by api::kFuzzBudgetDivisor here (limits.hpp):
+# under the sanitizers a request at the full budget would outlast libFuzzer's -timeout.
+target_compile_definitions(heave_api PUBLIC HEAVE_FUZZ_BUDGET)
 foreach(name IN LISTS HEAVE_FUZZ_HANDLERS)
   add_executable(heave_fuzz_${name} fuzz_api.cpp)
   target_compile_definitions(heave_fuzz_${name} PRIVATE HEAVE_FUZZ_HANDLER=heave::api::handle_${name})

@@ -38,6 +38,15 @@ TEST(JsonWriter, DoublesRoundTripExactly) {
   for (std::size_t i = 0; i < values.size(); ++i) EXPECT_EQ(j[i].get<double>(), values[i]);
 }
 
+TEST(JsonWriter, SixtyFourBitUnsignedValuesAreExact) {
+  // Seeds of the Monte-Carlo replay use all 64 bits; a cast to long long would make them negative.
+  JsonWriter w;
+  const std::uint64_t top = std::numeric_limits<std::uint64_t>::max();
+  w.begin_array().value(top).value(std::uint64_t{1} << 63).value(std::size_t{7}).value(-5LL).end_array();
+  EXPECT_EQ(w.str(), "[18446744073709551615,9223372036854775808,7,-5]");
+  EXPECT_EQ(nlohmann::json::parse(w.str())[0].get<std::uint64_t>(), top);
+}
+
 TEST(JsonWriter, NegativeZeroIsWrittenAsZeroAndNonFiniteAsNull) {
   JsonWriter w;
   w.begin_array().value(-0.0).value(std::numeric_limits<double>::quiet_NaN()).end_array();

@@ -111,6 +111,68 @@ TEST(Cli, ScheduleVehiclesVersionAndHelp) {
   EXPECT_NE(heave("frobnicate").exit_code, 0);
 }
 
+const char* kSimulation = R"({"vehicle":{"preset":"remus-like"},"thrust":{"min_n":-20,"max_n":20},
+  "actuator":{"min_n":-40,"max_n":40},"target_depth_m":2,"series_points":5,"simulation":{"settle_time_s":1}})";
+
+TEST(Cli, SimulateCompareAndMonteCarloFromAFileAndFromStandardInput) {
+  const std::string file = write_temp("simulate.json", kSimulation);
+  for (const char* command : {"simulate", "compare", "montecarlo"}) {
+    SCOPED_TRACE(command);
+    const CliRun from_file = heave(std::string(command) + " " + file);
+    ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
+    EXPECT_TRUE(from_file.err.empty());
+    const CliRun from_stdin = heave(std::string(command) + " -", kSimulation);
+    ASSERT_EQ(from_stdin.exit_code, 0) << from_stdin.err;
+    const json a = json::parse(from_file.out), b = json::parse(from_stdin.out);
+    if (std::string(command) == "montecarlo") {  // the thread count may differ, nothing else
+      EXPECT_EQ(a["summary"], b["summary"]);
+      EXPECT_EQ(a["worst"], b["worst"]);
+    } else {
+      EXPECT_EQ(a, b);
+    }
+  }
+  const json sim = json::parse(heave("simulate " + file).out);
+  EXPECT_EQ(sim["series"]["count"], 5);
+  EXPECT_TRUE(sim["metrics"]["arrived"]);
+  EXPECT_EQ(json::parse(heave("compare " + file).out)["runs"].size(), 3u);
+  const json mc = json::parse(heave("montecarlo " + file).out);
+  EXPECT_EQ(mc["runs"], 100);
+  // The worst run's replay is a simulate request: through the CLI it gives the same metrics.
+  const CliRun replay = heave("simulate -", mc["worst"]["replay"].dump());
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  EXPECT_EQ(json::parse(replay.out)["metrics"], mc["worst"]["metrics"]);
+}
+
+TEST(Cli, RefusedSimulationRequestsExitTwoWithTheFieldOnStderr) {
+  const auto patched = [](const json& patch) {
+    json j = json::parse(kSimulation);
+    j.merge_patch(patch);
+    return j;
+  };
+  const struct {
+    const char* command;
+    json request;
+    const char* field;
+  } cases[] = {
+      {"simulate", patched({{"disturbance", {{"sine", {{"amplitude_n", 1}, {"frequency_hz", 500}}}}}}),
+       "/disturbance/sine/frequency_hz"},
+      {"compare", patched({{"reference", "step"}}), "/reference"},
+      {"montecarlo", patched({{"monte_carlo", {{"runs", 0}}}}), "/monte_carlo/runs"}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.command);
+    const CliRun r = heave(std::string(c.command) + " -", c.request.dump());
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_TRUE(r.out.empty());
+    const json p = json::parse(r.err);
+    EXPECT_EQ(p["status"], 422);
+    EXPECT_EQ(p["errors"][0]["field"], c.field);
+  }
+  const CliRun malformed = heave("montecarlo -", "{\"monte_carlo\": ");
+  EXPECT_EQ(malformed.exit_code, 2);
+  EXPECT_EQ(json::parse(malformed.err)["status"], 400);
+  EXPECT_EQ(heave("simulate /nonexistent/heave/simulation.json").exit_code, 1);
+}
+
 // Replays tests/data/pathological_plans.json (also replayed by the core tests) through the CLI.
 TEST(Cli, PathologicalRequestsGiveTheIndependentMinimumTimeOrTheNamedField) {
   const json cases = json::parse(slurp(HEAVE_TEST_DATA_DIR "/pathological_plans.json"))["cases"];

@@ -14,16 +14,19 @@ inline constexpr int kMaxJsonDepth = 16;        // nesting of a request document
 inline constexpr std::size_t kMaxBodyBytes = 1 << 20;  // request body [bytes] (HTTP 413 beyond)
 
 // The simulation endpoints answer synchronously, so their cost is bounded in plant steps (RK4 steps of
-// the true plant: horizon / min(plant step, controller period) per run), which is what the time of a run
-// grows with: about 30 to 65 ns each on the project's 2-core build machine (Release), so 2e7 steps
-// take 0.6 to 1.3 s.
+// the true plant: horizon / min(plant step, controller period) per run), which the time of a run grows
+// with. Measured on the project's 2-core build machine (Release, docs/simulation.md section 8): 30 ns
+// a step with nothing but the plant and the controller, 60 to 130 ns with the observer, a lagged
+// thruster and a 16-component random disturbance, about 400 ns with 64 components; so 2e7 steps take
+// 0.6 to 8 s, and the Monte-Carlo bound of 2e8 up to about a minute on both cores.
 //
 // Fuzz builds (HEAVE_FUZZ_BUDGET, set by fuzz/CMakeLists.txt) divide the plant-step budgets by
-// kFuzzBudgetDivisor: under the sanitizers and libFuzzer's instrumentation a request at the full
-// budget would outlast the fuzzer's -timeout, a slowness the budget already bounds and the tests
-// measure, not a hang. Every other build uses the numbers as they are.
+// kFuzzBudgetDivisor: under ASan, UBSan and libFuzzer's instrumentation a step costs 20 to 40 us with
+// every model on, so a request at the full budget would outlast the fuzzer's -timeout of 10 s by far; at
+// 1/2500 of it the slowest request (a Monte-Carlo on one core) takes about 2 s. The same code checks the
+// same bounds, only smaller. Every other build uses the numbers as they are.
 #ifdef HEAVE_FUZZ_BUDGET
-inline constexpr std::int64_t kFuzzBudgetDivisor = 50;
+inline constexpr std::int64_t kFuzzBudgetDivisor = 2500;
 #else
 inline constexpr std::int64_t kFuzzBudgetDivisor = 1;
 #endif
