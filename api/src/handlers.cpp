@@ -3,6 +3,7 @@
 #include "heave/api/json_writer.hpp"
 #include "heave/api/plan_codec.hpp"
 #include "heave/api/problem.hpp"
+#include "heave/api/simulation_codec.hpp"
 #include "heave/presets.hpp"
 
 namespace heave::api {
@@ -49,9 +50,8 @@ Response handle_vehicles() {
     w.field("mass_kg", p.physical.mass).field("added_mass_kg", p.physical.added_mass);
     w.field("drag_kg_per_m", p.physical.drag).field("weight_n", p.physical.weight).field("buoyancy_n", p.physical.buoyancy);
     w.end_object();
-    w.key("vehicle").begin_object();
-    w.field("inertia_kg", m.inertia).field("drag_kg_per_m", m.drag).field("net_buoyancy_n", m.net_buoyancy);
-    w.end_object();
+    w.key("vehicle");
+    write_model(w, m);
     w.key("thrust").begin_object();
     w.field("actuator_min_n", p.actuator_min).field("actuator_max_n", p.actuator_max).field("margin_n", p.design_margin);
     w.end_object();

@@ -55,9 +55,8 @@ void write_worst(JsonWriter& w, const MonteCarloRequest& req, const MonteCarloRe
   w.field("index", static_cast<long long>(worst.index)).field("by", summary_key(req.config.worst_by));
   w.key("inputs").begin_object();
   w.field("seed", in.seed);
-  w.key("plant").begin_object();
-  w.field("inertia_kg", in.plant.inertia).field("drag_kg_per_m", in.plant.drag).field("net_buoyancy_n", in.plant.net_buoyancy);
-  w.end_object();
+  w.key("plant");
+  write_model(w, in.plant);
   w.field("sine_phase_rad", in.sine_phase).field("disturbance_seed", in.disturbance_seed).field("noise_seed", in.noise_seed);
   w.end_object();
   w.key("metrics");
@@ -112,12 +111,8 @@ void read_monte_carlo(ObjectReader& root, MonteCarloRequest& req) {
       if (kSummaryKeys[m] == *by) mc.worst_by = static_cast<Metric>(m);
     }
   }
-  const auto points = r->integer("band_points", Need::Optional, 0, kMaxBandPoints);
-  if (points && *points == 1) {
-    r->error("band_points", "must be 0 (no bands) or between 2 and " + std::to_string(kMaxBandPoints) +
-                                ": the bands include the start and the end");
-  }
-  mc.band_points = points.value_or(mc.band_points);
+  mc.band_points = read_point_count(*r, "band_points", mc.band_points, kMaxBandPoints,
+                                    "the bands include the start and the end");
   if (static_cast<double>(mc.runs) * static_cast<double>(mc.band_points) > static_cast<double>(kMaxBandSamples)) {
     r->error("band_points", "runs x band_points = " + std::to_string(mc.runs) + " x " + std::to_string(mc.band_points) +
                                 " = " + std::to_string(mc.runs * mc.band_points) + " band samples; the limit is " +

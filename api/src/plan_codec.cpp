@@ -12,12 +12,8 @@ using Need = ObjectReader::Need;
 const ValidRange& R = kValidRange;
 
 int read_samples(ObjectReader& root) {
-  const auto n = root.integer("samples", Need::Optional, 0, kMaxSamples);
-  if (n && *n == 1) {
-    root.error("samples", "must be 0 (no samples) or between 2 and " + std::to_string(kMaxSamples) +
-                              ": the samples include the start and the arrival");
-  }
-  return static_cast<int>(n.value_or(kDefaultSamples));
+  return static_cast<int>(
+      read_point_count(root, "samples", kDefaultSamples, kMaxSamples, "the samples include the start and the arrival"));
 }
 
 void write_energy_fields(JsonWriter& w, const Energy& e) {

@@ -198,6 +198,12 @@ void ObjectReader::no_other_fields() {
   }
 }
 
+long long read_point_count(ObjectReader& r, std::string_view key, long long fallback, long long max, std::string_view what) {
+  const auto n = r.integer(key, ObjectReader::Need::Optional, 0, max);
+  if (n && *n == 1) r.error(key, "must be 0 (none) or between 2 and " + std::to_string(max) + ": " + std::string(what));
+  return n.value_or(fallback);
+}
+
 Parsed parse_request(std::string_view body) {
   Parsed out;
   bool too_deep = false;

@@ -178,12 +178,8 @@ void read_timing(ObjectReader& root, SimulationRequest& req) {
     m.steady_window = r->number("steady_window_s", Need::Optional, {0}, {L.max_horizon}, "s").value_or(m.steady_window);
     r->no_other_fields();
   }
-  const auto points = root.integer("series_points", Need::Optional, 0, kMaxSeriesPoints);
-  if (points && *points == 1) {
-    root.error("series_points", "must be 0 (no series) or between 2 and " + std::to_string(kMaxSeriesPoints) +
-                                    ": the series includes the start and the end");
-  }
-  c.series_points = points.value_or(kDefaultSeriesPoints);
+  c.series_points = read_point_count(root, "series_points", kDefaultSeriesPoints, kMaxSeriesPoints,
+                                     "the series includes the start and the end");
 }
 
 }  // namespace

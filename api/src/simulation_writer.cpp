@@ -8,17 +8,17 @@
 namespace heave::api {
 namespace {
 
-void write_model(JsonWriter& w, const HeaveModel& m) {
-  w.begin_object();
-  w.field("inertia_kg", m.inertia).field("drag_kg_per_m", m.drag).field("net_buoyancy_n", m.net_buoyancy);
-  w.end_object();
-}
-
 void write_range(JsonWriter& w, const ThrustLimits& t) {
   w.begin_object().field("min_n", t.min).field("max_n", t.max).end_object();
 }
 
 }  // namespace
+
+void write_model(JsonWriter& w, const HeaveModel& m) {
+  w.begin_object();
+  w.field("inertia_kg", m.inertia).field("drag_kg_per_m", m.drag).field("net_buoyancy_n", m.net_buoyancy);
+  w.end_object();
+}
 
 void write_metrics(JsonWriter& w, const Metrics& m) {
   w.begin_object();

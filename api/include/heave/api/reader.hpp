@@ -72,6 +72,11 @@ class ObjectReader {
   std::set<std::string, std::less<>> read_;
 };
 
+// A count of samples that include the first and the last instant ("samples", "series_points",
+// "band_points"): 0 for none, or 2 to `max`; `fallback` when absent. `what` names them in the message
+// ("the samples include the start and the arrival").
+long long read_point_count(ObjectReader& r, std::string_view key, long long fallback, long long max, std::string_view what);
+
 // Parses a request body. Refuses invalid JSON (with the byte offset), nesting deeper than
 // kMaxJsonDepth, and a top level that is not an object.
 struct Parsed {

@@ -98,6 +98,7 @@ FieldError diverged_error(const SimulationRequest& req);
 
 // Writers: each writes one JSON value at the writer's position, except *_fields, which write fields
 // into the object being written.
+void write_model(JsonWriter& w, const HeaveModel& m);  // {inertia_kg, drag_kg_per_m, net_buoyancy_n}
 void write_metrics(JsonWriter& w, const Metrics& m);
 void write_sliding_mode(JsonWriter& w, const SlidingModeReport& r);
 void write_grid(JsonWriter& w, const SimulationResult& r);
