@@ -44,10 +44,11 @@ void read_mission_part(ObjectReader& root, Endpoint endpoint, SimulationRequest&
   if (!compare && root.has("legs")) {
     m.legs = read_legs(root);
     root.not_applicable("target_depth_m", "give target_depth_m (one depth change) or legs (a schedule), not both");
+    root.not_applicable("arrive_by_s", "applies to one depth change (target_depth_m), not to legs");
   } else {
     m.target_depth = root.number("target_depth_m", Need::Required, {-R.depth}, {R.depth}, "m");
+    if (!compare) m.arrive_by = root.number("arrive_by_s", Need::Optional, {0}, {R.duration}, "s");
   }
-  if (!compare) m.arrive_by = root.number("arrive_by_s", Need::Optional, {0}, {R.duration}, "s");
   // The baselines are rest-to-rest designs of one depth change at the designed thrust.
   if (m.reference != ReferenceChoice::TimeOptimal) {
     const std::string what = reference_phrase(m.reference);

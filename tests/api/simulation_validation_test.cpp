@@ -33,6 +33,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"hover_impossible", j(R"({"thrust": {"min_n": 8}})"), "/thrust/min_n", "hover_impossible"},
         BadField{"arrive_by_too_short", j(R"({"arrive_by_s": 1})"), "/arrive_by_s", "deadline_too_short", "minimum time"},
         BadField{"legs_and_target", j(R"({"legs": [{"target_depth_m": 3}]})"), "/target_depth_m", "not_applicable"},
+        BadField{"arrive_by_with_legs", j(R"({"target_depth_m": null, "legs": [{"target_depth_m": 3}], "arrive_by_s": 60})"),
+                 "/arrive_by_s", "not_applicable", "not to legs"},
         BadField{"quintic_with_legs", j(R"({"reference": "quintic", "target_depth_m": null, "legs": [{"target_depth_m": 3}]})"),
                  "/legs", "not_applicable", "one depth change"},
         BadField{"quintic_with_speed_limit", j(R"({"reference": "quintic", "max_speed_m_s": 0.3})"), "/max_speed_m_s",
