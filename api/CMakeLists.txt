@@ -12,9 +12,11 @@ add_library(heave_api
   src/plan_codec.cpp
   src/problem.cpp
   src/reader.cpp
+  src/simulation_checks.cpp
   src/simulation_fields.cpp
   src/simulation_handlers.cpp
   src/simulation_reader.cpp
+  src/simulation_reference.cpp
   src/simulation_writer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
 )

@@ -1,0 +1,109 @@
+// The checks between reading a simulation request and answering it: the core's validate() with the cost
+// bounds of limits.hpp (messages with the request's own cost), and the refusal of a result that is not
+// finite.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "heave/api/limits.hpp"
+#include "heave/api/simulation_codec.hpp"
+
+namespace heave::api {
+namespace {
+
+// A count for a message: 3 significant digits, "3.2e8" rather than "3.2e+08".
+std::string count_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  std::string s(buf);
+  if (const auto e = s.find("e+"); e != std::string::npos) s.erase(e + 1, s[e + 2] == '0' ? 2 : 1);
+  return s;
+}
+
+}  // namespace
+
+FieldError cost_error(const SimulationRequest& req, const Reference& ref, std::int64_t runs, std::int64_t limit,
+                      const std::string& run) {
+  const SimulationConfig& c = req.config;
+  const SimulationGrid g = grid(ref, c);
+  const double total = static_cast<double>(g.plant_steps) * static_cast<double>(runs);
+  std::string why = "horizon " + format_number(g.horizon) + " s";
+  if (!req.form.horizon) {
+    why += ": the reference's " + format_number(ref.duration()) + " s plus settle_time_s " + format_number(c.settle_time) + " s";
+  }
+  why += " / plant step " + format_number(g.plant_step) + " s";
+  std::string text = run.empty() ? "this request" : run;
+  if (runs > 1) {
+    text += " needs " + count_text(total) + " plant steps (runs x horizon / plant step: " + std::to_string(runs) +
+            " runs x " + count_text(static_cast<double>(g.plant_steps)) + " steps, " + why + "); the limit is " +
+            count_text(static_cast<double>(limit)) + ": fewer runs, a shorter horizon or a longer plant_step_s";
+    return {"/monte_carlo/runs", text, std::string(name(ReturnCode::MonteCarloTooExpensive))};
+  }
+  text += " needs " + count_text(total) + " plant steps (" + why + "); the limit is " +
+          count_text(static_cast<double>(limit)) + " per simulation: a shorter horizon, a longer plant_step_s or a "
+          "lower controller_rate_hz";
+  return {req.form.horizon ? "/simulation/horizon_s" : "/simulation/plant_step_s", text,
+          std::string(name(ReturnCode::TooManyPlantSteps))};
+}
+
+std::optional<FieldError> check_run(const SimulationRequest& req, const Reference& ref, const std::string& run) {
+  if (const ConfigCheck k = validate(ref, req.config); !k.ok()) {
+    FieldError e = k.code == ReturnCode::TooManyPlantSteps
+                       ? cost_error(req, ref, 1, kSimulationLimits.max_plant_steps, run)
+                       : config_error(k.field, k.code, req, ref);
+    if (!run.empty() && k.code != ReturnCode::TooManyPlantSteps) e.message = run + ": " + e.message;
+    return e;
+  }
+  if (grid(ref, req.config).plant_steps > kMaxPlantStepsPerRun) return cost_error(req, ref, 1, kMaxPlantStepsPerRun, run);
+  return std::nullopt;
+}
+
+bool finite(const Metrics& m) {
+  for (const double v : {m.reference_duration, m.overshoot, m.max_error, m.rms_error, m.steady_state_error,
+                         m.max_sliding, m.time_saturated, m.chattering, m.thrust_impulse, m.thrust_squared,
+                         m.max_velocity_estimate_error}) {
+    if (!std::isfinite(v)) return false;
+  }
+  return !m.arrived || std::isfinite(m.arrival_time);
+}
+
+bool finite(const SlidingModeReport& s) {
+  for (const double v : {s.gain_required, s.gain_max, s.error_bound, s.feedforward_min, s.feedforward_max,
+                         s.margin_low, s.margin_high}) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+bool finite(const SimulationResult& r) {
+  if (!finite(r.metrics) || !finite(r.sliding_mode) || !std::isfinite(r.disturbance_bound)) return false;
+  const TimeSeries& t = r.series;
+  for (const std::vector<double>* col : {&t.time, &t.depth, &t.reference_depth, &t.velocity, &t.reference_velocity,
+                                         &t.thrust_command, &t.thrust_applied, &t.error, &t.sliding, &t.measured_depth,
+                                         &t.estimated_velocity}) {
+    for (const double v : *col) {
+      if (!std::isfinite(v)) return false;
+    }
+  }
+  return true;
+}
+
+FieldError diverged_error(const SimulationRequest& req) {
+  const SimulationConfig& c = req.config;
+  const HeaveModel& p = c.plant;
+  const double force = std::max(std::abs(c.actuator.max - p.net_buoyancy), std::abs(c.actuator.min - p.net_buoyancy)) +
+                       DisturbanceModel(c.disturbance).bound();
+  const double speed = std::sqrt(force / p.drag);  // terminal speed under the largest net force
+  const double rate = p.drag * speed / p.inertia;  // the drag's linearised rate there [1/s]
+  return {"/simulation/plant_step_s",
+          "the simulation diverged (its state became non-finite): drag over inertia b v/a reaches " +
+              format_number(rate) + " 1/s at the terminal speed " + format_number(speed) +
+              " m/s under the actuator's largest net force, and the explicit integration needs plant_step_s well "
+              "below 1.4 a/(b v) = " + format_number(1.4 / rate) + " s (the observer's prediction likewise needs "
+              "the controller period below it): shorten plant_step_s, raise controller_rate_hz, or choose another "
+              "estimator",
+          "simulation_diverged"};
+}
+
+}  // namespace heave::api
