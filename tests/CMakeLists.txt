@@ -22,6 +22,7 @@ add_executable(heave_core_tests
   core/simulation_test.cpp
   core/controllers_test.cpp
   core/monte_carlo_test.cpp
+  core/monte_carlo_bands_test.cpp
 )
 target_link_libraries(heave_core_tests PRIVATE heave_core heave_test_support heave_warnings
   nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -31,8 +32,14 @@ add_executable(heave_api_tests
   api/json_writer_test.cpp
   api/plan_handler_test.cpp
   api/schedule_handler_test.cpp
+  api/simulate_handler_test.cpp
+  api/simulation_validation_test.cpp
+  api/compare_handler_test.cpp
+  api/montecarlo_handler_test.cpp
 )
 target_link_libraries(heave_api_tests PRIVATE heave_api heave_test_support heave_warnings GTest::gtest_main)
+# The validation test reads the core's sources for every field name its checks can return.
+target_compile_definitions(heave_api_tests PRIVATE HEAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(heave_api_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(heave_cli_tests cli/cli_test.cpp)

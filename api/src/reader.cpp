@@ -118,6 +118,24 @@ std::optional<long long> ObjectReader::integer(std::string_view key, Need need, 
   return v;
 }
 
+std::optional<std::uint64_t> ObjectReader::unsigned_integer(std::string_view key, Need need) {
+  const Json* j = get(key, need);
+  if (j == nullptr) return std::nullopt;
+  if (!j->is_number_integer()) {
+    error(key, "must be an integer between 0 and 18446744073709551615, not " + type_name(*j), "type");
+    return std::nullopt;
+  }
+  if (!j->is_number_unsigned()) {
+    error(key, "must be between 0 and 18446744073709551615 (got " + std::to_string(j->get<long long>()) + ")", "range");
+    return std::nullopt;
+  }
+  return j->get<std::uint64_t>();
+}
+
+void ObjectReader::not_applicable(std::string_view key, const std::string& reason) {
+  if (get(key, Need::Optional) != nullptr) error(key, reason, "not_applicable");
+}
+
 std::optional<bool> ObjectReader::boolean(std::string_view key, Need need) {
   const Json* j = get(key, need);
   if (j == nullptr) return std::nullopt;
@@ -178,6 +196,12 @@ void ObjectReader::no_other_fields() {
             "unknown_field");
     }
   }
+}
+
+long long read_point_count(ObjectReader& r, std::string_view key, long long fallback, long long max, std::string_view what) {
+  const auto n = r.integer(key, ObjectReader::Need::Optional, 0, max);
+  if (n && *n == 1) r.error(key, "must be 0 (none) or between 2 and " + std::to_string(max) + ": " + std::string(what));
+  return n.value_or(fallback);
 }
 
 Parsed parse_request(std::string_view body) {
