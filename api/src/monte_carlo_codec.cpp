@@ -123,8 +123,7 @@ void read_monte_carlo(ObjectReader& root, MonteCarloRequest& req) {
 }
 
 std::optional<FieldError> check_monte_carlo(const MonteCarloRequest& req, const Reference& ref) {
-  const SimulationGrid g = grid(ref, req.config.base);
-  if (static_cast<double>(g.plant_steps) * static_cast<double>(req.config.runs) >
+  if (weighted_steps(req.config.base, ref) * static_cast<double>(req.config.runs) >
       static_cast<double>(kMaxMonteCarloPlantSteps)) {
     return cost_error(req.simulation, ref, req.config.runs, kMaxMonteCarloPlantSteps);
   }

@@ -23,26 +23,42 @@ std::string count_text(double v) {
 
 }  // namespace
 
+double step_weight(const SimulationConfig& c) {
+  const int sinusoids = (c.disturbance.sine.amplitude != 0 ? 1 : 0) +
+                        (c.disturbance.random.rms != 0 ? c.disturbance.random.components : 0);
+  return 1.0 + kSinusoidStepCost * sinusoids;
+}
+
+double weighted_steps(const SimulationConfig& c, const Reference& ref) {
+  return static_cast<double>(grid(ref, c).plant_steps) * step_weight(c);
+}
+
 FieldError cost_error(const SimulationRequest& req, const Reference& ref, std::int64_t runs, std::int64_t limit,
                       const std::string& run) {
   const SimulationConfig& c = req.config;
   const SimulationGrid g = grid(ref, c);
-  const double total = static_cast<double>(g.plant_steps) * static_cast<double>(runs);
+  const double weight = step_weight(c);
+  const double total = static_cast<double>(g.plant_steps) * weight * static_cast<double>(runs);
   std::string why = "horizon " + format_number(g.horizon) + " s";
   if (!req.form.horizon) {
     why += ": the reference's " + format_number(ref.duration()) + " s plus settle_time_s " + format_number(c.settle_time) + " s";
   }
   why += " / plant step " + format_number(g.plant_step) + " s";
+  if (weight != 1.0) {
+    why += ", each step weighted x" + format_number(weight) + " for the disturbance's " +
+           format_number((weight - 1.0) / kSinusoidStepCost) + " sinusoids";
+  }
   std::string text = run.empty() ? "this request" : run;
   if (runs > 1) {
     text += " needs " + count_text(total) + " plant steps (runs x horizon / plant step: " + std::to_string(runs) +
             " runs x " + count_text(static_cast<double>(g.plant_steps)) + " steps, " + why + "); the limit is " +
-            count_text(static_cast<double>(limit)) + ": fewer runs, a shorter horizon or a longer plant_step_s";
+            count_text(static_cast<double>(limit)) + ": fewer runs, a shorter horizon, a longer plant_step_s or "
+            "fewer random components";
     return {"/monte_carlo/runs", text, std::string(name(ReturnCode::MonteCarloTooExpensive))};
   }
   text += " needs " + count_text(total) + " plant steps (" + why + "); the limit is " +
-          count_text(static_cast<double>(limit)) + " per simulation: a shorter horizon, a longer plant_step_s or a "
-          "lower controller_rate_hz";
+          count_text(static_cast<double>(limit)) + " per simulation: a shorter horizon, a longer plant_step_s, a "
+          "lower controller_rate_hz or fewer random components";
   return {req.form.horizon ? "/simulation/horizon_s" : "/simulation/plant_step_s", text,
           std::string(name(ReturnCode::TooManyPlantSteps))};
 }
@@ -55,7 +71,9 @@ std::optional<FieldError> check_run(const SimulationRequest& req, const Referenc
     if (!run.empty() && k.code != ReturnCode::TooManyPlantSteps) e.message = run + ": " + e.message;
     return e;
   }
-  if (grid(ref, req.config).plant_steps > kMaxPlantStepsPerRun) return cost_error(req, ref, 1, kMaxPlantStepsPerRun, run);
+  if (weighted_steps(req.config, ref) > static_cast<double>(kMaxPlantStepsPerRun)) {
+    return cost_error(req, ref, 1, kMaxPlantStepsPerRun, run);
+  }
   return std::nullopt;
 }
 

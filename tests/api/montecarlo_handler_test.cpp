@@ -193,7 +193,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"too_expensive", j(R"({"monte_carlo": {"runs": 10000}, "simulation": {"horizon_s": 40}})"),
                  "/monte_carlo/runs", "monte_carlo_too_expensive",
                  "needs 4e8 plant steps (runs x horizon / plant step: 10000 runs x 4e4 steps, horizon 40 s / plant step "
-                 "0.001 s); the limit is 2e8"},
+                 "0.001 s); the limit is 5e7"},
+        BadField{"too_expensive_weighted", j(R"({"monte_carlo": {"runs": 100}, "simulation": {"horizon_s": 40},
+                 "disturbance": {"random": {"rms_n": 1, "components": 64}}})"),
+                 "/monte_carlo/runs", "monte_carlo_too_expensive",
+                 "needs 6.8e7 plant steps (runs x horizon / plant step: 100 runs x 4e4 steps, horizon 40 s / plant step "
+                 "0.001 s, each step weighted x17 for the disturbance's 64 sinusoids); the limit is 5e7"},
         BadField{"one_run_too_long", j(R"({"simulation": {"horizon_s": 30000}})"), "/simulation/horizon_s",
                  "too_many_plant_steps", "2e7 per simulation"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });

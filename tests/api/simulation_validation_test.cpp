@@ -166,7 +166,7 @@ TEST(SimulationFields, EveryCoreConfigCheckFieldHasAPointer) {
 TEST(SimulationLimits, TheRequestBoundsAreTheCoresOrTighter) {
   const SimulationLimits& core = kSimulationLimits;
   EXPECT_EQ(kMaxPlantStepsPerRun, core.max_plant_steps);  // the core's own, in every build the tests run in
-  EXPECT_EQ(kMaxMonteCarloPlantSteps, 200'000'000);
+  EXPECT_EQ(kMaxMonteCarloPlantSteps, 50'000'000);
   EXPECT_LE(kMaxMonteCarloPlantSteps, core.max_monte_carlo_steps);
   EXPECT_LE(kMaxMonteCarloRuns, core.max_monte_carlo_runs);
   EXPECT_LE(kMaxSeriesPoints, core.max_series_points);
@@ -193,6 +193,11 @@ TEST(SimulationLimits, ARunJustInsideTheBoundIsAccepted) {
   sim.config.horizon = 2000.001;
   ASSERT_TRUE(check_run(sim, ref).has_value());
   EXPECT_EQ(check_run(sim, ref)->code, "too_many_plant_steps");
+  // The disturbance's sinusoids weigh each step: a sine alone makes the same run 25 % too expensive.
+  sim.config.horizon = 2000.0;
+  sim.config.disturbance.sine = {1.0, 0.1, 0.0};
+  ASSERT_TRUE(check_run(sim, ref).has_value());
+  EXPECT_NE(check_run(sim, ref)->message.find("weighted x1.25"), std::string::npos) << check_run(sim, ref)->message;
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ inline constexpr std::size_t kMaxBodyBytes = 1 << 20;  // request body [bytes] (
 // with. Measured on the project's 2-core build machine (Release, docs/simulation.md section 8): 30 ns
 // a step with nothing but the plant and the controller, 60 to 130 ns with the observer, a lagged
 // thruster and a 16-component random disturbance, about 400 ns with 64 components; so 2e7 steps take
-// 0.6 to 8 s, and the Monte-Carlo bound of 2e8 up to about a minute on both cores.
+// 0.6 to 8 s unweighted; hence the weights below.
 //
 // Fuzz builds (HEAVE_FUZZ_BUDGET, set by fuzz/CMakeLists.txt) divide the plant-step budgets by
 // kFuzzBudgetDivisor: under ASan, UBSan and libFuzzer's instrumentation a step costs 20 to 40 us with
@@ -31,10 +31,15 @@ inline constexpr std::int64_t kFuzzBudgetDivisor = 2500;
 inline constexpr std::int64_t kFuzzBudgetDivisor = 1;
 #endif
 
-// Plant steps of one simulation (each of the three runs of /compare): the core's own bound.
+// The budgets count weighted plant steps: a step costs 1 plus kSinusoidStepCost for every sinusoid of
+// the disturbance (the sine and each random component), measured as about 6 ns on a bare step of about
+// 30 ns (docs/simulation.md). Weighted, a request at either bound costs about the same CPU time whatever
+// its disturbance: at most about 1 s for one simulation, 2 to 3 s for a Monte-Carlo on both cores.
+inline constexpr double kSinusoidStepCost = 0.25;
+// Weighted plant steps of one simulation (each of the three runs of /compare): the core's own bound.
 inline constexpr std::int64_t kMaxPlantStepsPerRun = kSimulationLimits.max_plant_steps / kFuzzBudgetDivisor;
-// Plant steps of a whole Monte-Carlo request, runs x steps per run (the core allows 1e9).
-inline constexpr std::int64_t kMaxMonteCarloPlantSteps = 200'000'000 / kFuzzBudgetDivisor;
+// Weighted plant steps of a whole Monte-Carlo request, runs x steps per run (the core allows 1e9).
+inline constexpr std::int64_t kMaxMonteCarloPlantSteps = 50'000'000 / kFuzzBudgetDivisor;
 inline constexpr std::int64_t kMaxMonteCarloRuns = 10'000;
 inline constexpr std::int64_t kDefaultMonteCarloRuns = 100;
 // Samples of a simulated time series (the core allows 1e5), per run.

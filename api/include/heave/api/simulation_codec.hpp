@@ -86,6 +86,11 @@ FieldError config_error(std::string_view core_field, ReturnCode code, const Simu
 std::optional<FieldError> check_run(const SimulationRequest& req, const Reference& reference,
                                     const std::string& run = "");
 // The request's cost against a bound: "this request needs 3.2e+07 plant steps (...); the limit is ...".
+// Relative cost of one plant step of this configuration (1 + kSinusoidStepCost per sinusoid), and the
+// weighted plant steps of one run: what the budgets of limits.hpp count.
+double step_weight(const SimulationConfig& config);
+double weighted_steps(const SimulationConfig& config, const Reference& reference);
+
 FieldError cost_error(const SimulationRequest& req, const Reference& reference, std::int64_t runs,
                       std::int64_t limit, const std::string& run = "");
 
