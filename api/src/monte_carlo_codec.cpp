@@ -89,7 +89,7 @@ void read_monte_carlo(ObjectReader& root, MonteCarloRequest& req) {
   std::optional<ObjectReader> r = root.object("monte_carlo", Need::Optional);
   if (!r) return;
   mc.runs = r->integer("runs", Need::Optional, 1, kMaxMonteCarloRuns).value_or(mc.runs);
-  mc.seed = r->unsigned_integer("seed", Need::Optional).value_or(mc.seed);
+  mc.seed = r->seed("seed", Need::Optional).value_or(mc.seed);
   if (const auto s = r->choice("sampling", Need::Optional, {"uniform", "corners"})) {
     mc.sampling = *s == "corners" ? Sampling::Corners : Sampling::Uniform;
   }

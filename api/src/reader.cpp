@@ -118,15 +118,17 @@ std::optional<long long> ObjectReader::integer(std::string_view key, Need need, 
   return v;
 }
 
-std::optional<std::uint64_t> ObjectReader::unsigned_integer(std::string_view key, Need need) {
+std::optional<std::uint64_t> ObjectReader::seed(std::string_view key, Need need) {
+  constexpr std::uint64_t kMaxSeed = (std::uint64_t{1} << 53) - 1;
+  const std::string range = "between 0 and 9007199254740991 (2^53 - 1, exact as a number in every JSON client)";
   const Json* j = get(key, need);
   if (j == nullptr) return std::nullopt;
   if (!j->is_number_integer()) {
-    error(key, "must be an integer between 0 and 18446744073709551615, not " + type_name(*j), "type");
+    error(key, "must be an integer " + range + ", not " + type_name(*j), "type");
     return std::nullopt;
   }
-  if (!j->is_number_unsigned()) {
-    error(key, "must be between 0 and 18446744073709551615 (got " + std::to_string(j->get<long long>()) + ")", "range");
+  if (!j->is_number_unsigned() || j->get<std::uint64_t>() > kMaxSeed) {
+    error(key, "must be " + range + " (got " + j->dump() + ")", "range");
     return std::nullopt;
   }
   return j->get<std::uint64_t>();

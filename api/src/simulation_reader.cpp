@@ -120,7 +120,7 @@ void read_disturbance(ObjectReader& root, SimulationRequest& req) {
     b.frequency_max = n->number("frequency_max_hz", Need::Optional, {0}, {kFastestDisturbance}, "Hz").value_or(b.frequency_max);
     b.components = static_cast<int>(
         n->integer("components", Need::Optional, 1, L.max_disturbance_components).value_or(b.components));
-    b.seed = n->unsigned_integer("seed", Need::Optional).value_or(b.seed);
+    b.seed = n->seed("seed", Need::Optional).value_or(b.seed);
     n->no_other_fields();
   }
   r->no_other_fields();
@@ -132,7 +132,7 @@ void read_sensing(ObjectReader& root, SimulationRequest& req) {
     s.rate = r->number("rate_hz", Need::Optional, {0}, {L.max_controller_rate}, "Hz").value_or(0.0);
     s.noise = r->number("noise_m", Need::Optional, {0}, {R.depth}, "m").value_or(0.0);
     s.bias = r->number("bias_m", Need::Optional, {-R.depth}, {R.depth}, "m").value_or(0.0);
-    s.seed = r->unsigned_integer("seed", Need::Optional).value_or(s.seed);
+    s.seed = r->seed("seed", Need::Optional).value_or(s.seed);
     r->no_other_fields();
   }
   VelocityEstimator::Config& e = req.config.estimator;

@@ -91,14 +91,16 @@ ConfigCheck validate(const Reference& reference, const MonteCarloConfig& c) {
 RunInputs run_inputs(const MonteCarloConfig& c, std::int64_t index) {
   RunInputs in;
   in.index = index;
-  in.seed = derive_seed(c.seed, static_cast<std::uint64_t>(index));
+  // Every seed keeps 53 bits, so that it is exact as a JSON number in every client (JavaScript's
+  // numbers are doubles): a replay document must reproduce the run.
+  in.seed = derive_seed(c.seed, static_cast<std::uint64_t>(index)) >> 11;
   Random rng(in.seed);
   // Always draw everything in the same order, so switching one kind of variation off leaves the others'
   // values unchanged.
   const double ua = rng.uniform(-1.0, 1.0), ub = rng.uniform(-1.0, 1.0), un = rng.uniform(-1.0, 1.0);
   const double phase = 2.0 * std::numbers::pi * rng.uniform();
-  const std::uint64_t disturbance_seed = rng.next();
-  const std::uint64_t noise_seed = rng.next();
+  const std::uint64_t disturbance_seed = rng.next() >> 11;
+  const std::uint64_t noise_seed = rng.next() >> 11;
   if (c.sampling == Sampling::Corners) {
     const auto corner = static_cast<unsigned>(index % 8);
     in.plant = truth(c, corner & 1u ? 1.0 : -1.0, corner & 2u ? 1.0 : -1.0, corner & 4u ? 1.0 : -1.0);

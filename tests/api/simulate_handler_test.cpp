@@ -189,12 +189,12 @@ TEST(SimulateHandler, TheDocumentedDefaultsAreWhatTheResponseReports) {
 TEST(SimulateHandler, TheEchoedSettingsAreARequestThatReplaysTheRun) {
   json req = test::simulation_request();
   req["reference"] = "quintic";
-  req["disturbance"] = {{"random", {{"rms_n", 0.3}, {"seed", 18446744073709551615ull}}}};
+  req["disturbance"] = {{"random", {{"rms_n", 0.3}, {"seed", 9007199254740991ull}}}};
   req["sensor"] = {{"noise_m", 0.002}};
   req["controller"] = {{"kind", "pid"}, {"pid", {{"kp_n_per_m", 300}, {"kd_n_s_per_m", 200}}}};
   req["initial"] = {{"velocity_m_s", 0.05}};
   const json first = test::answer(handle_simulate, req);
-  EXPECT_EQ(first["settings"]["disturbance"]["random"]["seed"].get<std::uint64_t>(), 18446744073709551615ull);
+  EXPECT_EQ(first["settings"]["disturbance"]["random"]["seed"].get<std::uint64_t>(), 9007199254740991ull);
   EXPECT_EQ(first["settings"]["initial"]["depth_m"], 0.0);  // the reference's start
   json again = {{"vehicle", req["vehicle"]}, {"thrust", req["thrust"]}, {"target_depth_m", 2.0}, {"reference", "quintic"}};
   again.update(first["settings"]);

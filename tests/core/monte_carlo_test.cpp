@@ -96,7 +96,7 @@ TEST(MonteCarlo, SamplingStaysInTheBoxAndCornersAreTheCorners) {
   std::set<std::uint64_t> seeds;
   for (std::int64_t i = 0; i < mc.runs; ++i) {
     const RunInputs in = run_inputs(mc, i);
-    EXPECT_EQ(in.seed, derive_seed(mc.seed, static_cast<std::uint64_t>(i)));
+    EXPECT_EQ(in.seed, derive_seed(mc.seed, static_cast<std::uint64_t>(i)) >> 11);
     seeds.insert(in.seed);
     EXPECT_LE(std::abs(in.plant.inertia / kRemusModel.inertia - 1), 0.3 + 1e-15);
     EXPECT_LE(std::abs(in.plant.drag / kRemusModel.drag - 1), 0.3 + 1e-15);
@@ -120,6 +120,14 @@ TEST(MonteCarlo, SamplingStaysInTheBoxAndCornersAreTheCorners) {
   EXPECT_EQ(run_inputs(fixed, 3).noise_seed, fixed.base.sensor.seed);
 }
 
+TEST(MonteCarlo, EverySeedFitsInTheFiftyThreeBitsOfAJsonNumber) {
+  const MonteCarloConfig c = small_config(50);
+  for (std::int64_t i = 0; i < 50; ++i) {
+    const RunInputs in = run_inputs(c, i);
+    for (const std::uint64_t s : {in.seed, in.disturbance_seed, in.noise_seed}) EXPECT_LT(s, std::uint64_t{1} << 53);
+  }
+}
+
 TEST(MonteCarlo, PercentilesAreTheOrderStatistics) {
   // 21 runs: P50 is the 11th smallest and P95 the 20th (ranks 10 and 19 are whole numbers).
   const Reference ref(test::remus_plan(2.0, 20.0));
@@ -140,7 +148,11 @@ TEST(MonteCarlo, PercentilesAreTheOrderStatistics) {
     EXPECT_EQ(r.summary[m].p95, copy[19]) << name(static_cast<Metric>(m));
     EXPECT_EQ(r.summary[m].max, *std::max_element(v.begin(), v.end()));
     EXPECT_EQ(r.summary[m].min, *std::min_element(v.begin(), v.end()));
-    EXPECT_NEAR(r.summary[m].mean, sum / 21.0, 1e-12 * std::abs(sum));
+    if (std::isfinite(sum)) {
+      EXPECT_NEAR(r.summary[m].mean, sum / 21.0, 1e-12 * std::abs(sum));
+    } else {
+      EXPECT_EQ(r.summary[m].mean, sum);  // a run that never arrived: +infinity
+    }
     EXPECT_EQ(r.summary[m].metric, static_cast<Metric>(m));
   }
 }

@@ -2,7 +2,8 @@
 // Monte-Carlo over the unknowns of a simulation: N runs of one reference on vehicles whose true
 // parameters are drawn around the nominal model, with per-run disturbance phases and sensor noise.
 //
-// Sampling. Run i draws from its own stream seeded with derive_seed(seed, i) (splitmix64, random.hpp), in
+// Sampling. Run i draws from its own stream seeded with derive_seed(seed, i) >> 11 (splitmix64,
+// random.hpp; every seed is kept to 53 bits, exact as a JSON number in any client), in
 // this order: the parameter errors xi_a, xi_b, xi_N in [-1, 1] (Uniform: uniform; Corners: the signs of
 // corner i mod 8, bit 0 for a, bit 1 for b, bit 2 for N, and nothing drawn), then the sine's phase
 // (uniform on [0, 2 pi)), the random disturbance's seed and the sensor noise seed. The truth is
@@ -67,7 +68,7 @@ struct MonteCarloConfig {
 // Everything that differs between run i and the base configuration.
 struct RunInputs {
   std::int64_t index = 0;
-  std::uint64_t seed = 0;            // derive_seed(config.seed, index)
+  std::uint64_t seed = 0;            // derive_seed(config.seed, index) >> 11
   HeaveModel plant;                  // the drawn truth
   double sine_phase = 0;             // [rad]
   std::uint64_t disturbance_seed = 0;

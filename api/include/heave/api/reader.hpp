@@ -48,7 +48,8 @@ class ObjectReader {
   std::optional<double> number(std::string_view key, Need need, Bound lo, Bound hi, std::string_view unit);
   std::optional<long long> integer(std::string_view key, Need need, long long lo, long long hi);
   // An integer in [0, 2^64 - 1], e.g. a random seed.
-  std::optional<std::uint64_t> unsigned_integer(std::string_view key, Need need);
+  // A random seed: an integer in [0, 2^53 - 1], so that every JSON client holds it exactly.
+  std::optional<std::uint64_t> seed(std::string_view key, Need need);
   std::optional<bool> boolean(std::string_view key, Need need);
   std::optional<std::string> choice(std::string_view key, Need need, std::initializer_list<std::string_view> options);
   // A nested object; its reader records into the same error list.
