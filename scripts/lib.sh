@@ -6,7 +6,7 @@ HEAVE_BUILD="${HEAVE_BUILD:-$HEAVE_ROOT/build}"
 # Debian 12 packages the build needs.
 HEAVE_BUILD_PACKAGES=(build-essential cmake ninja-build pkg-config git
   libcpp-httplib-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libeigen3-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev coinor-libipopt-dev)
+  libgtest-dev libgmock-dev libbenchmark-dev coinor-libipopt-dev liblapack-dev libblas-dev)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
