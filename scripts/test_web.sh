@@ -20,7 +20,7 @@ stop_server() {
 }
 trap stop_server EXIT
 
-# heave prints "listening on http://127.0.0.1:PORT" once bound; then /healthz must answer.
+# heave logs "listening ... address=http://127.0.0.1:PORT" once bound; then /healthz must answer.
 url=""
 for _ in $(seq 100); do
   url="$(grep -o 'http://127\.0\.0\.1:[0-9]*' "$log" | head -n 1 || true)"
