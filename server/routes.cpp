@@ -8,6 +8,9 @@ std::vector<Route> api_routes() {
   return {
       post("/api/v1/plan", api::handle_plan),
       post("/api/v1/schedule", api::handle_schedule),
+      post("/api/v1/simulate", api::handle_simulate),
+      post("/api/v1/compare", api::handle_compare),
+      post("/api/v1/montecarlo", api::handle_montecarlo),
       get("/api/v1/vehicles", api::handle_vehicles),
       get("/api/v1/openapi.json", api::handle_openapi),
   };
