@@ -5,12 +5,18 @@
 
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
+#include <vector>
 
 #include "heave/api/handlers.hpp"
 #include "heave/api/limits.hpp"
+#include "heave/api/monte_carlo_codec.hpp"
+#include "heave/api/simulation_codec.hpp"
 #include "heave/limits.hpp"
+#include "heave/monte_carlo.hpp"
 #include "heave/plan.hpp"
 #include "heave/presets.hpp"
+#include "heave/simulation.hpp"
 #include "routes.hpp"
 
 namespace heave::server {
@@ -36,7 +42,56 @@ class OpenApi : public ::testing::Test {
     EXPECT_EQ(p.at("minimum").get<double>(), lo) << name << "." << field;
     EXPECT_EQ(p.at("maximum").get<double>(), hi) << name << "." << field;
   }
+  // (lo, hi]: an exclusive minimum.
+  void expect_open_range(const std::string& name, const std::string& field, double lo, double hi) const {
+    const json& p = prop(name, field);
+    EXPECT_EQ(p.at("exclusiveMinimum").get<double>(), lo) << name << "." << field;
+    EXPECT_FALSE(p.contains("minimum")) << name << "." << field;
+    EXPECT_EQ(p.at("maximum").get<double>(), hi) << name << "." << field;
+  }
+  void expect_default(const std::string& name, const std::string& field, double value) const {
+    EXPECT_EQ(prop(name, field).at("default").get<double>(), value) << name << "." << field;
+  }
+  void expect_default(const std::string& name, const std::string& field, std::string_view value) const {
+    EXPECT_EQ(prop(name, field).at("default").get<std::string>(), value) << name << "." << field;
+  }
+  void expect_default(const std::string& name, const std::string& field, bool value) const {
+    EXPECT_EQ(prop(name, field).at("default").get<bool>(), value) << name << "." << field;
+  }
+  // The enum of `name`.`field` is exactly `names`, in order.
+  void expect_enum(const std::string& name, const std::string& field, const std::vector<std::string>& names) const {
+    EXPECT_EQ(prop(name, field).at("enum").get<std::vector<std::string>>(), names) << name << "." << field;
+  }
+  // A count of points: 0, or 2 to `max` (not 1), default `fallback`.
+  void expect_point_count(const std::string& name, const std::string& field, std::int64_t max, std::int64_t fallback) const {
+    const json& p = prop(name, field);
+    EXPECT_EQ(p.at("type"), "integer") << name << "." << field;
+    EXPECT_EQ(p.at("minimum").get<std::int64_t>(), 0) << name << "." << field;
+    EXPECT_EQ(p.at("maximum").get<std::int64_t>(), max) << name << "." << field;
+    EXPECT_EQ(p.at("default").get<std::int64_t>(), fallback) << name << "." << field;
+    EXPECT_EQ(p.at("not"), json({{"const", 1}})) << name << "." << field;
+  }
+  std::vector<std::string> post_paths() const {
+    std::vector<std::string> out;
+    for (const Route& r : api_routes()) {
+      if (r.method == Method::Post) out.push_back(r.path);
+    }
+    return out;
+  }
 };
+
+// The plant-step budgets as the service has them: fuzz builds divide them (limits.hpp), the document
+// states the production numbers.
+constexpr std::int64_t kPlantStepsPerRun = api::kMaxPlantStepsPerRun * api::kFuzzBudgetDivisor;
+constexpr std::int64_t kMonteCarloPlantSteps = api::kMaxMonteCarloPlantSteps * api::kFuzzBudgetDivisor;
+constexpr std::uint64_t kMaxSeed = (std::uint64_t{1} << 53) - 1;  // ObjectReader::seed
+const SimulationLimits& L = kSimulationLimits;
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 TEST_F(OpenApi, IsOpenApi31WithTheBuildsVersion) {
   EXPECT_EQ(doc["openapi"], "3.1.0");
@@ -51,7 +106,7 @@ TEST_F(OpenApi, TransportLimitsEqualTheConstants) {
   EXPECT_EQ(limits.at("max_samples").get<int>(), api::kMaxSamples);
   EXPECT_EQ(limits.at("max_legs").get<int>(), R.max_legs);
   // ... and every request body's description says the body limit in bytes.
-  for (const char* path : {"/api/v1/plan", "/api/v1/schedule"}) {
+  for (const std::string& path : post_paths()) {
     const std::string d = operation(path, "post").at("requestBody").at("description");
     EXPECT_NE(d.find(std::to_string(api::kMaxBodyBytes) + " bytes"), std::string::npos) << path;
     EXPECT_NE(d.find("nesting depth " + std::to_string(api::kMaxJsonDepth)), std::string::npos) << path;
@@ -94,6 +149,199 @@ TEST_F(OpenApi, ValidRangesEqualTheCoreLimits) {
   for (const char* request : {"PlanRequest", "ScheduleRequest"}) {
     EXPECT_EQ(prop(request, "max_speed_m_s").at("exclusiveMinimum").get<double>(), 0) << request;
     EXPECT_EQ(prop(request, "max_speed_m_s").at("maximum").get<double>(), R.velocity) << request;
+  }
+}
+
+TEST_F(OpenApi, SimulationCostLimitsEqualTheConstants) {
+  const json& limits = doc.at("info").at("x-heave-limits");
+  EXPECT_EQ(limits.at("max_plant_steps_per_run").get<std::int64_t>(), kPlantStepsPerRun);
+  EXPECT_EQ(limits.at("max_monte_carlo_plant_steps").get<std::int64_t>(), kMonteCarloPlantSteps);
+  EXPECT_EQ(limits.at("sinusoid_step_cost").get<double>(), api::kSinusoidStepCost);
+  EXPECT_EQ(limits.at("max_monte_carlo_runs").get<std::int64_t>(), api::kMaxMonteCarloRuns);
+  EXPECT_EQ(limits.at("max_series_points").get<std::int64_t>(), api::kMaxSeriesPoints);
+  EXPECT_EQ(limits.at("max_band_points").get<std::int64_t>(), api::kMaxBandPoints);
+  EXPECT_EQ(limits.at("max_band_samples").get<std::int64_t>(), api::kMaxBandSamples);
+  // The operations' descriptions quote the bounds that refuse them, with the weighting rule.
+  const std::string weight = "1 + " + number_text(api::kSinusoidStepCost) + " per sinusoid";
+  const auto description = [&](const char* path) { return operation(path, "post").at("description").get<std::string>(); };
+  for (const char* path : {"/api/v1/simulate", "/api/v1/compare", "/api/v1/montecarlo"}) {
+    const std::string d = description(path);
+    EXPECT_NE(d.find(std::to_string(kPlantStepsPerRun) + " weighted plant steps"), std::string::npos) << path;
+    EXPECT_NE(d.find(weight), std::string::npos) << path;
+  }
+  for (const char* path : {"/api/v1/simulate", "/api/v1/compare"}) {
+    EXPECT_NE(description(path).find(std::to_string(api::kMaxSeriesPoints) + " series points"), std::string::npos) << path;
+  }
+  const std::string mc = description("/api/v1/montecarlo");
+  EXPECT_NE(mc.find(std::to_string(api::kMaxMonteCarloRuns) + " runs"), std::string::npos);
+  EXPECT_NE(mc.find("at most " + std::to_string(kMonteCarloPlantSteps)), std::string::npos);
+  EXPECT_NE(mc.find("band_points at most " + std::to_string(api::kMaxBandPoints)), std::string::npos);
+  EXPECT_NE(mc.find("runs x band_points at most " + std::to_string(api::kMaxBandSamples)), std::string::npos);
+  const std::string info = doc.at("info").at("description");
+  EXPECT_NE(info.find(std::to_string(kPlantStepsPerRun) + " weighted plant steps per run"), std::string::npos);
+  EXPECT_NE(info.find(weight), std::string::npos);
+}
+
+TEST_F(OpenApi, SimulationCountsAndDefaultsEqualTheConstants) {
+  for (const char* request : {"SimulateRequest", "CompareRequest", "MonteCarloRequest"}) {
+    expect_point_count(request, "series_points", api::kMaxSeriesPoints, api::kDefaultSeriesPoints);
+  }
+  expect_point_count("MonteCarloOptions", "band_points", api::kMaxBandPoints, api::kDefaultBandPoints);
+  const json& runs = prop("MonteCarloOptions", "runs");
+  EXPECT_EQ(runs.at("minimum").get<std::int64_t>(), 1);
+  EXPECT_EQ(runs.at("maximum").get<std::int64_t>(), api::kMaxMonteCarloRuns);
+  EXPECT_EQ(runs.at("default").get<std::int64_t>(), api::kDefaultMonteCarloRuns);
+  EXPECT_LE(api::kMaxMonteCarloRuns, L.max_monte_carlo_runs);
+  for (const char* request : {"SimulateRequest", "MonteCarloRequest"}) {
+    EXPECT_EQ(prop(request, "legs").at("maxItems").get<int>(), R.max_legs) << request;
+  }
+  // The responses hold at most what the requests may ask for.
+  for (auto& [column, p] : schema("TimeSeries").at("properties").items()) {
+    const char* key = p.value("type", "") == "array" ? "maxItems" : "maximum";
+    EXPECT_EQ(p.at(key).get<std::int64_t>(), api::kMaxSeriesPoints) << "TimeSeries." << column;
+  }
+  for (const char* field : {"p5", "p50", "p95"}) {
+    EXPECT_EQ(prop("PercentileBand", field).at("maxItems").get<std::int64_t>(), api::kMaxBandPoints) << field;
+  }
+  EXPECT_EQ(prop("MonteCarloBands", "count").at("maximum").get<std::int64_t>(), api::kMaxBandPoints);
+  EXPECT_EQ(prop("MonteCarloBands", "time_s").at("maxItems").get<std::int64_t>(), api::kMaxBandPoints);
+  for (const char* field : {"runs", "arrived", "saturated", "bound_held", "guarantee_applies"}) {
+    EXPECT_EQ(prop("MonteCarloResponse", field).at("maximum").get<std::int64_t>(), api::kMaxMonteCarloRuns) << field;
+  }
+  EXPECT_EQ(prop("MonteCarloWorst", "index").at("maximum").get<std::int64_t>(), api::kMaxMonteCarloRuns - 1);
+  EXPECT_EQ(prop("SimulationGrid", "plant_steps").at("maximum").get<std::int64_t>(), kPlantStepsPerRun);
+  // Seeds: 0 to 2^53 - 1 wherever they are read or written.
+  for (const auto& [name, field] : std::vector<std::pair<std::string, std::string>>{
+           {"RandomDisturbance", "seed"}, {"Sensor", "seed"}, {"MonteCarloOptions", "seed"},
+           {"RandomDisturbanceSettings", "seed"}, {"SensorSettings", "seed"}, {"MonteCarloOptionsSettings", "seed"},
+           {"RunInputs", "seed"}, {"RunInputs", "disturbance_seed"}, {"RunInputs", "noise_seed"}}) {
+    EXPECT_EQ(prop(name, field).at("minimum").get<std::uint64_t>(), 0u) << name << "." << field;
+    EXPECT_EQ(prop(name, field).at("maximum").get<std::uint64_t>(), kMaxSeed) << name << "." << field;
+  }
+  EXPECT_EQ(prop("RandomDisturbance", "seed").at("default").get<std::uint64_t>(), DisturbanceModel::RandomBand{}.seed);
+  EXPECT_EQ(prop("Sensor", "seed").at("default").get<std::uint64_t>(), DepthSensor::Config{}.seed);
+  EXPECT_EQ(prop("MonteCarloOptions", "seed").at("default").get<std::uint64_t>(), MonteCarloConfig{}.seed);
+}
+
+TEST_F(OpenApi, SimulationRangesAndDefaultsEqualTheCores) {
+  const double fastest = 1.0 / (L.min_steps_per_period * L.min_plant_step);  // simulation_reader.cpp
+  for (const char* request : {"SimulateRequest", "CompareRequest", "MonteCarloRequest"}) {
+    expect_range(request, "target_depth_m", -R.depth, R.depth);
+  }
+  for (const char* request : {"SimulateRequest", "MonteCarloRequest"}) {
+    expect_range(request, "arrive_by_s", 0, R.duration);
+    expect_open_range(request, "max_speed_m_s", 0, R.velocity);
+    expect_default(request, "reference", api::name(api::ReferenceChoice::TimeOptimal));
+  }
+  expect_range("Truth", "inertia_kg", R.inertia_min, R.inertia_max);
+  expect_range("Truth", "drag_kg_per_m", R.drag_min, R.drag_max);
+  expect_range("Truth", "net_buoyancy_n", -R.force, R.force);
+  expect_range("Actuator", "min_n", -R.force, R.force);
+  expect_range("Actuator", "max_n", -R.force, R.force);
+  expect_range("Actuator", "time_constant_s", 0, L.max_horizon);
+  EXPECT_EQ(prop("Actuator", "rate_limit_n_per_s").at("minimum").get<double>(), 0);
+  expect_range("Disturbance", "constant_n", -R.force, R.force);
+  expect_range("Disturbance", "buoyancy_loss_n", -R.force, R.force);
+  expect_range("Disturbance", "ramp_start_s", 0, L.max_horizon);
+  expect_range("Disturbance", "ramp_end_s", 0, L.max_horizon);
+  expect_range("Sine", "amplitude_n", 0, R.force);
+  expect_range("Sine", "frequency_hz", 0, fastest);
+  expect_range("RandomDisturbance", "rms_n", 0, R.force);
+  expect_range("RandomDisturbance", "frequency_min_hz", 0, fastest);
+  expect_range("RandomDisturbance", "frequency_max_hz", 0, fastest);
+  expect_range("RandomDisturbance", "components", 1, L.max_disturbance_components);
+  const DisturbanceModel::RandomBand band{};
+  expect_default("RandomDisturbance", "frequency_min_hz", band.frequency_min);
+  expect_default("RandomDisturbance", "frequency_max_hz", band.frequency_max);
+  EXPECT_EQ(prop("RandomDisturbance", "components").at("default").get<int>(), band.components);
+  expect_range("Sensor", "rate_hz", 0, L.max_controller_rate);
+  expect_range("Sensor", "noise_m", 0, R.depth);
+  expect_range("Sensor", "bias_m", -R.depth, R.depth);
+  const VelocityEstimator::Config estimator{};
+  expect_default("Estimator", "kind", name(estimator.kind));
+  expect_default("Estimator", "bandwidth_rad_s", estimator.bandwidth);
+  const SlidingModeController::Config smc{};
+  expect_open_range("SlidingMode", "lambda_per_s", 0, 1e6);
+  expect_default("SlidingMode", "lambda_per_s", smc.lambda);
+  expect_open_range("SlidingMode", "boundary_layer_m_s", 0, R.velocity);
+  expect_default("SlidingMode", "boundary_layer_m_s", smc.boundary_layer);
+  expect_default("SlidingMode", "switching", name(smc.switching));
+  expect_default("SlidingMode", "surface", name(smc.surface));
+  expect_range("SlidingMode", "gain_n", 0, R.force);
+  expect_range("Uncertainty", "inertia_kg", 0, R.inertia_max);
+  expect_range("Uncertainty", "drag_kg_per_m", 0, R.drag_max);
+  expect_range("Uncertainty", "net_buoyancy_n", 0, R.force);
+  expect_range("Uncertainty", "disturbance_n", 0, R.force);
+  expect_range("Uncertainty", "inertia_max_kg", R.inertia_min, 2 * R.inertia_max);
+  expect_range("Uncertainty", "eta_m_s2", 0, 1e3);
+  expect_default("Uncertainty", "eta_m_s2", Uncertainty{}.eta);
+  const PidController::Config pid{};
+  expect_default("Pid", "anti_windup", name(pid.anti_windup));
+  expect_default("Pid", "hover_feedforward", pid.hover_feedforward);
+  expect_default("Pid", "trajectory_feedforward", pid.trajectory_feedforward);
+  const SimulationConfig config{};
+  expect_open_range("Timing", "horizon_s", 0, L.max_horizon);
+  expect_range("Timing", "settle_time_s", 0, L.max_settle_time);
+  expect_default("Timing", "settle_time_s", config.settle_time);
+  expect_range("Timing", "plant_step_s", L.min_plant_step, L.max_plant_step);
+  expect_default("Timing", "plant_step_s", config.plant_step);
+  expect_open_range("Timing", "controller_rate_hz", 0, L.max_controller_rate);
+  expect_default("Timing", "controller_rate_hz", config.controller_rate);
+  expect_default("Timing", "sync_to_reference", config.sync_to_reference);
+  expect_range("InitialState", "depth_m", -R.depth, R.depth);
+  expect_range("InitialState", "velocity_m_s", -R.velocity, R.velocity);
+  expect_open_range("MetricsOptions", "arrival_tolerance_m", 0, R.depth);
+  expect_default("MetricsOptions", "arrival_tolerance_m", config.metrics.arrival_tolerance);
+  expect_range("MetricsOptions", "steady_window_s", 0, L.max_horizon);
+  expect_default("MetricsOptions", "steady_window_s", config.metrics.steady_window);
+  for (const char* field : {"inertia_fraction", "drag_fraction"}) {
+    EXPECT_EQ(prop("Spread", field).at("exclusiveMaximum").get<double>(), 1) << field;
+    expect_default("Spread", field, api::kDefaultUncertaintyFraction);
+  }
+  const MonteCarloConfig mc{};
+  expect_default("MonteCarloOptions", "sampling", name(mc.sampling));
+  expect_default("MonteCarloOptions", "vary_disturbance", mc.vary_disturbance);
+  expect_default("MonteCarloOptions", "vary_noise", mc.vary_noise);
+  expect_default("MonteCarloOptions", "worst_by", api::summary_key(mc.worst_by));
+  expect_default("Controller", "kind", name(config.controller));
+}
+
+TEST_F(OpenApi, SimulationEnumsAreTheLibrarys) {
+  using S = SlidingModeController;
+  std::vector<std::string> references, summary;
+  for (const auto r : {api::ReferenceChoice::TimeOptimal, api::ReferenceChoice::Quintic,
+                       api::ReferenceChoice::FilteredStep, api::ReferenceChoice::Step}) {
+    references.emplace_back(api::name(r));
+  }
+  for (std::size_t m = 0; m < kMetricCount; ++m) summary.emplace_back(api::summary_key(static_cast<Metric>(m)));
+  for (const char* schema_name : {"SimulateRequest", "MonteCarloRequest", "SimulationReference", "SimulationReplay"}) {
+    const std::string field = std::string(schema_name) == "SimulationReference" ? "kind" : "reference";
+    expect_enum(schema_name, field, references);
+  }
+  std::set<std::string> summary_keys;  // nlohmann::json objects are sorted: compare as sets
+  for (auto& [key, value] : schema("MonteCarloSummary").at("properties").items()) summary_keys.insert(key);
+  EXPECT_EQ(summary_keys, std::set<std::string>(summary.begin(), summary.end()));
+  for (const char* s : {"MonteCarloOptions", "MonteCarloOptionsSettings"}) expect_enum(s, "worst_by", summary);
+  expect_enum("MonteCarloWorst", "by", summary);
+  const std::vector<std::string> controllers{std::string(name(ControllerKind::SlidingMode)),
+                                             std::string(name(ControllerKind::Pid)),
+                                             std::string(name(ControllerKind::Feedforward))};
+  const std::vector<std::string> estimators{std::string(name(VelocityEstimator::Kind::Observer)),
+                                            std::string(name(VelocityEstimator::Kind::DifferenceFilter)),
+                                            std::string(name(VelocityEstimator::Kind::TrueVelocity))};
+  const std::vector<std::string> switching{std::string(name(S::Switching::BoundaryLayer)), std::string(name(S::Switching::Sign))};
+  const std::vector<std::string> surfaces{std::string(name(S::Surface::Proportional)), std::string(name(S::Surface::Integral))};
+  const std::vector<std::string> anti_windup{std::string(name(PidController::AntiWindup::None)),
+                                             std::string(name(PidController::AntiWindup::Clamping)),
+                                             std::string(name(PidController::AntiWindup::BackCalculation))};
+  const std::vector<std::string> sampling{std::string(name(Sampling::Uniform)), std::string(name(Sampling::Corners))};
+  for (const std::string suffix : {"", "Settings"}) {
+    expect_enum("Controller" + suffix, "kind", controllers);
+    expect_enum("Estimator" + suffix, "kind", estimators);
+    expect_enum("SlidingMode" + suffix, "switching", switching);
+    expect_enum("SlidingMode" + suffix, "surface", surfaces);
+    expect_enum("Pid" + suffix, "anti_windup", anti_windup);
+    expect_enum("MonteCarloOptions" + suffix, "sampling", sampling);
   }
 }
 

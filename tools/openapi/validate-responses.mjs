@@ -8,9 +8,19 @@
 //   - validates each response body against the schema of its operation, status and media type (or
 //     the Problem schema for paths and methods the document has no operation for), and each
 //     X-Request-Id header against its pattern,
+//   - checks each request body against its operation's request schema: a body the server answers 200
+//     must be valid, and the cases marked schemaRejects (not_applicable fields, out-of-range values the
+//     schema states) must be invalid, so that the schema is neither stricter nor looser than the server,
+//   - requires the documented examples to be real outputs: a 200 example named like a request example
+//     and every error example with an x-heave-request are compared with the live answer to that request
+//     (numbers to 1e-9 relative; the Monte-Carlo's thread count excepted),
+//   - replays what a simulation answer says replays it: the Monte-Carlo's worst.replay and a simulate
+//     request's settings merged into its mission fields, POSTed to /api/v1/simulate, give the same
+//     metrics bit for bit,
 //   - fails if a documented (operation, status) pair was never produced or a produced status is not
 //     documented, validates the document's own examples, then stops the server with SIGTERM
 //     (checking readiness turns 503 while it drains) and requires exit status 0.
+// tools/openapi/refresh-examples.py rewrites the examples from the binary when the answers change.
 // Usage: node validate-responses.mjs [path/to/heave]   (default: ../../build/server/heave)
 import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -51,6 +61,35 @@ function validate(schema, value, what) {
   const ok = v(value);
   check(ok, `${what}: ${ok ? '' : ajv.errorsText(v.errors, { separator: '; ' })}`);
 }
+const conforms = (schema, value) => validatorFor(schema)(value);
+
+// The first difference between two JSON values ('' when none): numbers to 1e-9 relative (an example
+// written on another machine may differ in the last bits of libm), everything else exactly; `skip`
+// names top-level keys that are not compared.
+function difference(expected, actual, path = '', skip = new Set()) {
+  if (typeof expected === 'number' && typeof actual === 'number') {
+    const close = expected === actual || Math.abs(expected - actual) <= 1e-9 * Math.max(Math.abs(expected), Math.abs(actual)) + 1e-12;
+    return close ? '' : `${path || '/'}: ${expected} != ${actual}`;
+  }
+  if (Array.isArray(expected) || Array.isArray(actual)) {
+    if (!Array.isArray(expected) || !Array.isArray(actual) || expected.length !== actual.length) return `${path || '/'}: array lengths differ`;
+    for (let i = 0; i < expected.length; i++) {
+      const d = difference(expected[i], actual[i], `${path}/${i}`);
+      if (d) return d;
+    }
+    return '';
+  }
+  if (expected && actual && typeof expected === 'object' && typeof actual === 'object') {
+    const keys = [...new Set([...Object.keys(expected), ...Object.keys(actual)])].filter((k) => !skip.has(k));
+    for (const k of keys) {
+      if (!(k in expected) || !(k in actual)) return `${path}/${k}: only in the ${k in expected ? 'example' : 'answer'}`;
+      const d = difference(expected[k], actual[k], `${path}/${k}`);
+      if (d) return d;
+    }
+    return '';
+  }
+  return expected === actual ? '' : `${path || '/'}: ${JSON.stringify(expected)} != ${JSON.stringify(actual)}`;
+}
 
 const resolveRef = (obj) => (obj && obj.$ref ? obj.$ref.replace('#/', '').split('/').reduce((o, k) => o[k], doc) : obj);
 const mediaType = (contentType) => (contentType ?? '').split(';')[0].trim().toLowerCase();
@@ -85,21 +124,32 @@ const schedule = (legs) => ({
   vehicle: { inertia_kg: 150, drag_kg_per_m: 120, net_buoyancy_n: 10 }, thrust: { min_n: -70, max_n: 110 },
   legs: Array.from({ length: legs }, (_, i) => ({ target_depth_m: 2 + (i % 5), dwell_s: 1 })), samples: 10,
 });
+// A small simulation mission: 2 m at +-20 N on the REMUS-like vehicle, no series.
+const dive = { vehicle: { preset: 'remus-like' }, thrust: { min_n: -20, max_n: 20 }, target_depth_m: 2, series_points: 0 };
 const json = (value) => ({ body: JSON.stringify(value), type: 'application/json' });
 const limits = doc.info['x-heave-limits'];
 const cases = [];
-// Every POST operation: its request examples (200) and the refusals every POST route shares, so
-// that a new endpoint is covered by documenting it.
+// Every POST operation: its request examples (200), its error examples (with the request that produced
+// them) and the refusals every POST route shares, so that a new endpoint is covered by documenting it.
 for (const [path, item] of Object.entries(doc.paths)) {
   if (!item.post) continue;
   const body = item.post.requestBody?.content?.['application/json'];
+  const answers = item.post.responses['200']?.content?.['application/json']?.examples ?? {};
   for (const [name, ex] of Object.entries(body?.examples ?? {})) {
-    cases.push({ name: `example ${name}`, method: 'POST', path, ...json(ex.value), status: 200, requestSchema: body.schema });
+    cases.push({ name: `example ${name}`, method: 'POST', path, ...json(ex.value), status: 200, expected: answers[name]?.value });
+  }
+  for (const [status, r] of Object.entries(item.post.responses)) {
+    for (const media of Object.values(resolveRef(r).content ?? {})) {
+      for (const [name, ex] of Object.entries(media.examples ?? {})) {
+        if (ex['x-heave-request'] === undefined) continue;
+        cases.push({ name: `${status} example ${name}`, method: 'POST', path, ...json(ex['x-heave-request']), status: Number(status), expected: ex.value });
+      }
+    }
   }
   cases.push(
     { name: 'malformed JSON', method: 'POST', path, body: '{"vehicle":', type: 'application/json', status: 400 },
     { name: 'nested too deep', method: 'POST', path, body: `{"a":${'['.repeat(40)}${']'.repeat(40)}}`, type: 'application/json', status: 400 },
-    { name: 'unknown field', method: 'POST', path, ...json({ no_such_field: 1 }), status: 422 },
+    { name: 'unknown field', method: 'POST', path, ...json({ no_such_field: 1 }), status: 422, schemaRejects: true },
     { name: 'body over the limit', method: 'POST', path, body: ' '.repeat(limits.max_body_bytes + 1), type: 'application/json', status: 413 },
     { name: 'as text/plain', method: 'POST', path, body: '{}', type: 'text/plain', status: 415 },
     { name: 'without Content-Type', method: 'POST', path, body: '{}', type: null, status: 415 },
@@ -107,16 +157,96 @@ for (const [path, item] of Object.entries(doc.paths)) {
     { name: 'GET on a POST route', method: 'GET', path, status: 405 },
   );
 }
+// A simulation refusal: 422 with this field and code among the errors.
+const refused = (name, path, request, field, code, schemaRejects) =>
+  ({ name, method: 'POST', path, ...json(request), status: 422, error: { field, code }, schemaRejects });
+const SIM = '/api/v1/simulate', CMP = '/api/v1/compare', MC = '/api/v1/montecarlo';
 cases.push(
   { name: 'plan at the sample limit', method: 'POST', path: '/api/v1/plan', ...json({ ...plan, samples: limits.max_samples }), status: 200 },
   { name: 'plan without samples', method: 'POST', path: '/api/v1/plan', ...json({ ...plan, samples: 0, max_speed_m_s: 0.3 }), status: 200 },
   { name: 'plan with charset', method: 'POST', path: '/api/v1/plan', body: JSON.stringify(plan), type: 'application/json; charset=utf-8', status: 200 },
   { name: 'plan invalid values', method: 'POST', path: '/api/v1/plan', ...json({ ...plan, thrust: { min_n: 8, max_n: 30 } }), status: 422 },
-  { name: 'plan many invalid fields', method: 'POST', path: '/api/v1/plan', ...json({ vehicle: { inertia_kg: -1 }, thrust: 3, samples: 1, extra: true }), status: 422 },
-  { name: 'plan over the sample limit', method: 'POST', path: '/api/v1/plan', ...json({ ...plan, samples: limits.max_samples + 1 }), status: 422 },
+  { name: 'plan many invalid fields', method: 'POST', path: '/api/v1/plan', ...json({ vehicle: { inertia_kg: -1 }, thrust: 3, samples: 1, extra: true }), status: 422, schemaRejects: true },
+  { name: 'plan over the sample limit', method: 'POST', path: '/api/v1/plan', ...json({ ...plan, samples: limits.max_samples + 1 }), status: 422, schemaRejects: true },
   { name: 'schedule at the leg limit', method: 'POST', path: '/api/v1/schedule', ...json(schedule(limits.max_legs)), status: 200 },
-  { name: 'schedule over the leg limit', method: 'POST', path: '/api/v1/schedule', ...json(schedule(limits.max_legs + 1)), status: 422 },
-  { name: 'schedule not an object', method: 'POST', path: '/api/v1/schedule', body: '[1,2]', type: 'application/json', status: 422 },
+  { name: 'schedule over the leg limit', method: 'POST', path: '/api/v1/schedule', ...json(schedule(limits.max_legs + 1)), status: 422, schemaRejects: true },
+  { name: 'schedule not an object', method: 'POST', path: '/api/v1/schedule', body: '[1,2]', type: 'application/json', status: 422, schemaRejects: true },
+
+  // simulate: the other branches of the schemas, the series limit, refusals.
+  { name: 'simulate at the series limit', method: 'POST', path: SIM, status: 200,
+    ...json({ ...dive, simulation: { controller_rate_hz: 1000, horizon_s: 20 }, series_points: limits.max_series_points }),
+    check: (b) => b.series?.count === limits.max_series_points },
+  { name: 'simulate a quintic, integral surface, sign switching, fixed gain', method: 'POST', path: SIM, status: 200,
+    ...json({ ...dive, reference: 'quintic', controller: { sliding_mode: { surface: 'integral', switching: 'sign', gain_n: 5 } } }) },
+  { name: 'simulate a filtered step, difference filter, explicit PID gains', method: 'POST', path: SIM, status: 200,
+    ...json({ ...dive, reference: 'filtered_step', estimator: { kind: 'difference_filter', bandwidth_rad_s: 20 },
+      controller: { kind: 'pid', pid: { kp_n_per_m: 200, ki_n_per_m_s: 20, kd_n_s_per_m: 150, anti_windup: 'none', hover_feedforward: false } } }) },
+  { name: 'simulate a speed-limited plan arriving by a deadline from a moving start', method: 'POST', path: SIM, status: 200,
+    ...json({ ...dive, target_depth_m: 5, start: { velocity_m_s: 0.1 }, arrive_by_s: 40, initial: { velocity_m_s: 0 }, series_points: 2 }) },
+  { name: 'simulate a speed-limited schedule with a fixed horizon', method: 'POST', path: SIM, status: 200,
+    ...json({ ...dive, target_depth_m: undefined, legs: [{ target_depth_m: 3, dwell_s: 1 }, { target_depth_m: 0 }], max_speed_m_s: 0.2,
+      simulation: { horizon_s: 60, plant_step_s: 0.005 } }) },
+  refused('simulate a series of one point', SIM, { ...dive, series_points: 1 }, '/series_points', 'range', true),
+  refused('simulate over the series limit', SIM, { ...dive, series_points: limits.max_series_points + 1 }, '/series_points', 'range', true),
+  refused('simulate over the plant-step bound', SIM, { ...dive, simulation: { horizon_s: 30000 } }, '/simulation/horizon_s', 'too_many_plant_steps', false),
+  refused('simulate over the plant-step bound, automatic horizon', SIM, { ...dive, simulation: { plant_step_s: 1e-5, controller_rate_hz: 1e5, settle_time_s: 300 } },
+    '/simulation/plant_step_s', 'too_many_plant_steps', false),
+  refused('simulate target_depth_m and legs', SIM, { ...dive, legs: [{ target_depth_m: 3 }] }, '/target_depth_m', 'not_applicable', true),
+  refused('simulate neither target_depth_m nor legs', SIM, { ...dive, target_depth_m: undefined }, '/target_depth_m', 'required', true),
+  refused('simulate arrive_by_s with legs', SIM, { ...dive, target_depth_m: undefined, legs: [{ target_depth_m: 3 }], arrive_by_s: 60 }, '/arrive_by_s', 'not_applicable', true),
+  refused('simulate a quintic with a speed limit', SIM, { ...dive, reference: 'quintic', max_speed_m_s: 0.3 }, '/max_speed_m_s', 'not_applicable', true),
+  refused('simulate a step from a moving start', SIM, { ...dive, reference: 'step', start: { velocity_m_s: 0.1 } }, '/start/velocity_m_s', 'range', true),
+  refused('simulate the PID settings for sliding mode', SIM, { ...dive, controller: { pid: {} } }, '/controller/pid', 'not_applicable', true),
+  refused('simulate sliding-mode settings for feedforward', SIM, { ...dive, controller: { kind: 'feedforward', sliding_mode: {} } }, '/controller/sliding_mode', 'not_applicable', true),
+  refused('simulate a boundary layer with sign switching', SIM, { ...dive, controller: { sliding_mode: { switching: 'sign', boundary_layer_m_s: 0.01 } } },
+    '/controller/sliding_mode/boundary_layer_m_s', 'not_applicable', true),
+  refused('simulate a PID bandwidth and gains', SIM, { ...dive, controller: { kind: 'pid', pid: { bandwidth_rad_s: 1, kp_n_per_m: 5 } } },
+    '/controller/pid/bandwidth_rad_s', 'not_applicable', true),
+  refused('simulate a tracking gain without back-calculation', SIM, { ...dive, controller: { kind: 'pid', pid: { tracking_gain_per_s: 2 } } },
+    '/controller/pid/tracking_gain_per_s', 'not_applicable', true),
+  refused('simulate a bandwidth for the true velocity', SIM, { ...dive, estimator: { kind: 'true_velocity', bandwidth_rad_s: 5 } },
+    '/estimator/bandwidth_rad_s', 'not_applicable', true),
+  refused('simulate a horizon and a settle time', SIM, { ...dive, simulation: { horizon_s: 10, settle_time_s: 2 } }, '/simulation/settle_time_s', 'not_applicable', true),
+  refused('simulate a seed of 2^53', SIM, { ...dive, sensor: { seed: 2 ** 53 } }, '/sensor/seed', 'range', true),
+  refused('simulate a sine too fast for the plant step', SIM, { ...dive, disturbance: { sine: { amplitude_n: 1, frequency_hz: 150 } } },
+    '/disturbance/sine/frequency_hz', 'disturbance_too_fast', false),
+  refused('simulate a monte_carlo object', SIM, { ...dive, monte_carlo: {} }, '/monte_carlo', 'unknown_field', true),
+
+  // compare
+  { name: 'compare without a depth change', method: 'POST', path: CMP, ...json({ ...dive, target_depth_m: 0 }), status: 200,
+    check: (b) => b.durations.quintic_longer_percent === undefined },
+  { name: 'compare with feedforward, a lagged actuator and a series', method: 'POST', path: CMP, status: 200,
+    ...json({ ...dive, actuator: { time_constant_s: 0.1 }, controller: { kind: 'feedforward' }, series_points: 4 }) },
+  refused('compare over the plant-step bound', CMP, { ...dive, simulation: { horizon_s: 30000 } }, '/simulation/horizon_s', 'too_many_plant_steps', false),
+  refused('compare a reference', CMP, { ...dive, reference: 'quintic' }, '/reference', 'not_applicable', true),
+  refused('compare a speed limit', CMP, { ...dive, max_speed_m_s: 0.3 }, '/max_speed_m_s', 'not_applicable', true),
+  refused('compare an arrive-by time', CMP, { ...dive, arrive_by_s: 60 }, '/arrive_by_s', 'not_applicable', true),
+  refused('compare without a target depth', CMP, { ...dive, target_depth_m: undefined }, '/target_depth_m', 'required', true),
+  refused('compare a series over the limit', CMP, { ...dive, series_points: limits.max_series_points + 1 }, '/series_points', 'range', true),
+
+  // montecarlo: at and over its limits, the other branches.
+  { name: 'montecarlo at the run and band-sample limits', method: 'POST', path: MC, status: 200,
+    ...json({ ...dive, target_depth_m: 0.01, simulation: { horizon_s: 2, plant_step_s: 0.01 },
+      monte_carlo: { runs: limits.max_monte_carlo_runs, band_points: limits.max_band_samples / limits.max_monte_carlo_runs } }),
+    check: (b) => b.runs === limits.max_monte_carlo_runs && b.bands.count === limits.max_band_samples / limits.max_monte_carlo_runs },
+  { name: 'montecarlo at the band-point limit', method: 'POST', path: MC, status: 200,
+    ...json({ ...dive, simulation: { controller_rate_hz: 1000 }, monte_carlo: { runs: 2, band_points: limits.max_band_points } }),
+    check: (b) => b.bands.count === limits.max_band_points },
+  { name: 'montecarlo of a schedule with feedforward, fixed seeds', method: 'POST', path: MC, status: 200,
+    ...json({ ...dive, target_depth_m: undefined, legs: [{ target_depth_m: 1, dwell_s: 1 }, { target_depth_m: 2 }], controller: { kind: 'feedforward' },
+      disturbance: { sine: { amplitude_n: 1, frequency_hz: 0.2, phase_rad: 0.5 } }, sensor: { noise_m: 0.001 },
+      monte_carlo: { runs: 3, seed: 2 ** 53 - 1, vary_disturbance: false, vary_noise: false, worst_by: 'arrival_time_s', band_points: 2 } }) },
+  { name: 'montecarlo of a step for the PID', method: 'POST', path: MC, status: 200,
+    ...json({ ...dive, reference: 'step', controller: { kind: 'pid' }, monte_carlo: { runs: 3, sampling: 'corners', band_points: 0 } }) },
+  refused('montecarlo over the run limit', MC, { ...dive, monte_carlo: { runs: limits.max_monte_carlo_runs + 1 } }, '/monte_carlo/runs', 'range', true),
+  refused('montecarlo over the plant-step bound', MC, { ...dive, monte_carlo: { runs: 5000 } }, '/monte_carlo/runs', 'monte_carlo_too_expensive', false),
+  refused('montecarlo over the band-sample bound', MC, { ...dive, monte_carlo: { runs: 1001, band_points: 2000 } }, '/monte_carlo/band_points', 'too_expensive', false),
+  refused('montecarlo over the band-point limit', MC, { ...dive, monte_carlo: { runs: 2, band_points: limits.max_band_points + 1 } }, '/monte_carlo/band_points', 'range', true),
+  refused('montecarlo one band point', MC, { ...dive, monte_carlo: { band_points: 1 } }, '/monte_carlo/band_points', 'range', true),
+  refused('montecarlo a truth', MC, { ...dive, truth: { inertia_kg: 80 } }, '/truth', 'not_applicable', true),
+  refused('montecarlo a spread of 1', MC, { ...dive, monte_carlo: { spread: { drag_fraction: 1 } } }, '/monte_carlo/spread/drag_fraction', 'range', true),
+  refused('montecarlo an unknown worst_by', MC, { ...dive, monte_carlo: { worst_by: 'max_error' } }, '/monte_carlo/worst_by', 'choice', true),
+
   { name: 'vehicles', method: 'GET', path: '/api/v1/vehicles', status: 200 },
   { name: 'openapi', method: 'GET', path: '/api/v1/openapi.json', status: 200 },
   { name: 'healthz', method: 'GET', path: '/healthz', status: 200 },
@@ -129,6 +259,20 @@ cases.push(
   { name: 'client request id', method: 'GET', path: '/healthz', headers: { 'X-Request-Id': 'planner-7:run.3' }, status: 200, requestId: 'planner-7:run.3' },
 );
 
+// What a simulation answer says reproduces it: POSTed to /api/v1/simulate, the same metrics.
+const MISSION_FIELDS = ['vehicle', 'thrust', 'start', 'target_depth_m', 'legs', 'max_speed_m_s', 'arrive_by_s', 'reference'];
+async function replays(base, request, metrics, sliding, what) {
+  validate({ $ref: '#/components/schemas/SimulateRequest' }, request, `${what}: a valid simulate request`);
+  const res = await fetch(`${base}${SIM}`, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(request) });
+  const text = await res.text();
+  check(res.status === 200, `${what}: /simulate answered ${res.status}: ${text.slice(0, 300)}`);
+  if (res.status !== 200) return;
+  const again = JSON.parse(text);
+  // Bit for bit: no tolerance.
+  check(JSON.stringify(again.metrics) === JSON.stringify(metrics), `${what}: other metrics ${difference(metrics, again.metrics)}`);
+  if (sliding) check(JSON.stringify(again.sliding_mode) === JSON.stringify(sliding), `${what}: another sliding-mode report`);
+}
+
 const produced = new Set(); // "post /api/v1/plan 200"
 async function run(base, c) {
   const headers = { ...(c.headers ?? {}) };
@@ -138,7 +282,7 @@ async function run(base, c) {
   const res = await fetch(base + c.path, init);
   const text = await res.text();
   const what = `${c.name} (${c.method} ${c.path} -> ${res.status})`;
-  check(res.status === c.status, `${what}: expected status ${c.status}`);
+  check(res.status === c.status, `${what}: expected status ${c.status}${res.status === 422 ? `: ${text.slice(0, 300)}` : ''}`);
 
   const id = res.headers.get('x-request-id');
   validate(doc.components.headers['X-Request-Id'].schema, id ?? '', `${what}: X-Request-Id header`);
@@ -157,7 +301,20 @@ async function run(base, c) {
     produced.add(`${method} ${c.path} ${res.status}`);
     schema = response.content?.[type]?.schema;
     check(schema !== undefined, `${what}: media type ${type} is not documented`);
-    if (c.requestSchema && res.status === 200) validate(c.requestSchema, JSON.parse(c.body), `${what}: request body`);
+    // The request schema against the server: what it answers is valid, what the case says the schema
+    // states is invalid.
+    const requestSchema = operation.requestBody?.content?.['application/json']?.schema;
+    if (requestSchema && c.type === 'application/json') {
+      let request;
+      try {
+        request = JSON.parse(c.body);
+      } catch {
+        request = undefined; // malformed on purpose
+      }
+      if (request !== undefined && res.status === 200) validate(requestSchema, request, `${what}: request body`);
+      if (request !== undefined && c.schemaRejects) check(!conforms(requestSchema, request), `${what}: the request schema accepts the refused body`);
+      if (request !== undefined && c.schemaRejects === false) check(conforms(requestSchema, request), `${what}: the request schema refuses the body (only the server can tell)`);
+    }
   } else {
     // No operation: a transport refusal, always a problem document.
     check(type === 'application/problem+json', `${what}: content type ${type}, expected application/problem+json`);
@@ -167,6 +324,23 @@ async function run(base, c) {
   const body = type.endsWith('json') ? JSON.parse(text) : text;
   validate(schema, body, `${what}: response body`);
   if (type === 'application/problem+json') check(body.status === res.status, `${what}: problem status ${body.status}`);
+  if (c.error) {
+    check(body.errors?.some((e) => e.field === c.error.field && e.code === c.error.code),
+      `${what}: no error ${c.error.code} at ${c.error.field} in ${JSON.stringify(body.errors)}`);
+  }
+  if (c.check) check(c.check(body), `${what}: ${c.check.toString()}`);
+  if (c.expected !== undefined) {
+    const d = difference(c.expected, body, '', new Set(['threads']));
+    check(d === '', `${what}: the documented example is not the answer (${d}); run tools/openapi/refresh-examples.py`);
+  }
+  if (res.status === 200 && c.path === MC) {
+    await replays(base, body.worst.replay, body.worst.metrics, body.worst.sliding_mode, `${what}: worst.replay`);
+  }
+  if (res.status === 200 && c.path === SIM) {
+    const request = JSON.parse(c.body);
+    const mission = Object.fromEntries(MISSION_FIELDS.filter((k) => k in request).map((k) => [k, request[k]]));
+    await replays(base, { ...mission, ...body.settings }, body.metrics, body.sliding_mode, `${what}: mission + settings`);
+  }
 }
 
 function validateExamples() {
