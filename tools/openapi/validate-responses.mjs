@@ -221,6 +221,7 @@ cases.push(
   refused('compare a reference', CMP, { ...dive, reference: 'quintic' }, '/reference', 'not_applicable', true),
   refused('compare a speed limit', CMP, { ...dive, max_speed_m_s: 0.3 }, '/max_speed_m_s', 'not_applicable', true),
   refused('compare an arrive-by time', CMP, { ...dive, arrive_by_s: 60 }, '/arrive_by_s', 'not_applicable', true),
+  refused('compare a moving start', CMP, { ...dive, start: { velocity_m_s: 0.2 } }, '/start/velocity_m_s', 'range', true),
   refused('compare without a target depth', CMP, { ...dive, target_depth_m: undefined }, '/target_depth_m', 'required', true),
   refused('compare a series over the limit', CMP, { ...dive, series_points: limits.max_series_points + 1 }, '/series_points', 'range', true),
 
