@@ -41,7 +41,7 @@ export const api = {
   vehicles: () => request('GET', 'api/v1/vehicles'),
   plan: (body) => request('POST', 'api/v1/plan', body),
   schedule: (body) => request('POST', 'api/v1/schedule', body),
-  // Later: simulate, compare, montecarlo (POST /api/v1/...), each returning { data, text }.
+  // simulate, compare, montecarlo and any other POST: api.post('/api/v1/simulate', body).
   post: (endpoint, body) => request('POST', endpoint.replace(/^\//, ''), body),
 };
 
@@ -97,6 +97,8 @@ export function showProblem(root, banner, problem, toInput = (p) => p) {
     slot.dataset.code = e.code ?? '';
     el.setAttribute('aria-invalid', 'true');
     el.closest('.field, td, fieldset')?.classList.add('has-error');
+    // A collapsed group opens to show its error.
+    for (let d = el.closest('details'); d; d = d.parentElement?.closest('details')) d.open = true;
     first ??= el;
   }
   if (leftover.length > 0 || !(problem.errors?.length > 0)) {

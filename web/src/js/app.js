@@ -1,15 +1,18 @@
 // The page: the mission form <-> state (kept in localStorage and the URL hash), the actions, and
-// the result panels. Each action is a PANELS entry: how it builds its request from the state, and
-// how it renders its answer. Planning is the only one now; Simulate, Compare and Monte-Carlo become
-// entries of their own when their endpoints exist (see docs/web.md).
+// the result panels (tabs). Each action is a PANELS entry: how it builds its request from the state,
+// and how it renders its answer: Plan, Simulate, Compare and Monte-Carlo (see docs/web.md).
 import {
-  restoreState, saveState, stateToHash, hashToState, defaultState, buildPlanRequest,
-  designedThrust, actuatorLimits, isSchedule, MAX_LEGS,
+  restoreState, saveState, stateToHash, hashToState, defaultState, buildPlanRequest, buildSimulationRequest,
+  designedThrust, actuatorLimits, isSchedule, nominalVehicle, truthFromErrors, SIM_FIELDS, MAX_LEGS,
 } from './state.js';
 import { api, ApiProblem, clearProblems, showProblem, showBanner, hideBanner } from './api.js';
-import { createPlotGroup, trajectoryCharts } from './plots.js';
+import { createPlotGroup, trajectoryCharts, trackingCharts, comparisonCharts, monteCarloCharts } from './plots.js';
 import { normalize, renderSummary, renderLegs, renderFeasibility } from './results.js';
-import { samplesToCsv, download } from './export.js';
+import {
+  renderSimulationSummary, renderGuarantee, renderSimulationMetrics, renderCompareSummary, renderCompareTable,
+  renderMonteCarloSummary, renderMonteCarloTable, renderWorst,
+} from './simresults.js';
+import { samplesToCsv, download, SERIES_COLUMNS, compareToCsv, bandsToCsv } from './export.js';
 import { fmt } from './format.js';
 
 const $ = (id) => document.getElementById(id);
@@ -17,13 +20,17 @@ const form = $('mission');
 const banner = $('banner');
 
 const SIMPLE_FIELDS = ['preset', 'a', 'b', 'n', 'mass', 'addedMass', 'dragPhys', 'weight', 'buoyancy',
-  'actMin', 'actMax', 'margin', 'uMin', 'uMax', 'z0', 'v0', 'maxSpeed', 'arriveBy', 'samples'];
+  'actMin', 'actMax', 'margin', 'uMin', 'uMax', 'z0', 'v0', 'maxSpeed', 'arriveBy', 'samples', ...Object.keys(SIM_FIELDS)];
+const isCheckbox = (e) => e.type === 'checkbox';
 
 const app = {
   state: null,
   vehicles: [],
-  results: {}, // panel id -> { endpoint, request, response, text, state, hash, result }
+  results: {}, // panel id -> { endpoint, request, response, text, state, hash, result, replay? }
+  active: 'plan', // the tab shown
+  emptyFor: null, // the panel whose failure the empty area lists
   seq: 0,
+  timing: {}, // panel id -> { requestMs, renderMs } of its last answer
   runs: 0, // completed runs, also in <html data-runs data-outcome> for the browser tests
 };
 
@@ -33,10 +40,17 @@ function done(outcome) {
   document.documentElement.dataset.runs = String(app.runs);
 }
 
-// Two rows of plots fit above the fold of a 1366x768 laptop next to the cards.
-const plots = createPlotGroup($('plots'), {
-  height: () => Math.round(Math.max(150, Math.min(250, (window.innerHeight - 320) / 2))),
-});
+// Two rows of plots fit above the fold of a 1366x768 laptop next to the cards. Every group shares
+// the cursor's sync key (time is the same axis everywhere); each zooms its own plots together.
+const plotHeight = () => Math.round(Math.max(150, Math.min(250, (window.innerHeight - 320) / 2)));
+const plots = createPlotGroup($('plots'), { height: plotHeight });
+const groups = {
+  plan: plots,
+  simulate: createPlotGroup($('simulate-plots'), { height: plotHeight }),
+  compare: createPlotGroup($('compare-plots'), { height: plotHeight }),
+  montecarlo: createPlotGroup($('montecarlo-plots'), { height: () => Math.round(Math.max(170, Math.min(280, window.innerHeight - 480))) }),
+};
+const simRequest = (kind) => (s, bad) => buildSimulationRequest(kind, s, bad, { vehicles: app.vehicles });
 
 // ---- panels ---------------------------------------------------------------------------------
 
@@ -50,7 +64,84 @@ const PANELS = {
     render: renderPlanPanel,
     clear: () => plots.destroy(),
   },
+  simulate: {
+    section: $('panel-simulate'),
+    stale: $('simulate-stale'),
+    request: simRequest('simulate'),
+    render: renderSimulatePanel,
+    clear: () => groups.simulate.destroy(),
+    prompt: 'No simulation yet: press Simulate (the controller, true vehicle, actuator, disturbance, sensing and simulation groups set it up).',
+  },
+  compare: {
+    section: $('panel-compare'),
+    stale: $('compare-stale'),
+    request: simRequest('compare'),
+    render: renderComparePanel,
+    clear: () => groups.compare.destroy(),
+    prompt: 'No comparison yet: press Compare (one depth change from rest, through the simulation settings).',
+  },
+  montecarlo: {
+    section: $('panel-montecarlo'),
+    stale: $('montecarlo-stale'),
+    request: simRequest('montecarlo'),
+    render: renderMonteCarloPanel,
+    clear: () => groups.montecarlo.destroy(),
+    prompt: 'No Monte-Carlo yet: press Monte-Carlo (the true vehicle is drawn within the spread in each run).',
+  },
 };
+
+// Plots of a panel, or a note when there is nothing to plot.
+function renderPlots(id, specs, empty) {
+  const g = groups[id];
+  if (specs.length > 0) {
+    g.render(specs);
+  } else {
+    g.destroy();
+    const p = document.createElement('p');
+    p.className = 'note';
+    p.textContent = empty;
+    $(`${id}-plots`).append(p);
+  }
+  $(`${id}-export-csv`).disabled = specs.length === 0;
+  $(`${id}-reset-zoom`).disabled = specs.length === 0;
+}
+
+function renderSimulatePanel(res) {
+  const r = res.response;
+  $('simulate-endpoint').textContent = `POST ${res.endpoint}`;
+  const origin = $('simulate-origin');
+  origin.hidden = !res.replay;
+  if (res.replay) {
+    origin.textContent = `Replay of Monte-Carlo run #${res.replay.index} (the worst by ${res.replay.by}): its own request, `
+      + 'not the form\'s; its metrics equal that run\'s.';
+  }
+  renderSimulationSummary($('simulate-summary'), r);
+  renderPlots('simulate', trackingCharts(r), 'No series was requested (series points = 0): nothing to plot.');
+  $('simulate-guarantee-section').hidden = false;
+  renderGuarantee($('simulate-guarantee'), r.sliding_mode);
+  renderSimulationMetrics($('simulate-metrics'), r);
+  $('simulate-request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
+}
+
+function renderComparePanel(res) {
+  const r = res.response;
+  $('compare-endpoint').textContent = `POST ${res.endpoint}`;
+  renderCompareSummary($('compare-summary'), r);
+  renderCompareTable($('compare-table'), r);
+  renderPlots('compare', comparisonCharts(r), 'No series was requested (series points = 0): nothing to plot.');
+  $('compare-request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
+}
+
+function renderMonteCarloPanel(res) {
+  const r = res.response;
+  $('montecarlo-endpoint').textContent = `POST ${res.endpoint}`;
+  renderMonteCarloSummary($('montecarlo-summary'), r);
+  renderPlots('montecarlo', monteCarloCharts(r), 'No bands were requested (band points = 0): nothing to plot.');
+  renderMonteCarloTable($('montecarlo-table'), r);
+  renderWorst($('montecarlo-worst'), r, nominalVehicle(res.state, app.vehicles));
+  $('replay-worst').disabled = !r.worst?.replay;
+  $('montecarlo-request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
+}
 
 function renderPlanPanel(res) {
   const r = normalize(res.endpoint, res.response);
@@ -75,14 +166,34 @@ function renderPlanPanel(res) {
   $('request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
 }
 
-function showPanel(id, visible) {
-  PANELS[id].section.hidden = !visible;
-  $('empty').hidden = Object.keys(PANELS).some((k) => !PANELS[k].section.hidden);
+// Shows the active tab: its panel when it has a result, else the empty area (its failure's list of
+// invalid inputs, or a prompt).
+function showTabs() {
+  for (const [id, panel] of Object.entries(PANELS)) {
+    const tab = $(`tab-${id}`);
+    const on = id === app.active;
+    tab.setAttribute('aria-selected', String(on));
+    tab.tabIndex = on ? 0 : -1;
+    tab.classList.toggle('has-result', Boolean(app.results[id]));
+    panel.section.hidden = !(on && app.results[id]);
+  }
+  const empty = $('empty');
+  empty.hidden = Boolean(app.results[app.active]);
+  if (!empty.hidden && app.emptyFor !== app.active) {
+    empty.replaceChildren(PANELS[app.active].prompt ?? 'Planning…');
+  }
+}
+
+function activate(id, { focus = false } = {}) {
+  app.active = id;
+  showTabs();
+  if (focus) $(`tab-${id}`).focus();
 }
 
 // With no result, the results area lists the marked inputs: each entry focuses its input.
-function listInvalid() {
+function listInvalid(id) {
   const empty = $('empty');
+  app.emptyFor = id;
   const marked = [...form.querySelectorAll('[aria-invalid="true"]')];
   empty.replaceChildren(marked.length > 0 ? 'No result. Invalid inputs:' : 'No result: see the message above.');
   if (marked.length === 0) return;
@@ -109,24 +220,37 @@ async function run(id, { focus = true } = {}) {
   const { state: s, bad } = readForm();
   app.state = s;
   persist();
+  const req = panel.request(s, bad);
+  await post(id, req, { state: s, hash: stateToHash(s) }, focus);
+}
+
+// Posts a request for a panel and shows the answer there (the tab becomes the active one).
+async function post(id, req, extra, focus) {
+  const panel = PANELS[id];
   clearProblems(form);
   hideBanner(banner);
-  const req = panel.request(s, bad);
+  if (app.active !== id) activate(id);
   if (req.errors.length > 0) {
-    fail(id, { title: 'Some inputs are not numbers', errors: req.errors }, req.toInput, focus);
+    const typed = req.errors.every((e) => e.code === 'client_type');
+    fail(id, { title: typed ? 'Some inputs are not numbers' : 'The request cannot be made', errors: req.errors }, req.toInput, focus);
     done('problem');
     return;
   }
   const seq = ++app.seq;
-  setBusy(true);
+  setBusy(true, id);
   try {
+    const t0 = performance.now();
     const { data, text } = await api.post(req.endpoint, req.body);
     if (seq !== app.seq) return;
-    const res = { endpoint: req.endpoint, request: req.body, response: data, text, state: s, hash: stateToHash(s) };
+    const t1 = performance.now();
+    const res = { endpoint: req.endpoint, request: req.body, response: data, text, ...extra };
     app.results[id] = res;
-    showPanel(id, true);
+    if (app.emptyFor === id) app.emptyFor = null;
+    activate(id);
     panel.render(res);
     updateStale();
+    // Measured for docs/web.md: the API's answer and the page's render of it.
+    app.timing[id] = { requestMs: t1 - t0, renderMs: performance.now() - t1 };
     done('ok');
   } catch (e) {
     if (seq !== app.seq) return;
@@ -141,23 +265,25 @@ async function run(id, { focus = true } = {}) {
 function fail(id, problem, toInput, focus) {
   app.results[id] = null;
   PANELS[id].clear();
-  showPanel(id, false);
+  showTabs();
   const first = showProblem(form, banner, problem, toInput);
-  listInvalid();
+  listInvalid(id);
   if (focus) (first && first.tagName !== 'FIELDSET' ? first : banner.hidden ? null : banner)?.focus();
   updateStale();
 }
 
-function setBusy(busy) {
+function setBusy(busy, id) {
   form.setAttribute('aria-busy', String(busy));
-  for (const b of document.querySelectorAll('[data-action]')) b.classList.toggle('busy', busy);
+  $('results').setAttribute('aria-busy', String(busy));
+  for (const b of document.querySelectorAll('[data-action]')) b.classList.toggle('busy', busy && (!id || b.dataset.action === id));
 }
 
+// A result is stale when the inputs differ from those it was made with (a replay has its own).
 function updateStale() {
   const hash = stateToHash(app.state);
   for (const [id, panel] of Object.entries(PANELS)) {
     const res = app.results[id];
-    panel.stale.hidden = !res || res.hash === hash;
+    panel.stale.hidden = !res || res.replay !== undefined || res.hash === hash;
   }
 }
 
@@ -165,7 +291,11 @@ function updateStale() {
 
 function writeForm(s) {
   ensurePresetOption(s.preset);
-  for (const k of SIMPLE_FIELDS) form.elements[k].value = s[k];
+  for (const k of SIMPLE_FIELDS) {
+    const e = form.elements[k];
+    if (isCheckbox(e)) e.checked = s[k] === '1';
+    else e.value = s[k];
+  }
   form.elements.vehicleMode.value = s.vehicleMode;
   form.elements.thrustMode.value = s.thrustMode;
   renderLegRows(s.legs);
@@ -178,7 +308,7 @@ function readForm() {
   const bad = new Set();
   for (const k of SIMPLE_FIELDS) {
     const e = form.elements[k];
-    s[k] = e.value;
+    s[k] = isCheckbox(e) ? (e.checked ? '1' : '0') : e.value;
     if (e.validity?.badInput && !e.disabled) bad.add(k);
   }
   s.vehicleMode = form.elements.vehicleMode.value || 'preset';
@@ -250,6 +380,21 @@ function updateForm(s) {
     input.disabled = !schedule;
     input.title = schedule ? '' : 'A dwell applies to schedules (two legs or more)';
   }
+  // Simulation inputs that apply only with some choices: groups (data-show) are hidden, single
+  // fields (data-enable) greyed out; both are disabled, so neither is sent nor given errors.
+  const holds = (cond) => {
+    const [, key, not, value] = /^(\w+)(!?)=(.*)$/.exec(cond);
+    return (s[key] === value) !== (not === '!');
+  };
+  for (const g of form.querySelectorAll('[data-show]')) {
+    const show = holds(g.dataset.show);
+    g.hidden = !show;
+    for (const e of g.querySelectorAll('input, select')) e.disabled = !show || !enabledBy(e, holds);
+  }
+  for (const f of form.querySelectorAll('[data-enable]')) {
+    if (f.closest('[data-show][hidden]')) continue;
+    for (const e of f.querySelectorAll('input, select')) e.disabled = !holds(f.dataset.enable);
+  }
   const dwell = s.legs.reduce((t, l) => t + (Number(l.dwell) || 0), 0);
   $('legs-info').textContent = schedule
     ? `${s.legs.length} legs → POST /api/v1/schedule${dwell > 0 ? `, dwells ${fmt(dwell)} s` : ''}`
@@ -257,7 +402,61 @@ function updateForm(s) {
   updateNotes(s);
 }
 
+function enabledBy(e, holds) {
+  const f = e.closest('[data-enable]');
+  return !f || holds(f.dataset.enable);
+}
+
+const FOLD_INFO = {
+  controller: (s) => ({
+    sliding_mode: `sliding mode · λ ${s.smLambda || '1'} 1/s · ${s.smSwitching === 'sign' ? 'sign' : `φ ${s.smPhi || '0.02'} m/s`}${s.smGain ? ` · K ${s.smGain} N` : ''}`,
+    pid: `PID · ${s.pidKp || s.pidKi || s.pidKd ? 'gains' : `${s.pidBw || '1'} rad/s`} · ${s.pidAw.replace('_', '-')}`,
+    feedforward: 'feedforward, open loop',
+  }[s.ctrl]),
+  truth: (s) => `a ${signed(s.truthA)} %, b ${signed(s.truthB)} %, N ${signed(s.truthN)} N`,
+  actuator: (s) => `${s.simActMin || s.simActMax ? `${s.simActMin || '·'} … ${s.simActMax || '·'} N` : 'limits as thrust'}${Number(s.actLag) > 0 ? ` · τ ${s.actLag} s` : ''}${Number(s.actRate) > 0 ? ` · ${s.actRate} N/s` : ''}`,
+  disturbance: (s) => [Number(s.dConst) ? `${s.dConst} N` : '', Number(s.dLoss) ? `loss ${s.dLoss} N` : '',
+    Number(s.sineAmp) ? `sine ${s.sineAmp} N ${s.sineFreq} Hz` : '', Number(s.rndRms) ? `random ${s.rndRms} N rms` : ''].filter(Boolean).join(' · ') || 'none',
+  sensor: (s) => `${Number(s.senNoise) ? `σ ${s.senNoise} m` : 'exact depth'} · ${{ observer: 'observer', difference_filter: 'difference filter', true_velocity: 'true velocity' }[s.estKind]}`,
+  simulation: (s) => `${s.simRate} Hz · step ${s.simStep} s · ${s.seriesPts} points`,
+  montecarlo: (s) => `${s.mcRuns} runs · seed ${s.mcSeed} · ±${s.mcSpreadA} % a, ±${s.mcSpreadB} % b`,
+};
+const signed = (t) => {
+  const v = Number(String(t).trim() || 0);
+  return Number.isFinite(v) ? `${v > 0 ? '+' : ''}${fmt(v)}` : String(t);
+};
+
+function updateSimNotes(s) {
+  for (const [id, f] of Object.entries(FOLD_INFO)) $(`${id}-sum`).textContent = f(s);
+  const nominal = nominalVehicle(s, app.vehicles);
+  let truth;
+  try {
+    truth = truthFromErrors(s, nominal);
+  } catch {
+    truth = undefined;
+  }
+  const info = $('truth-info');
+  if (truth === null) info.textContent = 'The true vehicle is the nominal one (no error).';
+  else if (!truth || !Object.values(truth).every(Number.isFinite)) info.textContent = 'True vehicle: needs the nominal vehicle and numbers.';
+  else info.textContent = `True a = ${fmt(truth.inertia_kg, 5)} kg · b = ${fmt(truth.drag_kg_per_m, 5)} kg/m · N = ${fmt(truth.net_buoyancy_n, 5)} N (sent as truth)`;
+  // The uncertainty bounds' defaults, as the API will resolve them.
+  const ph = (id, v, unit) => { form.elements[id].placeholder = Number.isFinite(v) ? `${fmt(v)} ${unit}`.trim() : '30 %'; };
+  if (nominal) {
+    ph('unA', 0.3 * nominal.a, '');
+    ph('unB', 0.3 * nominal.b, '');
+    ph('unN', 0.3 * Math.abs(nominal.n), '');
+    ph('unAmax', nominal.a + (Number(s.unA) || 0.3 * nominal.a), '');
+    form.elements.mcSpreadN.placeholder = `${fmt(0.3 * Math.abs(nominal.n))} (30 %)`;
+  }
+  form.elements.unD.placeholder = 'sure bound';
+  const act = actuatorLimits(s), d = designedThrust(s);
+  const lim = act ?? d;
+  form.elements.simActMin.placeholder = Number.isFinite(lim.min) ? String(lim.min) : '';
+  form.elements.simActMax.placeholder = Number.isFinite(lim.max) ? String(lim.max) : '';
+}
+
 function updateNotes(s) {
+  updateSimNotes(s);
   const v = app.vehicles.find((p) => p.id === s.preset);
   const info = $('preset-info');
   info.replaceChildren();
@@ -350,9 +549,39 @@ function editLegs(fn, focusIndex) {
 // ---- wiring -----------------------------------------------------------------------------------
 
 form.addEventListener('input', onEdit);
+// Enter in a field submits the form: it plans, or runs the action of the group the field is in
+// (data-enter: the simulation groups simulate, the Monte-Carlo group runs it).
+// (An implicit submission's submitter is the Plan button, so the group is read on the key.)
+form.addEventListener('keydown', (e) => {
+  if (e.key !== 'Enter' || e.isComposing || !(e.target instanceof HTMLInputElement) || e.target.type === 'checkbox') return;
+  const action = e.target.closest('[data-enter]')?.dataset.enter;
+  if (!action || !PANELS[action]) return;
+  e.preventDefault();
+  run(action);
+});
 form.addEventListener('submit', (e) => {
   e.preventDefault();
   run('plan');
+});
+const tabs = Object.keys(PANELS);
+for (const id of tabs) {
+  const tab = $(`tab-${id}`);
+  tab.addEventListener('click', () => activate(id));
+  tab.addEventListener('keydown', (e) => {
+    const step = { ArrowRight: 1, ArrowLeft: -1 }[e.key];
+    if (!step) return;
+    e.preventDefault();
+    activate(tabs[(tabs.indexOf(id) + step + tabs.length) % tabs.length], { focus: true });
+  });
+}
+// The worst run of the Monte-Carlo shown, replayed through /simulate from the response's own
+// document (seeds are below 2^53: exact as JavaScript numbers).
+$('replay-worst').addEventListener('click', () => {
+  const mc = app.results.montecarlo;
+  const w = mc?.response.worst;
+  if (!w?.replay) return;
+  const req = { endpoint: '/api/v1/simulate', body: w.replay, errors: [], toInput: () => '' };
+  post('simulate', req, { state: mc.state, hash: null, replay: { index: w.index, by: w.by } }, true);
 });
 for (const b of document.querySelectorAll('button[data-action]:not([type="submit"])')) {
   b.addEventListener('click', () => run(b.dataset.action));
@@ -386,6 +615,25 @@ $('copy-link').addEventListener('click', async () => {
   }
 });
 $('reset-zoom').addEventListener('click', () => plots.resetZoom());
+for (const id of ['simulate', 'compare', 'montecarlo']) {
+  $(`${id}-reset-zoom`).addEventListener('click', () => groups[id].resetZoom());
+  $(`${id}-export-json`).addEventListener('click', () => {
+    const res = app.results[id];
+    if (res) download(`heave-${id}.json`, res.text, 'application/json');
+  });
+}
+$('simulate-export-csv').addEventListener('click', () => {
+  const r = app.results.simulate?.response;
+  if (r?.series) download('heave-simulation.csv', samplesToCsv(r.series, SERIES_COLUMNS), 'text/csv');
+});
+$('compare-export-csv').addEventListener('click', () => {
+  const r = app.results.compare?.response;
+  if (r) download('heave-compare.csv', compareToCsv(r), 'text/csv');
+});
+$('montecarlo-export-csv').addEventListener('click', () => {
+  const r = app.results.montecarlo?.response;
+  if (r?.bands) download('heave-montecarlo-bands.csv', bandsToCsv(r.bands), 'text/csv');
+});
 $('export-csv').addEventListener('click', () => {
   const res = app.results.plan;
   if (res?.response.samples) download(`heave-${res.result.kind}.csv`, samplesToCsv(res.response.samples), 'text/csv');
@@ -422,9 +670,10 @@ async function loadVehicles() {
 const restored = restoreState(location, localStorage);
 app.state = restored.state;
 writeForm(app.state);
+showTabs();
 persist();
 run('plan', { focus: false });
 loadVehicles();
 
 // For the browser tests and the console: the state, the results and the plots.
-window.heave = { app, plots, restoredFrom: restored.source };
+window.heave = { app, plots, groups, restoredFrom: restored.source };

@@ -12,7 +12,7 @@
 //   invert?: bool,                        y increases downwards (depth)
 //   hlines: [{ y, color, dash?, label? }],  horizontal reference lines (limits)
 //   hbands: [{ from, to, color, label? }],  shaded horizontal bands (e.g. the design margin)
-//   vlines: [{ x, kind: 'switch'|'leg' }],  vertical markers
+//   vlines: [{ x, kind: 'switch'|'leg', color?, dash? }],  vertical markers
 //   strips: [{ from, to, kind }],          phase strip along the top (stripLabels: names in it)
 //   include: number[],                     y values the range must show (limits, targets)
 // }
@@ -145,7 +145,7 @@ function options(spec, width, height, linkX, fig, syncKey) {
     series: [
       { label: 't (s)', value: (u, v) => (v == null ? '—' : fmt(v, 5)) },
       ...spec.series.map((s) => ({
-        label: s.label, stroke: s.color, width: s.width ?? 1.75, dash: s.dash, points: { show: false },
+        label: s.label, stroke: s.color, width: s.width ?? 1.75, dash: s.dash, points: { show: false }, spanGaps: false,
         value: (u, v) => (v == null ? '—' : `${fmt(v, 4)} ${spec.unit}`),
       })),
     ],
@@ -198,9 +198,9 @@ function drawUnder(u, spec) {
     }
     for (const m of spec.vlines ?? []) {
       const x = Math.round(u.valToPos(m.x, 'x', true)) + 0.5;
-      ctx.strokeStyle = m.kind === 'switch' ? COLORS.switch : COLORS.leg;
+      ctx.strokeStyle = m.color ?? (m.kind === 'switch' ? COLORS.switch : COLORS.leg);
       ctx.lineWidth = px(1);
-      ctx.setLineDash(m.kind === 'switch' ? [px(4), px(3)] : []);
+      ctx.setLineDash(m.kind === 'switch' || m.dash ? [px(4), px(3)] : []);
       ctx.beginPath();
       ctx.moveTo(x, bbox.top);
       ctx.lineTo(x, bbox.top + bbox.height);
@@ -334,6 +334,232 @@ export function trajectoryCharts(r, ctx = {}) {
       series: [{ label: 'u', values: s.thrust_n, color: COLORS.thrust, width: 2 }],
       hlines: thrustLines, hbands: thrustBands,
       include: act ? [act.min, act.max] : [designed.min, designed.max],
+    },
+  ];
+}
+
+// ---- closed-loop simulation ----------------------------------------------------------------
+
+export const SIM_COLORS = {
+  truth: '#1b5fb4', reference: '#6b7280', error: '#b45309', bound: '#15803d', boundFill: 'rgba(21, 128, 61, 0.10)',
+  sliding: '#8a3ab9', layer: '#8a3ab9', command: 'rgba(194, 65, 12, 0.55)', applied: '#c2410c', velocity: '#1d7f3f',
+  estimate: 'rgba(29, 127, 63, 0.5)',
+  time_optimal: '#1b5fb4', quintic: '#c2410c', filtered_step: '#1d7f3f',
+  p50: '#1b5fb4', band: 'rgba(27, 95, 180, 0.20)', bandEdge: 'rgba(27, 95, 180, 0.45)',
+};
+const MM = 1000; // errors are plotted in mm (the API's metres x 1000)
+
+// Thrust switches and phases of a reference that is a plan or a schedule; its end as a grey line.
+export function referenceMarks(ref) {
+  const vlines = [], strips = [];
+  if (ref.plan) {
+    for (const t of ref.plan.switch_times_s) vlines.push({ x: t, kind: 'switch' });
+    for (const p of ref.plan.phases) strips.push({ from: p.start_s, to: p.end_s, kind: p.kind });
+  } else if (ref.schedule) {
+    for (const l of ref.schedule.legs) {
+      for (const t of l.plan.switch_times_s) vlines.push({ x: l.start_s + t, kind: 'switch' });
+      for (const p of l.plan.phases) strips.push({ from: l.start_s + p.start_s, to: l.start_s + p.end_s, kind: p.kind });
+      if (l.dwell_s > 0) strips.push({ from: l.arrival_s, to: l.end_s, kind: 'dwell' });
+      vlines.push({ x: l.arrival_s, kind: 'leg' });
+    }
+  }
+  if (ref.duration_s > 0) vlines.push({ x: ref.duration_s, kind: 'leg' });
+  return { vlines, strips };
+}
+
+function limitLines(actuator, designed) {
+  const lines = [], bands = [];
+  if (designed) {
+    lines.push(
+      { y: designed.max_n, color: COLORS.limit, dash: [5, 3], label: `designed max ${fmt(designed.max_n)} N`, align: 'left' },
+      { y: designed.min_n, color: COLORS.limit, dash: [5, 3], label: `designed min ${fmt(designed.min_n)} N`, labelBelow: true, align: 'left' },
+    );
+  }
+  if (actuator) {
+    lines.push(
+      { y: actuator.max_n, color: COLORS.actuator, label: `actuator max ${fmt(actuator.max_n)} N` },
+      { y: actuator.min_n, color: COLORS.actuator, label: `actuator min ${fmt(actuator.min_n)} N`, labelBelow: true },
+    );
+    if (designed) {
+      bands.push({ from: designed.max_n, to: actuator.max_n, color: COLORS.margin }, { from: actuator.min_n, to: designed.min_n, color: COLORS.margin });
+    }
+  }
+  return { lines, bands, include: actuator ? [actuator.min_n, actuator.max_n] : designed ? [designed.min_n, designed.max_n] : [] };
+}
+
+function boundDecor(bound, guaranteed) {
+  if (!(bound > 0)) return { hlines: [{ y: 0, color: 'rgba(0,0,0,0.25)' }], hbands: [], include: [0] };
+  const b = bound * MM;
+  const what = guaranteed ? 'guaranteed bound' : 'bound (not guaranteed)';
+  return {
+    hlines: [
+      { y: b, color: SIM_COLORS.bound, dash: [5, 3], label: `${what} +${fmt(b)} mm`, align: 'left' },
+      { y: -b, color: SIM_COLORS.bound, dash: [5, 3], label: `−${fmt(b)} mm`, labelBelow: true, align: 'left' },
+      { y: 0, color: 'rgba(0,0,0,0.25)' },
+    ],
+    hbands: [{ from: -b, to: b, color: SIM_COLORS.boundFill }],
+    include: [-b, b],
+  };
+}
+
+const scale = (values, k) => values.map((v) => (v == null ? v : v * k));
+
+// One /simulate answer: depth (true and reference), tracking error with the guaranteed bound, the
+// sliding variable with the boundary layer (sliding mode; velocity otherwise), thrust commanded and
+// applied with the actuator limits. `ctx.actuator` = the saturation used ({min_n, max_n}).
+export function trackingCharts(sim) {
+  const s = sim.series;
+  if (!s || !(s.count >= 2)) return [];
+  const x = s.time_s;
+  const ref = sim.reference;
+  const { vlines, strips } = referenceMarks(ref);
+  const common = { x, vlines, strips };
+  const smc = sim.sliding_mode;
+  const settings = sim.settings ?? {};
+  const sm = settings.controller?.sliding_mode;
+  const phi = sm && sm.switching === 'boundary_layer' ? sm.boundary_layer_m_s : null;
+  const thr = limitLines(settings.actuator, ref.designed_thrust);
+  const err = boundDecor(smc?.error_bound_m, smc?.guarantee_applies);
+  const specs = [
+    {
+      ...common, key: 'depth', title: 'Depth', symbol: 'z', unit: 'm', invert: true, stripLabels: true,
+      series: [
+        { label: 'z true', values: s.depth_m, color: SIM_COLORS.truth, width: 2 },
+        { label: 'z_d ref', values: s.reference_depth_m, color: SIM_COLORS.reference, width: 1.25, dash: [5, 3] },
+      ],
+      hlines: [{ y: ref.target_depth_m, color: COLORS.target, dash: [1, 3], label: `target ${fmt(ref.target_depth_m)} m` }],
+      include: [ref.start_depth_m, ref.target_depth_m],
+    },
+    {
+      ...common, key: 'error', title: 'Tracking error', symbol: 'e = z − z_d', unit: 'mm',
+      series: [{ label: 'e', values: scale(s.error_m, MM), color: SIM_COLORS.error, width: 1.75 }],
+      ...err,
+    },
+  ];
+  if (smc) {
+    const layer = phi ? [
+      { y: phi, color: SIM_COLORS.layer, dash: [5, 3], label: `layer +φ = ${fmt(phi)} m/s`, align: 'left' },
+      { y: -phi, color: SIM_COLORS.layer, dash: [5, 3], label: `−φ`, labelBelow: true, align: 'left' },
+    ] : [];
+    specs.push({
+      ...common, key: 'sliding', title: 'Sliding variable', symbol: 's', unit: 'm/s',
+      series: [{ label: 's', values: s.sliding_m_s, color: SIM_COLORS.sliding, width: 1.5 }],
+      hlines: [...layer, { y: 0, color: 'rgba(0,0,0,0.25)' }],
+      hbands: phi ? [{ from: -phi, to: phi, color: 'rgba(138, 58, 185, 0.07)' }] : [],
+      include: phi ? [-phi, phi] : [0],
+    });
+  } else {
+    specs.push({
+      ...common, key: 'velocity', title: 'Velocity', symbol: 'ż', unit: 'm/s',
+      series: [
+        { label: 'ż true', values: s.velocity_m_s, color: SIM_COLORS.velocity, width: 1.75 },
+        { label: 'ż_d ref', values: s.reference_velocity_m_s, color: SIM_COLORS.reference, width: 1.25, dash: [5, 3] },
+        { label: 'v̂ est', values: s.estimated_velocity_m_s, color: SIM_COLORS.estimate, width: 1 },
+      ],
+      hlines: [{ y: 0, color: 'rgba(0,0,0,0.25)' }], include: [0],
+    });
+  }
+  specs.push({
+    ...common, key: 'thrust', title: 'Thrust', symbol: 'u', unit: 'N',
+    series: [
+      { label: 'applied', values: s.thrust_applied_n, color: SIM_COLORS.applied, width: 2 },
+      { label: 'command', values: s.thrust_command_n, color: SIM_COLORS.command, width: 1, dash: [3, 2] },
+    ],
+    hlines: thr.lines, hbands: thr.bands, include: thr.include,
+  });
+  return specs;
+}
+
+// Linear interpolation of (xs, ys) at the sorted times `at`; null outside [xs[0], xs[n-1]].
+function resample(xs, ys, at) {
+  const out = new Array(at.length);
+  let j = 0;
+  const n = xs.length;
+  for (let i = 0; i < at.length; i++) {
+    const t = at[i];
+    if (t < xs[0] || t > xs[n - 1]) { out[i] = null; continue; }
+    while (j < n - 2 && xs[j + 1] < t) j++;
+    const x0 = xs[j], x1 = xs[j + 1];
+    out[i] = t <= x0 ? ys[j] : t >= x1 ? ys[j + 1] : ys[j] + (ys[j + 1] - ys[j]) * ((t - x0) / (x1 - x0));
+  }
+  return out;
+}
+
+export const COMPARE_RUNS = [['time_optimal', 'time-optimal'], ['quintic', 'quintic'], ['filtered_step', 'filtered step']];
+
+// One /compare answer: the three runs' series have their own times; they are drawn on the union of
+// those times (each run's own samples exact, linear in between, none after its horizon).
+export function comparisonCharts(cmp) {
+  const runs = COMPARE_RUNS.filter(([k]) => cmp.runs[k]?.series?.count >= 2);
+  if (runs.length === 0) return [];
+  const times = [...new Set(runs.flatMap(([k]) => cmp.runs[k].series.time_s))].sort((a, b) => a - b);
+  const col = (k, c, f = 1) => {
+    const s = cmp.runs[k].series;
+    const v = resample(s.time_s, s[c], times);
+    return f === 1 ? v : scale(v, f);
+  };
+  const vlines = runs.map(([k]) => ({ x: cmp.runs[k].reference.duration_s, kind: 'leg', color: SIM_COLORS[k], dash: true }));
+  const first = cmp.runs[runs[0][0]];
+  const ref = first.reference;
+  const common = { x: times, vlines };
+  const smc = first.sliding_mode;
+  const err = boundDecor(smc?.error_bound_m, runs.every(([k]) => cmp.runs[k].sliding_mode?.guarantee_applies));
+  const thr = limitLines(cmp.settings?.actuator, ref.designed_thrust);
+  return [
+    {
+      ...common, key: 'depth', title: 'Depth', symbol: 'z', unit: 'm', invert: true,
+      series: runs.flatMap(([k, name]) => [
+        { label: name, values: col(k, 'depth_m'), color: SIM_COLORS[k], width: 2 },
+        { label: `${name} ref`, values: col(k, 'reference_depth_m'), color: SIM_COLORS[k], width: 1, dash: [4, 3] },
+      ]),
+      hlines: [{ y: ref.target_depth_m, color: COLORS.target, dash: [1, 3], label: `target ${fmt(ref.target_depth_m)} m` }],
+      include: [ref.start_depth_m, ref.target_depth_m],
+    },
+    {
+      ...common, key: 'error', title: 'Tracking error', symbol: 'e', unit: 'mm',
+      series: runs.map(([k, name]) => ({ label: name, values: col(k, 'error_m', MM), color: SIM_COLORS[k], width: 1.5 })),
+      ...err,
+    },
+    {
+      ...common, key: 'velocity', title: 'Velocity', symbol: 'ż', unit: 'm/s',
+      series: runs.map(([k, name]) => ({ label: name, values: col(k, 'velocity_m_s'), color: SIM_COLORS[k], width: 1.5 })),
+      hlines: [{ y: 0, color: 'rgba(0,0,0,0.25)' }], include: [0],
+    },
+    {
+      ...common, key: 'thrust', title: 'Thrust applied', symbol: 'u', unit: 'N',
+      series: runs.map(([k, name]) => ({ label: name, values: col(k, 'thrust_applied_n'), color: SIM_COLORS[k], width: 1.5 })),
+      hlines: thr.lines, hbands: thr.bands, include: thr.include,
+    },
+  ];
+}
+
+// One /montecarlo answer: P5..P95 shaded and P50 drawn for depth, error and thrust.
+export function monteCarloCharts(mc) {
+  const b = mc.bands;
+  if (!b || !(b.count >= 2)) return [];
+  const x = b.time_s;
+  const { vlines } = referenceMarks(mc.reference);
+  const band = (q, f = 1) => [
+    { label: 'P95', values: scale(q.p95, f), color: SIM_COLORS.bandEdge, width: 0.75 },
+    { label: 'P50', values: scale(q.p50, f), color: SIM_COLORS.p50, width: 2 },
+    { label: 'P5', values: scale(q.p5, f), color: SIM_COLORS.bandEdge, width: 0.75 },
+  ];
+  const fills = [{ between: [0, 2], color: SIM_COLORS.band }];
+  const ref = mc.reference;
+  const bound = mc.worst?.sliding_mode?.error_bound_m;
+  const err = boundDecor(bound, false);
+  err.hlines[0].label = `bound φ/λ +${fmt(bound * MM)} mm`;
+  const thr = limitLines(mc.settings?.actuator, ref.designed_thrust);
+  return [
+    {
+      x, vlines, key: 'depth', title: 'Depth', symbol: 'z', unit: 'm', invert: true, series: band(b.depth_m), fills,
+      hlines: [{ y: ref.target_depth_m, color: COLORS.target, dash: [1, 3], label: `target ${fmt(ref.target_depth_m)} m` }],
+      include: [ref.start_depth_m, ref.target_depth_m],
+    },
+    { x, vlines, key: 'error', title: 'Tracking error', symbol: 'e', unit: 'mm', series: band(b.error_m, MM), fills, ...(bound > 0 ? err : boundDecor(0)) },
+    {
+      x, vlines, key: 'thrust', title: 'Thrust applied', symbol: 'u', unit: 'N', series: band(b.thrust_applied_n), fills,
+      hlines: thr.lines, hbands: thr.bands, include: thr.include,
     },
   ];
 }

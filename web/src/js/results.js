@@ -35,7 +35,7 @@ export function normalize(endpoint, response) {
   };
 }
 
-function el(tag, attrs = {}, ...children) {
+export function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {
     if (v === undefined || v === null) continue;
@@ -48,7 +48,7 @@ function el(tag, attrs = {}, ...children) {
 }
 
 // A card: label, value (full value in data-value and title), optional sub line.
-function card(key, label, text, value, sub) {
+export function card(key, label, text, value, sub) {
   return el('div', { class: 'card', 'data-card': key },
     el('div', { class: 'card-label' }, label),
     el('div', { class: 'card-value', 'data-value': value === undefined ? undefined : JSON.stringify(value), title: value === undefined ? undefined : String(value) }, text),
@@ -93,7 +93,7 @@ export function renderLegs(table, r, onZoom) {
   table.replaceChildren(head, el('tbody', {}, rows));
 }
 
-function num(v, key) {
+export function num(v, key) {
   return el('td', { 'data-value': JSON.stringify(v), 'data-col': key, title: String(v) }, fmt(v));
 }
 
