@@ -4,81 +4,12 @@
 // asked by the test with a request the test writes: the page must show what the service computed.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-
-const BASE = process.env.HEAVE_URL;
-if (!BASE) throw new Error('set HEAVE_URL to a running heave serve (scripts/test_web.sh does)');
-const CHROMIUM = process.env.HEAVE_CHROMIUM || '/usr/bin/chromium';
-const REPO = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
-const ARTIFACTS = process.env.HEAVE_ARTIFACTS || join(REPO, 'artifacts');
-const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-const LAPTOP = { width: 1366, height: 768 };
-const TABLET = { width: 768, height: 1024 };
-
-const profiles = [];
-const pageErrors = [];
-
-// A fresh browser profile (empty localStorage and cache) each time.
-async function launch(viewport = LAPTOP) {
-  const dir = mkdtempSync(join(tmpdir(), 'heave-web-test-'));
-  profiles.push(dir);
-  const ctx = await chromium.launchPersistentContext(dir, {
-    executablePath: CHROMIUM, headless: true, args: ARGS, viewport, acceptDownloads: true,
-  });
-  ctx.on('page', watch);
-  ctx.pages().forEach(watch);
-  return ctx;
-}
-function watch(page) {
-  page.on('pageerror', (e) => pageErrors.push(`${page.url()}: ${e.message}`));
-}
-async function firstPage(ctx) {
-  return ctx.pages()[0] ?? ctx.newPage();
-}
-
-async function apiPost(path, body) {
-  const res = await fetch(new URL(path, BASE), { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) });
-  return { status: res.status, body: await res.json() };
-}
-
-const runs = async (page) => Number((await page.getAttribute('html', 'data-runs')) ?? 0);
-
-// Performs `action` (default: click Plan) and waits until the page has shown the answer.
-async function plan(page, action = () => page.click('#plan')) {
-  const n = await runs(page);
-  await action();
-  await page.waitForFunction((k) => Number(document.documentElement.dataset.runs ?? 0) > k, n);
-  return page.getAttribute('html', 'data-outcome');
-}
-
-async function open(page, url = BASE) {
-  await page.goto(url);
-  await page.waitForFunction(() => Number(document.documentElement.dataset.runs ?? 0) > 0);
-}
-
-// Sets the inputs a test names; vehicle and thrust forms by their radio labels, legs by rows.
-async function setInputs(page, { vehicle, thrust, fields = {}, legs }) {
-  if (vehicle) await page.click(`label[for="${{ preset: 'vm-preset', coefficients: 'vm-coef', physical: 'vm-phys' }[vehicle]}"]`);
-  if (thrust) await page.click(`label[for="${{ actuator: 'tm-act', designed: 'tm-des' }[thrust]}"]`);
-  if (legs) {
-    while ((await page.locator('#legs-body tr').count()) < legs.length) await page.click('#add-leg');
-    while ((await page.locator('#legs-body tr').count()) > legs.length) await page.locator('.remove-leg').last().click();
-    for (const [i, [depth, dwell]] of legs.entries()) {
-      await page.fill(`#leg-${i}-depth`, String(depth));
-      if (legs.length > 1) await page.fill(`#leg-${i}-dwell`, String(dwell));
-    }
-  }
-  for (const [id, v] of Object.entries(fields)) await page.fill(`#${id}`, String(v));
-}
-
-const cardValue = async (page, key) => JSON.parse(await page.getAttribute(`[data-card="${key}"] .card-value`, 'data-value'));
-const cardText = (page, key) => page.textContent(`[data-card="${key}"] .card-value`);
-const sig4 = (x) => String(Number(x.toPrecision(4)));
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import {
+  BASE, ARTIFACTS, LAPTOP, TABLET, pageErrors, launch, removeProfiles, firstPage, apiPost, plan, open, setInputs,
+  cardValue, cardText, sig4,
+} from './lib.mjs';
 
 // The request of the test's standard dive: REMUS-like, designed thrust +-30 N, 0 -> 2 m at rest.
 const DIVE = { vehicle: { preset: 'remus-like' }, thrust: { min_n: -30, max_n: 30 }, start: { depth_m: 0, velocity_m_s: 0 }, target_depth_m: 2, samples: 250 };
@@ -97,7 +28,7 @@ before(async () => {
 });
 after(async () => {
   await ctx?.close();
-  for (const d of profiles) rmSync(d, { recursive: true, force: true });
+  removeProfiles();
 });
 
 test('a dive planned on the page shows the duration, kind and switch times the API computes', async () => {
@@ -373,8 +304,12 @@ test('keyboard and labels: every input is labelled, groups have legends, Enter p
   await page.keyboard.type('3.5');
   assert.equal(await plan(page, () => page.keyboard.press('Enter')), 'ok');
   assert.equal(await page.evaluate(() => window.heave.app.results.plan.request.target_depth_m), 3.5);
-  // The Plan button is reachable with Tab from the last form field.
-  await page.focus('#samples');
+  // The Plan button is reachable with Tab from the last form field (the simulation groups' last).
+  await page.evaluate(() => {
+    const last = [...document.querySelectorAll('#mission input:not(:disabled), #mission select:not(:disabled)')].pop();
+    last.closest('details').open = true;
+    last.focus();
+  });
   let reached = false;
   for (let i = 0; i < 3 && !reached; i++) {
     await page.keyboard.press('Tab');

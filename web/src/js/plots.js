@@ -507,11 +507,8 @@ export function comparisonCharts(cmp) {
   const thr = limitLines(cmp.settings?.actuator, ref.designed_thrust);
   return [
     {
-      ...common, key: 'depth', title: 'Depth', symbol: 'z', unit: 'm', invert: true,
-      series: runs.flatMap(([k, name]) => [
-        { label: name, values: col(k, 'depth_m'), color: SIM_COLORS[k], width: 2 },
-        { label: `${name} ref`, values: col(k, 'reference_depth_m'), color: SIM_COLORS[k], width: 1, dash: [4, 3] },
-      ]),
+      ...common, key: 'depth', title: 'Reference depth', symbol: 'z_d', unit: 'm', invert: true,
+      series: runs.map(([k, name]) => ({ label: name, values: col(k, 'reference_depth_m'), color: SIM_COLORS[k], width: 2 })),
       hlines: [{ y: ref.target_depth_m, color: COLORS.target, dash: [1, 3], label: `target ${fmt(ref.target_depth_m)} m` }],
       include: [ref.start_depth_m, ref.target_depth_m],
     },

@@ -43,9 +43,9 @@ export function renderSimulationSummary(container, sim) {
     const failed = failedConditions(sm);
     cards.push(
       card('gain', 'Gain K', withUnit(sm.gain_max_n, 'N'), sm.gain_max_n, `largest used; required ${withUnit(sm.gain_required_n, 'N')}`),
-      card('bound', 'Guaranteed bound', `±${mm(sm.error_bound_m)}`, sm.error_bound_m, sm.guarantee_applies ? 'holds on this run' : 'only if the guarantee applies'),
-      flag(card('margin', 'Margin covers gain', sm.margin_covers_gain ? 'yes' : 'no', sm.margin_covers_gain,
-        `margins ${fmt(sm.margin_low_n)} / ${fmt(sm.margin_high_n)} N vs K ${fmt(sm.gain_required_n)} N`), sm.margin_covers_gain),
+      card('bound', 'Error bound', `±${mm(sm.error_bound_m)}`, sm.error_bound_m, sm.guarantee_applies ? 'φ/λ: guaranteed on this run' : 'φ/λ: guaranteed only if all conditions hold'),
+      flag(card('margin', 'Margin ≥ gain', sm.margin_covers_gain ? 'yes' : 'no', sm.margin_covers_gain,
+        `margins ${fmt(sm.margin_low_n)}, ${fmt(sm.margin_high_n)} N; K ${fmt(sm.gain_required_n)} N`), sm.margin_covers_gain),
       flag(card('guarantee', 'Guarantee', sm.guarantee_applies ? 'holds' : 'does not hold', sm.guarantee_applies,
         sm.guarantee_applies ? 'all six conditions met' : `failed: ${failed.join(', ')}`), sm.guarantee_applies),
       flag(card('bound-held', 'Bound held', sm.bound_held ? 'yes' : 'no', sm.bound_held,
@@ -68,7 +68,7 @@ export function renderGuarantee(table, sm) {
   const row = (key, label, unit, v, text) => el('tr', { 'data-row': key },
     el('th', { scope: 'row' }, label, unit ? el('span', { class: 'unit' }, ` ${unit}`) : null),
     el('td', { 'data-value': JSON.stringify(v), title: String(v) }, text ?? fmt(v)));
-  const cond = ([key, name, what]) => el('tr', { 'data-row': key },
+  const cond = ([key, name, what]) => el('tr', { 'data-row': key, class: 'cond' },
     el('th', { scope: 'row', title: what }, name),
     el('td', { 'data-value': JSON.stringify(sm[key]) }, verdict(sm[key], 'yes', 'no')));
   table.replaceChildren(el('tbody', {},
@@ -139,17 +139,17 @@ export function renderCompareSummary(container, cmp) {
 export function renderCompareTable(table, cmp) {
   const d = cmp.durations;
   const cols = [
-    ['Reference', 'text'], ['Duration (s)'], ['Longer by (%)'], ['Arrival (s)'], ['Max |e| (mm)'], ['RMS e (mm)'],
-    ['Overshoot (mm)'], ['Saturated (s)'], ['∫u² dt (N²·s)'], ['Feedforward (N)'], ['Guarantee', 'text'], ['Bound held', 'text'],
+    ['Reference', 'text'], ['Duration (s)'], ['Longer (%)'], ['Arrival (s)'], ['Max |e| (mm)'], ['RMS e (mm)'],
+    ['Overshoot (mm)'], ['Satur. (s)'], ['∫u² dt (N²·s)'], ['Guarantee', 'text'], ['Bound held', 'text'],
   ];
   const head = el('thead', {}, el('tr', {}, cols.map(([h, c]) => el('th', { scope: 'col', class: c }, h))));
-  const longer = { time_optimal: 0, quintic: d.quintic_longer_percent, filtered_step: d.filtered_step_longer_percent };
+  const longer = { time_optimal: undefined, quintic: d.quintic_longer_percent, filtered_step: d.filtered_step_longer_percent };
   const durations = { time_optimal: d.time_optimal_s, quintic: d.quintic_s, filtered_step: d.filtered_step_s };
   const rows = COMPARE_RUNS.map(([k, name]) => {
     const run = cmp.runs[k];
     const m = run.metrics, sm = run.sliding_mode, ff = run.reference.feedforward_thrust;
     return el('tr', { 'data-run': k },
-      el('th', { scope: 'row', class: `text run-${k}` }, name),
+      el('th', { scope: 'row', class: `text run-${k}`, title: `nominal feedforward thrust ${fmt(ff.min_n)} … ${fmt(ff.max_n)} N` }, name),
       valueCell(durations[k], 1, 'duration'),
       valueCell(longer[k], 1, 'longer'),
       m.arrived ? valueCell(m.arrival_time_s, 1, 'arrival') : el('td', { 'data-col': 'arrival', class: 'muted' }, 'not arrived'),
@@ -158,7 +158,6 @@ export function renderCompareTable(table, cmp) {
       valueCell(m.overshoot_m, MM, 'overshoot'),
       valueCell(m.time_saturated_s, 1, 'saturated'),
       valueCell(m.thrust_squared_n2_s, 1, 'squared'),
-      el('td', { 'data-col': 'feedforward', 'data-value': JSON.stringify([ff.min_n, ff.max_n]) }, `${fmt(ff.min_n)} … ${fmt(ff.max_n)}`),
       sm ? el('td', { class: 'text', 'data-col': 'guarantee', 'data-value': JSON.stringify(sm.guarantee_applies), title: sm.guarantee_applies ? '' : `failed: ${failedConditions(sm).join(', ')}` },
         verdict(sm.guarantee_applies, 'holds', 'does not hold')) : el('td', { class: 'text muted' }, '—'),
       sm ? el('td', { class: 'text', 'data-col': 'bound_held', 'data-value': JSON.stringify(sm.bound_held) }, verdict(sm.bound_held, 'yes', 'no')) : el('td', { class: 'text muted' }, '—'));

@@ -11,9 +11,9 @@ export const STORAGE_KEY = 'heave.mission.v1';
 export const SIM_FIELDS = Object.freeze({
   simRef: { hash: 'ref', def: 'time_optimal', choices: ['time_optimal', 'quintic', 'filtered_step', 'step'] },
   ctrl: { hash: 'ctrl', def: 'sliding_mode', choices: ['sliding_mode', 'pid', 'feedforward'] },
-  smLambda: { hash: 'lam', def: '1' },
+  smLambda: { hash: 'lam', def: '2' },
   smSwitching: { hash: 'sw', def: 'boundary_layer', choices: ['boundary_layer', 'sign'] },
-  smPhi: { hash: 'phi', def: '0.02' },
+  smPhi: { hash: 'phi', def: '0.01' },
   smSurface: { hash: 'surf', def: 'proportional', choices: ['proportional', 'integral'] },
   smGain: { hash: 'k', def: '' },
   unA: { hash: 'da', def: '' }, unB: { hash: 'db', def: '' }, unN: { hash: 'dn', def: '' },
