@@ -418,6 +418,12 @@ test('screenshots of the Simulation, Compare and Monte-Carlo views, and their re
   const timing = {};
   try {
     const p = await firstPage(c);
+    // Long tasks (main thread busy > 50 ms) while the page loads and renders the three answers.
+    await p.addInitScript(() => {
+      window.heaveLongTasks = [];
+      new PerformanceObserver((list) => window.heaveLongTasks.push(...list.getEntries().map((e) => e.duration)))
+        .observe({ type: 'longtask', buffered: true });
+    });
     await open(p);
     await p.waitForFunction(() => window.heave.app.vehicles.length > 0); // the truth derives from the nominal vehicle
     for (const id of ['simulate', 'compare', 'montecarlo']) {
@@ -429,6 +435,7 @@ test('screenshots of the Simulation, Compare and Monte-Carlo views, and their re
         times.push({ ...(await p.evaluate((k) => window.heave.app.timing[k], id)), clickToShownMs });
       }
       timing[id] = times;
+      timing.longTasksMs = await p.evaluate(() => window.heaveLongTasks.slice());
       await p.waitForTimeout(200);
       await p.screenshot({ path: join(shots, `${id}-1366x768.png`) });
       // The tables below the plots: the results column scrolled down.
@@ -445,7 +452,9 @@ test('screenshots of the Simulation, Compare and Monte-Carlo views, and their re
     await c.close();
   }
   writeFileSync(join(ARTIFACTS, 'web-sim-timing.json'), `${JSON.stringify(timing, null, 2)}\n`);
+  t.diagnostic(`long tasks (> 50 ms) during load and the nine runs: ${JSON.stringify(timing.longTasksMs.map(Math.round))}`);
   for (const [id, ts] of Object.entries(timing)) {
+    if (id === 'longTasksMs') continue;
     t.diagnostic(`${id}: request ${ts.map((x) => x.requestMs.toFixed(0)).join('/')} ms, render ${ts.map((x) => x.renderMs.toFixed(0)).join('/')} ms, click to shown ${ts.map((x) => x.clickToShownMs).join('/')} ms`);
   }
 });

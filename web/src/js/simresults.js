@@ -131,7 +131,7 @@ export function renderCompareSummary(container, cmp) {
   const to = cmp.runs.time_optimal;
   if (to?.sliding_mode) {
     const held = COMPARE_RUNS.filter(([k]) => cmp.runs[k]?.sliding_mode?.guarantee_applies).length;
-    cards.push(flag(card('guarantees', 'Guarantee applies', `${held} of 3`, held, 'references whose guarantee holds'), held === 3));
+    cards.push(flag(card('guarantees', 'Guarantee holds', `${held} of 3`, held, 'references whose guarantee holds'), held === 3));
   }
   container.replaceChildren(...cards);
 }
@@ -192,7 +192,7 @@ export function renderMonteCarloSummary(container, mc) {
   if (mc.bound_held !== undefined) {
     cards.push(
       flag(card('bound-held', 'Bound held', frac('bound_held'), mc.bound_held, 'runs with max |e| ≤ φ/λ'), mc.bound_held === n),
-      flag(card('guarantee', 'Guarantee applies', frac('guarantee_applies'), mc.guarantee_applies, 'runs meeting all six conditions'), mc.guarantee_applies === n),
+      flag(card('guarantee', 'Guarantee holds', frac('guarantee_applies'), mc.guarantee_applies, 'runs meeting all six conditions'), mc.guarantee_applies === n),
     );
   }
   const me = mc.summary.max_error_m;
