@@ -27,6 +27,12 @@ function flag(c, ok) {
   return c;
 }
 
+// The bound's formula for the settings used (docs/simulation.md section 2).
+function boundFormula(smc) {
+  if (smc?.switching === 'sign') return 'sign switching, ideal sliding';
+  return smc?.surface === 'integral' ? '2φ/(eλ)' : 'φ/λ';
+}
+
 // Cards of one run; `m` metrics, `sm` the sliding-mode report (or undefined).
 export function renderSimulationSummary(container, sim) {
   const m = sim.metrics, sm = sim.sliding_mode;
@@ -43,7 +49,8 @@ export function renderSimulationSummary(container, sim) {
     const failed = failedConditions(sm);
     cards.push(
       card('gain', 'Gain K', withUnit(sm.gain_max_n, 'N'), sm.gain_max_n, `largest used; required ${withUnit(sm.gain_required_n, 'N')}`),
-      card('bound', 'Error bound', `±${mm(sm.error_bound_m)}`, sm.error_bound_m, sm.guarantee_applies ? 'φ/λ: guaranteed on this run' : 'φ/λ: guaranteed only if all conditions hold'),
+      card('bound', 'Error bound', `±${mm(sm.error_bound_m)}`, sm.error_bound_m,
+        `${boundFormula(sim.settings?.controller?.sliding_mode)}: ${sm.guarantee_applies ? 'guaranteed on this run' : 'guaranteed only if all conditions hold'}`),
       flag(card('margin', 'Margin ≥ gain', sm.margin_covers_gain ? 'yes' : 'no', sm.margin_covers_gain,
         `margins ${fmt(sm.margin_low_n)}, ${fmt(sm.margin_high_n)} N; K ${fmt(sm.gain_required_n)} N`), sm.margin_covers_gain),
       flag(card('guarantee', 'Guarantee', sm.guarantee_applies ? 'holds' : 'does not hold', sm.guarantee_applies,
