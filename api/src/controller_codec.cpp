@@ -11,7 +11,9 @@ namespace {
 
 using Need = ObjectReader::Need;
 const ValidRange& R = kValidRange;
-constexpr double kMaxPidGain = 1e9;        // kp [N/m], ki [N/(m s)], kd [N s/m]
+// kp [N/m], ki [N/(m s)], kd [N s/m]: above any gain a bandwidth of kMaxPidBandwidth derives on the
+// heaviest vehicle (ki = a w^3 <= 1e5 kg x 1e9), so the echoed settings of every run replay it.
+constexpr double kMaxPidGain = 1e15;
 constexpr double kMaxPidBandwidth = 1e3;   // [rad/s]
 
 void read_uncertainty(ObjectReader& smc, SettingsForm::UncertaintyGiven& u) {
