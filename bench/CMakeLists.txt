@@ -9,6 +9,7 @@ target_link_libraries(heave_bench_simulation PRIVATE heave_core heave_warnings b
 # The deterministic tables of docs/simulation.md.
 add_executable(heave_simulation_figures simulation_figures.cpp)
 target_link_libraries(heave_simulation_figures PRIVATE heave_core heave_warnings)
+target_include_directories(heave_simulation_figures PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 # Cost of a request against its size, through the api handlers (docs/performance.md).
 add_executable(heave_bench_cost_scaling bench_cost_scaling.cpp)

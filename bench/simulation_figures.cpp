@@ -10,35 +10,18 @@
 #include "heave/monte_carlo.hpp"
 #include "heave/planner.hpp"
 #include "heave/simulation.hpp"
+#include "section6.hpp"
 
 namespace {
 
 using namespace heave;
 
-const HeaveModel kRemus{65.979, 131.0, 7.0};
+const HeaveModel& kRemus = test::kRemusModel;
 const HeaveModel kGeneric{150.0, 120.0, 10.0};
+HeaveModel corner(int c, double f) { return test::corner(kRemus, c, f); }
 
-HeaveModel corner(int c, double f) {
-  return {kRemus.inertia * (c & 1 ? 1 + f : 1 - f), kRemus.drag * (c & 2 ? 1 + f : 1 - f),
-          kRemus.net_buoyancy * (c & 4 ? 1 + f : 1 - f)};
-}
-
-// heave-model.md section 6: +-40 N ideal actuator, exact sensing at 1 kHz, 2 N wave force at 0.1 Hz,
-// bounds for +-30 % and D = 2 N, eta = 0.05 m/s^2.
 SimulationConfig section6(const HeaveModel& truth, double lambda, double phi) {
-  SimulationConfig c;
-  c.plant = truth;
-  c.nominal = kRemus;
-  c.actuator = {-40, 40, 0, 0};
-  c.controller_rate = 1000;
-  c.plant_step = 1e-3;
-  c.estimator.kind = VelocityEstimator::Kind::TrueVelocity;
-  c.disturbance.sine = {2.0, 0.1, 0.0};
-  c.sliding_mode.lambda = lambda;
-  c.sliding_mode.boundary_layer = phi;
-  c.sliding_mode.uncertainty = Uncertainty::relative(kRemus, 0.3, 2.0, 0.05);
-  c.series_points = 0;
-  return c;
+  return test::section6_config(truth, lambda, phi);
 }
 
 void durations(const char* title, const HeaveModel& m, const ThrustLimits& t) {

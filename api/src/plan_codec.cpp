@@ -51,6 +51,15 @@ void check_mission(const MissionRead& m, std::vector<FieldError>& errors) {
   }
 }
 
+// Copies what read_mission() read, once check_mission() found nothing wrong with it, into a request.
+template <class Request>
+void take_mission(const MissionRead& m, Request& req) {
+  req.model = *m.model;
+  req.constraints = *m.constraints;
+  req.vehicle_form = m.vehicle_form;
+  req.thrust_form = m.thrust_form;
+}
+
 std::variant<PlanRequest, Problem> read_plan_request(const Json& doc) {
   std::vector<FieldError> errors;
   ObjectReader root(&doc, "", errors);
@@ -63,10 +72,7 @@ std::variant<PlanRequest, Problem> read_plan_request(const Json& doc) {
   root.no_other_fields();
   if (errors.empty()) check_mission(mission, errors);
   if (!errors.empty()) return Problem::invalid(std::move(errors));
-  req.model = *mission.model;
-  req.constraints = *mission.constraints;
-  req.vehicle_form = mission.vehicle_form;
-  req.thrust_form = mission.thrust_form;
+  take_mission(mission, req);
   req.target_depth = *target;
   return req;
 }
@@ -82,10 +88,7 @@ std::variant<ScheduleRequest, Problem> read_schedule_request(const Json& doc) {
   root.no_other_fields();
   if (errors.empty()) check_mission(mission, errors);
   if (!errors.empty()) return Problem::invalid(std::move(errors));
-  req.model = *mission.model;
-  req.constraints = *mission.constraints;
-  req.vehicle_form = mission.vehicle_form;
-  req.thrust_form = mission.thrust_form;
+  take_mission(mission, req);
   return req;
 }
 
