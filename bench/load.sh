@@ -66,6 +66,7 @@ echo "|---|---|---|---|---|---|"
 run "heave GET /healthz" "http://127.0.0.1:$HEAVE_PORT/healthz"
 run "heave POST /api/v1/plan (200 samples)" "http://127.0.0.1:$HEAVE_PORT/api/v1/plan" "$LOAD/plan_200.json"
 run "heave POST /api/v1/schedule (10 legs, 200 samples)" "http://127.0.0.1:$HEAVE_PORT/api/v1/schedule" "$LOAD/schedule_10.json"
+run "heave POST /api/v1/simulate (10 m dive, 38.2 s simulated, 200 points)" "http://127.0.0.1:$HEAVE_PORT/api/v1/simulate" "$LOAD/simulate.json"
 run "nginx GET /healthz.json (static, same 15 bytes)" "http://127.0.0.1:$NGINX_PORT/healthz.json"
 echo
 echo "heave access log lines written: $(grep -c '"event":"access"' "$WORK/heave.log")"
