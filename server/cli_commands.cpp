@@ -1,6 +1,7 @@
 #include "cli_commands.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -18,6 +19,11 @@ bool read_all(const std::string& path, std::string& out, std::string& error) {
   if (path == "-") {
     buf << std::cin.rdbuf();
   } else {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {  // opens fine on Linux, then reads nothing
+      error = "cannot read " + path + ": it is a directory";
+      return false;
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
       error = "cannot open " + path;

@@ -63,7 +63,11 @@ std::optional<ThrustLimits> read_thrust(ObjectReader& parent, ThrustForm& form) 
     if (lo && hi) {
       form.actuator_min = *lo;
       form.actuator_max = *hi;
-      if (margin && 2 * *margin >= *hi - *lo) {
+      if (!(*lo < *hi)) {  // before the margin: inverted limits are not the margin's fault
+        t->error("actuator_min_n", "the actuator's minimum thrust must be below its maximum (got [" +
+                                       format_number(*lo) + ", " + format_number(*hi) + "] N)",
+                 std::string(name(ReturnCode::ThrustBoundsInverted)));
+      } else if (margin && 2 * *margin >= *hi - *lo) {
         t->error("margin_n", "a margin of " + format_number(*margin) + " N on each side leaves no thrust range inside "
                              "the actuator limits [" + format_number(*lo) + ", " + format_number(*hi) + "] N");
       } else if (!margin || std::isfinite(*margin)) {

@@ -117,8 +117,18 @@ std::variant<Plan, FieldError> make_plan(const PlanRequest& r) {
   if (res.code == ReturnCode::DeadlineTooShort) {
     const double t_min = planner.plan(r.start, r.target_depth).plan.duration();
     e.field = "/arrive_by_s";
-    e.message = format_number(*r.arrive_by) + " s is shorter than the minimum time " + format_number(t_min) +
+    // Round-trip digits: the deadline may be short by less than the usual ten digits show.
+    e.message = format_exact(*r.arrive_by) + " s is shorter than the minimum time " + format_exact(t_min) +
                 " s of this depth change";
+  } else if (res.code == ReturnCode::DurationTooLong) {
+    // Blame the speed limit when the move would fit without it.
+    const bool limited = r.constraints.max_speed != kInfinity &&
+                         TimeOptimalPlanner(r.model, {r.constraints.thrust}).plan(r.start, r.target_depth).ok();
+    if (limited) e.field = "/max_speed_m_s";
+    const double t = res.plan.duration();
+    e.message = "the plan would take " + (std::isfinite(t) ? format_number(t) + " s" : std::string("forever")) +
+                (limited ? " at the speed limit of " + format_number(r.constraints.max_speed) + " m/s" : "") +
+                ", longer than the limit of " + format_number(kValidRange.duration) + " s on a plan's duration";
   }
   return e;
 }
@@ -128,8 +138,15 @@ std::variant<Schedule, FieldError> make_schedule(const ScheduleRequest& r) {
   ScheduleResult res = plan_schedule(planner, r.start, r.legs);
   if (res.ok()) return std::move(res.schedule);
   const std::string leg = json_pointer("/legs", res.failed_leg);
-  return field_error(res.code, r.vehicle_form, r.thrust_form, r.model, r.constraints,
-                     leg + (res.code == ReturnCode::DwellOutOfRange ? "/dwell_s" : "/target_depth_m"));
+  const bool dwell = res.code == ReturnCode::DwellOutOfRange || res.failed_in_dwell;
+  FieldError e = field_error(res.code, r.vehicle_form, r.thrust_form, r.model, r.constraints,
+                             leg + (dwell ? "/dwell_s" : "/target_depth_m"));
+  if (res.code == ReturnCode::DurationTooLong) {
+    e.message = "the schedule would reach " + format_number(res.failed_at) + " s " +
+                (res.failed_in_dwell ? "in this leg's dwell" : "on this leg's move") + ", beyond the limit of " +
+                format_number(kValidRange.duration) + " s on a schedule's duration";
+  }
+  return e;
 }
 
 void write_plan(JsonWriter& w, const Plan& plan) {

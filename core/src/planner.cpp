@@ -22,12 +22,16 @@ ReturnCode validate_speed_limit(double v) {
   return ReturnCode::Ok;
 }
 
-// Braking to rest from speed w (motion in direction `sign`) under net force g against it.
-void stop(detail::PlanBuilder& b, const HeaveModel& m, double sign, double g, double thrust, double w) {
+// Braking to rest from speed w (motion in direction `sign`) under net force g against it; returns
+// the distance travelled. Callers carry distances in the frame of travel rather than re-deriving
+// them from depths: at 11 km a depth coordinate is rounded to about 2e-12 m, which would cost a
+// micrometre move six digits.
+double stop(detail::PlanBuilder& b, const HeaveModel& m, double sign, double g, double thrust, double w) {
   const double r = w / detail::terminal_speed(m, g);
-  const double y = m.length_scale() * 0.5 * std::log1p(r * r);
+  const double y = detail::stopping_distance(m, g, w);
   b.oppose(PhaseKind::Stop, sign, g, thrust, std::atan(r) / detail::rate(m, g),
            State{b.state().depth + sign * y, 0.0});
+  return y;
 }
 
 }  // namespace
@@ -73,19 +77,17 @@ PlanResult TimeOptimalPlanner::plan_with_limit(const State& start, double target
   if (w0 < 0) {
     // Moving away: the thrust towards the target stops the vehicle, then carries on as the
     // accelerating thrust of the way back (no switch at the reversal).
-    stop(builder, model_, -sign, d.push, d.u_push, -w0);
-    kind = detail::approach(builder, model_, d, std::abs(target - builder.state().depth), 0.0, target,
-                            max_speed);
+    const double away = stop(builder, model_, -sign, d.push, d.u_push, -w0);
+    kind = detail::approach(builder, model_, d, distance + away, 0.0, target, max_speed);
   } else {
     const double braking = detail::stopping_distance(model_, d.brake, w0);
     // A state on the braking curve is one to rounding of its depth coordinate; treating such a
     // state as an overshoot would add a spurious reversal of a few ulps.
     const double tolerance = 4.0 * kEps * (std::abs(z0) + std::abs(target) + braking);
     if (braking > distance + tolerance) {
-      stop(builder, model_, sign, d.brake, d.u_brake, w0);
+      const double beyond = stop(builder, model_, sign, d.brake, d.u_brake, w0) - distance;
       const detail::Direction back = detail::direction(model_, thrust, -sign);
-      kind = detail::approach(builder, model_, back, std::abs(target - builder.state().depth), 0.0, target,
-                              max_speed);
+      kind = detail::approach(builder, model_, back, beyond, 0.0, target, max_speed);
     } else {
       kind = detail::approach(builder, model_, d, distance, w0, target, max_speed);
     }

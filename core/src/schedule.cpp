@@ -59,7 +59,11 @@ ScheduleResult plan_schedule(const TimeOptimalPlanner& planner, const State& sta
     if (!planned.ok()) return fail(planned.code);
     ScheduledLeg scheduled{std::move(planned.plan), time, leg.dwell};
     time = scheduled.end_time();
-    if (!(time <= kValidRange.duration)) return fail(ReturnCode::DurationTooLong);
+    if (!(time <= kValidRange.duration)) {
+      result.failed_in_dwell = scheduled.arrival_time() <= kValidRange.duration;
+      result.failed_at = result.failed_in_dwell ? time : scheduled.arrival_time();
+      return fail(ReturnCode::DurationTooLong);
+    }
     state = State{leg.target_depth, 0.0};
     result.schedule.append(std::move(scheduled));
   }

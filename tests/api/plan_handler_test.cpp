@@ -86,6 +86,38 @@ TEST(PlanHandler, ArriveByReturnsTheSlowestPlanThatStillArrivesInTime) {
   EXPECT_NE(p["errors"][0]["message"].get<std::string>().find("minimum time"), std::string::npos);
 }
 
+// Regression: the message printed both times to ten digits, so a deadline a few picoseconds short
+// read "5.948291188 s is shorter than the minimum time 5.948291188 s".
+TEST(PlanHandler, ADeadlineJustShortOfTheMinimumShowsTheDifference) {
+  json req = test::remus_request(2.0);
+  const double t_min = ok(req)["plan"]["duration_s"];
+  req["arrive_by_s"] = t_min - 1e-11;
+  const json p = refused(req);
+  ASSERT_EQ(fields(p), std::vector<std::string>{"/arrive_by_s"});
+  const std::string m = p["errors"][0]["message"];
+  const auto number_after = [&](const std::string& prefix) {
+    const std::size_t at = m.find(prefix);
+    EXPECT_NE(at, std::string::npos) << m;
+    return std::stod(m.substr(at == 0 ? 0 : at + prefix.size()));
+  };
+  EXPECT_EQ(number_after(""), req["arrive_by_s"].get<double>()) << m;
+  EXPECT_EQ(number_after("minimum time "), t_min) << m;
+}
+
+// Regression: a plan too long because of its speed limit named the target depth.
+TEST(PlanHandler, APlanTooLongBecauseOfItsSpeedLimitNamesTheLimit) {
+  json req = test::remus_request(2.0);
+  req["max_speed_m_s"] = 1e-300;
+  const json p = refused(req);
+  EXPECT_EQ(fields(p), std::vector<std::string>{"/max_speed_m_s"});
+  EXPECT_EQ(p["errors"][0]["code"], "duration_too_long");
+  EXPECT_NE(p["errors"][0]["message"].get<std::string>().find("10000000 s"), std::string::npos);
+  req["max_speed_m_s"] = 5e-324;  // so slow the duration overflows: still a clear message, no "inf"
+  const json q = refused(req);
+  EXPECT_EQ(fields(q), std::vector<std::string>{"/max_speed_m_s"});
+  EXPECT_EQ(q["errors"][0]["message"].get<std::string>().find("inf"), std::string::npos) << q.dump();
+}
+
 TEST(PlanHandler, EveryInvalidFieldIsNamedInOneResponse) {
   json req = test::remus_request(1.0);
   req["vehicle"]["inertia_kg"] = 0.0;
@@ -149,6 +181,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"margin_too_big", json{{"thrust", {{"min_n", nullptr}, {"max_n", nullptr}, {"actuator_min_n", -10},
                                                     {"actuator_max_n", 10}, {"margin_n", 10}}}},
                  "/thrust/margin_n", "range"},
+        BadField{"actuator_inverted_with_margin",
+                 json{{"thrust", {{"min_n", nullptr}, {"max_n", nullptr}, {"actuator_min_n", 40}, {"actuator_max_n", -40},
+                                  {"margin_n", 0}}}},
+                 "/thrust/actuator_min_n", "thrust_bounds_inverted"},
         BadField{"hover_impossible_margin", json{{"thrust", {{"min_n", nullptr}, {"max_n", nullptr}, {"actuator_min_n", -10},
                                                              {"actuator_max_n", 10}, {"margin_n", 4}}}},
                  "/thrust/actuator_max_n", "hover_impossible"},

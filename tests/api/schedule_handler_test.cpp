@@ -61,6 +61,16 @@ TEST(ScheduleHandler, ALegTooLongIsNamed) {
   EXPECT_EQ(test::fields(p), std::vector<std::string>{"/legs/1/target_depth_m"});
 }
 
+// Regression: a schedule pushed over the duration limit by a dwell named the leg's target depth.
+TEST(ScheduleHandler, ADwellThatPassesTheDurationLimitIsNamed) {
+  json req = schedule_request();
+  req["legs"][0]["dwell_s"] = 1e7;
+  const json p = test::expect_problem(handle_schedule(req.dump()), 422);
+  EXPECT_EQ(test::fields(p), std::vector<std::string>{"/legs/0/dwell_s"});
+  EXPECT_EQ(p["errors"][0]["code"], "duration_too_long");
+  EXPECT_NE(p["errors"][0]["message"].get<std::string>().find("dwell"), std::string::npos);
+}
+
 TEST(VehiclesHandler, ListsPresetsThatPlan) {
   const json res = json::parse(handle_vehicles().body);
   ASSERT_GE(res["vehicles"].size(), 2u);

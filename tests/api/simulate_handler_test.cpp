@@ -249,6 +249,21 @@ TEST(SimulateHandler, ADivergingIntegrationIsRefusedNotAnsweredWithNaN) {
   test::answer(handle_simulate, req);
 }
 
+// Regression: depth noise of 50 m drove the observer's velocity estimate past the stable speed of
+// its explicit prediction, and the run was refused as "diverged" with advice about plant_step_s.
+TEST(SimulateHandler, AVeryNoisyDepthSensorGivesLargeErrorsNotADivergence) {
+  for (const char* controller : {"sliding_mode", "pid"}) {
+    for (const double noise : {50.0, 1000.0, 20000.0}) {
+      json req = test::simulation_request();
+      req["sensor"] = {{"noise_m", noise}};
+      req["controller"] = {{"kind", controller}};
+      const json res = test::answer(handle_simulate, req);
+      ASSERT_TRUE(res.contains("metrics")) << controller << " " << noise;
+      EXPECT_GT(res["metrics"]["max_error_m"].get<double>(), 0.1) << controller << " " << noise;
+    }
+  }
+}
+
 TEST(SimulateHandler, EveryInvalidFieldIsNamedInOneResponse) {
   json req = test::simulation_request();
   req["truth"] = {{"inertia_kg", -1}};

@@ -105,6 +105,13 @@ TEST(Cli, MissingFileExitsOne) {
   EXPECT_NE(json::parse(r.err)["detail"].get<std::string>().find("cannot open"), std::string::npos);
 }
 
+// Regression: a directory opened fine and read as an empty document ("invalid JSON at byte 1").
+TEST(Cli, ADirectoryAsInputExitsOne) {
+  const CliRun r = heave("plan " HEAVE_TEST_DATA_DIR);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(json::parse(r.err)["detail"].get<std::string>().find("directory"), std::string::npos) << r.err;
+}
+
 TEST(Cli, OversizedInputIsRefused) {
   const CliRun r = heave("plan -", std::string(2 << 20, ' '));
   EXPECT_EQ(r.exit_code, 2);

@@ -132,6 +132,12 @@ def main():
            {"min_n": -1.0, "max_n": 1.0}, 11000.0),
         ok("net force at the smallest allowed ratio", REMUS, {"min_n": -30.0, "max_n": 7.0 + 30.0 * 2e-6}, 1.0),
         ok("deepest allowed move", REMUS, REMUS_THRUST, 20000.0, start=(-20000.0, 0.0)),
+        # Regressions: after a stop phase the remaining distance was re-derived from depth
+        # coordinates, rounded at 11 km to ~2e-12 m: micrometre moves lost six digits.
+        ok("regression: micrometre move backing away at 11 km", REMUS, REMUS_THRUST, 11000.000003,
+           start=(11000.0, -0.001), phases=["stop", "accelerate", "brake"]),
+        ok("regression: micrometre overshoot at 11 km", REMUS, REMUS_THRUST, 11000.0,
+           start=(10999.999999, 0.05), phases=["stop", "accelerate", "brake"]),
         bad("hover impossible", {"vehicle": REMUS, "thrust": {"min_n": 8.0, "max_n": 30.0}, "target_depth_m": 1.0},
             "/thrust/min_n", "hover_impossible"),
         bad("thrust bounds inverted", {"vehicle": REMUS, "thrust": {"min_n": 30.0, "max_n": -30.0}, "target_depth_m": 1.0},

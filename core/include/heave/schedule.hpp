@@ -39,6 +39,8 @@ class Schedule {
 struct ScheduleResult {
   ReturnCode code = ReturnCode::Ok;
   std::size_t failed_leg = 0;  // index of the leg `code` refers to, when not Ok
+  bool failed_in_dwell = false;  // DurationTooLong reached during that leg's dwell, not its move
+  double failed_at = 0;          // with DurationTooLong: the time [s] the schedule would reach
   Schedule schedule;
   bool ok() const { return code == ReturnCode::Ok; }
 };

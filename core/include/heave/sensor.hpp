@@ -73,9 +73,18 @@ class VelocityEstimator {
   // Propagates over h [s] under the held command u [N] (Observer only).
   void predict(double h, double u) {
     if (config_.kind != Kind::Observer) return;
-    const double acc = (u - drag_ * velocity_ * std::abs(velocity_) - buoyancy_) * inv_inertia_;
-    depth_ += h * (velocity_ + 0.5 * h * acc);
-    velocity_ += h * acc;
+    const double damping = h * drag_ * std::abs(velocity_) * inv_inertia_;
+    if (damping < 0.5) {
+      const double acc = (u - drag_ * velocity_ * std::abs(velocity_) - buoyancy_) * inv_inertia_;
+      depth_ += h * (velocity_ + 0.5 * h * acc);
+      velocity_ += h * acc;
+    } else {
+      // The explicit step is unstable once h b |v| / a passes 1, which a noisy depth can push the
+      // estimate to; linearly implicit in the drag, the prediction stays bounded at any speed.
+      const double v = (velocity_ + h * (u - buoyancy_) * inv_inertia_) / (1 + damping);
+      depth_ += 0.5 * h * (velocity_ + v);
+      velocity_ = v;
+    }
   }
 
   // A new depth sample y [m], `elapsed` [s] after the previous one (the sensor period, except for the

@@ -28,6 +28,7 @@ struct Bound {
 };
 
 std::string format_number(double v);  // compact, %g-like
+std::string format_exact(double v);   // shortest form that reads back as the same double
 std::string json_pointer(const std::string& parent, std::string_view key);
 std::string json_pointer(const std::string& parent, std::size_t index);
 
