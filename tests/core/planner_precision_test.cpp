@@ -89,6 +89,29 @@ TEST(Precision, SpeedLimitedCruiseMatchesLongDouble) {
   EXPECT_GT(cruises, 1000);
 }
 
+// Depth is a coordinate: the same move from a moving start takes the same time at the surface and
+// 11 km down. Far from zero, ze - z0 is exact (Sterbenz), so the two requests are the same problem.
+// Regression: after a stop phase the remaining distance was re-derived from rounded depths and
+// micrometre moves far down lost six digits (found against a 50-digit reference).
+TEST(Precision, MovingStartsTakeTheSameTimeAtAnyReferenceDepth) {
+  test::Family family(11);
+  int stops = 0;
+  for (int i = 0; i < 4000; ++i) {
+    test::Case c = family.any();
+    const double z0 = (family.coin() ? 1 : -1) * family.uniform(5000, 11000);
+    const double ze = z0 + (family.coin() ? 1 : -1) * family.log_uniform(1e-6, 1e3);
+    const TimeOptimalPlanner planner(c.model, c.constraints);
+    const PlanResult far = planner.plan({z0, c.start.velocity}, ze);
+    const PlanResult near = planner.plan({0, c.start.velocity}, ze - z0);
+    ASSERT_EQ(far.code, near.code);
+    if (!far.ok()) continue;
+    if (!far.plan.phases().empty() && far.plan.phases().front().kind == PhaseKind::Stop) ++stops;
+    EXPECT_NEAR(far.plan.duration(), near.plan.duration(), 1e-12 * near.plan.duration())
+        << "z0=" << z0 << " v0=" << c.start.velocity << " ze=" << ze << " vm=" << c.constraints.max_speed;
+  }
+  EXPECT_GT(stops, 1000);
+}
+
 TEST(Precision, PlanIAndPlanIIJoinContinuouslyAtTheCruiseThreshold) {
   const HeaveModel m{65.979, 131.0, 7.0};
   const Constraints c{{-30, 30}, 0.3};
