@@ -149,6 +149,7 @@ std::string monte_carlo_response(const MonteCarloRequest& req, const Reference& 
   w.field("runs", r.runs.size()).field("threads", r.threads);
   w.field("arrived", static_cast<long long>(r.arrived)).field("saturated", static_cast<long long>(r.saturated));
   if (smc) {
+    w.field("error_bound_m", r.worst.sliding_mode.error_bound);  // phi/lambda: the same for every run
     w.field("bound_held", static_cast<long long>(r.bound_held));
     w.field("guarantee_applies", static_cast<long long>(r.guarantee_applies));
   }

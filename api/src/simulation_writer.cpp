@@ -40,6 +40,7 @@ void write_sliding_mode(JsonWriter& w, const SlidingModeReport& r) {
   w.field("margin_low_n", r.margin_low).field("margin_high_n", r.margin_high);
   w.field("margin_covers_gain", r.margin_covers_gain).field("gain_covers_bounds", r.gain_covers_bounds);
   w.field("bounds_cover_truth", r.bounds_cover_truth).field("starts_in_layer", r.starts_in_layer);
+  w.field("sampling_fast_enough", r.sampling_fast_enough);
   w.field("sensing_exact", r.sensing_exact).field("actuator_ideal", r.actuator_ideal);
   w.field("command_within_actuator", r.command_within_actuator);
   w.field("guarantee_applies", r.guarantee_applies).field("bound_held", r.bound_held);

@@ -44,8 +44,19 @@ class Loop {
         b_(config.plant.drag),
         n_(config.plant.net_buoyancy),
         target_(reference.target_depth()) {
-    const double travel = target_ - reference.start_depth();
-    sigma_ = travel > 0 ? 1.0 : travel < 0 ? -1.0 : 0.0;
+    // Overshoot is past the target of the leg being flown, in its direction of travel: a schedule's
+    // legs each count from their start to the next leg's start.
+    const auto direction = [](double travel) { return travel > 0 ? 1.0 : travel < 0 ? -1.0 : 0.0; };
+    if (const Schedule* schedule = reference.schedule(); schedule && !schedule->legs().empty()) {
+      const auto& legs = schedule->legs();
+      for (std::size_t i = 0; i < legs.size(); ++i) {
+        const Plan& p = legs[i].plan;
+        const double until = i + 1 < legs.size() ? legs[i + 1].start_time : kInfinity;
+        legs_.push_back({until, p.target_depth(), direction(p.target_depth() - p.start().depth)});
+      }
+    } else {
+      legs_.push_back({kInfinity, target_, direction(target_ - reference.start_depth())});
+    }
     steady_from_ = grid.horizon - config.metrics.steady_window;
     tolerance_ = config.metrics.arrival_tolerance;
     half_ = 0.5 * grid.plant_step;
@@ -145,7 +156,10 @@ class Loop {
     command_ = c;
     if (first && cfg_.hold_first_command) thrust_ = c;
     sliding_ = o.sliding;
-    if (first) first_sliding_ = o.sliding;
+    if (first) {
+      first_sliding_ = o.sliding;
+      first_error_ = z_ - ref_now_.depth;
+    }
     max_sliding_ = std::max(max_sliding_, std::abs(o.sliding));
     gain_max_ = std::max(gain_max_, o.gain);
     max_velocity_error_ = std::max(max_velocity_error_, std::abs(estimator_.velocity() - v_));
@@ -219,8 +233,11 @@ class Loop {
     const double e = z - r.depth;
     max_error_ = std::max(max_error_, std::abs(e));
     error_squared_ += e * e * h;
+    while (t > legs_[leg_].until) ++leg_;
+    const LegSpan& leg = legs_[leg_];
+    const double past = z - leg.target;
+    overshoot_ = std::max(overshoot_, leg.sigma != 0 ? leg.sigma * past : std::abs(past));
     const double dz = z - target_;
-    overshoot_ = std::max(overshoot_, sigma_ != 0 ? sigma_ * dz : std::abs(dz));
     if (std::abs(dz) > tolerance_) {
       inside_since_ = -1.0;
     } else if (inside_since_ < 0) {
@@ -250,7 +267,8 @@ class Loop {
     s.velocity.push_back(v_);
     s.reference_velocity.push_back(ref_now_.velocity);
     s.thrust_command.push_back(raw_);
-    s.thrust_applied.push_back(thrust_);
+    // At t+: an ideal thruster applies the new command from the tick on.
+    s.thrust_applied.push_back(thruster_.start(thrust_, command_));
     s.error.push_back(z_ - ref_now_.depth);
     s.sliding.push_back(sliding_);
     s.measured_depth.push_back(measured_);
@@ -281,6 +299,7 @@ class Loop {
  public:
   // For the sliding-mode report.
   double first_sliding() const { return first_sliding_; }
+  double first_error() const { return first_error_; }
   double gain_max() const { return gain_max_; }
   bool any_saturated() const { return any_saturated_; }
   std::int64_t ticks_per_sample() const { return grid_.ticks_per_sample; }
@@ -300,7 +319,14 @@ class Loop {
   const double inv_a_, b_, n_, target_;
   double saturation_tolerance_ = 0;  // [N]
   bool constant_force_ = false;  // ideal thruster and constant disturbance: the fast path of hold()
-  double sigma_ = 0, steady_from_ = 0, tolerance_ = 0, half_ = 0, decay_half_ = 0;
+  struct LegSpan {
+    double until;   // [s] the leg is flown up to this time
+    double target;  // [m]
+    double sigma;   // direction of travel: +1 down, -1 up, 0 none
+  };
+  std::vector<LegSpan> legs_;
+  std::size_t leg_ = 0;
+  double steady_from_ = 0, tolerance_ = 0, half_ = 0, decay_half_ = 0;
   std::int64_t slots_ = 0, records_ = 0, next_record_ = -1;  // series decimation
   std::int64_t until_sample_ = 1;                             // ticks to the next depth sample
 
@@ -313,11 +339,36 @@ class Loop {
   std::int64_t ticks_ = 0, steps_ = 0;
   // Accumulators.
   double max_error_ = 0, error_squared_ = 0, overshoot_ = 0, inside_since_ = -1, steady_sum_ = 0, steady_time_ = 0;
-  double max_sliding_ = 0, first_sliding_ = 0, gain_max_ = 0, time_saturated_ = 0, variation_ = 0;
+  double max_sliding_ = 0, first_sliding_ = 0, first_error_ = 0, gain_max_ = 0, time_saturated_ = 0, variation_ = 0;
   double impulse_ = 0, squared_ = 0, max_velocity_error_ = 0;
 };
 
 bool within(double value, double bound) { return value <= bound * (1.0 + 1e-9) + 1e-12; }
+
+// The guarantee is a continuous-time result; the controller holds its command for a period T. Inside
+// the layer the law is u = u_eq - K s/phi, so the sampled loop is s+ = (1 - K T/(phi a)) s: it converges
+// without alternating in sign only while K T/(phi a) <= 1 for every a the bounds allow. And where the
+// reference's feedforward jumps between two ticks (a thrust switch not synchronised with the
+// controller), the stale command is applied for up to T, which moves s by up to |jump| T / a; inside the
+// layer |s| stays below phi (1 - a_max eta / K), so that kick must fit in the margin phi a_max eta / K.
+// Where the continuous-time argument carries over, not a sampled-data proof: bound_held is the check.
+bool sampling_fast_enough(const Reference& ref, const SimulationConfig& cfg, const SlidingModeController& smc,
+                          double gain, double layer, const SimulationGrid& grid) {
+  const Uncertainty& u = smc.config().uncertainty;
+  const double a_min = cfg.nominal.inertia - u.inertia;
+  const double period = grid.controller_period;
+  if (!(layer > 0 && a_min > 0 && gain > 0)) return false;
+  if (!(gain * period <= layer * a_min)) return false;
+  if (cfg.sync_to_reference) return true;
+  std::vector<double> events;
+  ref.events(grid.horizon, events);
+  double jump = 0;  // [N] the largest jump of the nominal feedforward a_h z_d''
+  for (const double t : events) {
+    const double before = ref.at(std::nextafter(t, 0.0)).acceleration, after = ref.at(t).acceleration;
+    jump = std::max(jump, cfg.nominal.inertia * std::abs(after - before));
+  }
+  return jump * period / a_min <= layer * smc.inertia_max() * u.eta / gain;
+}
 
 void report(const Reference& ref, const SimulationConfig& cfg, const SlidingModeController& smc,
             const Loop<SlidingModeController>& loop, SimulationResult& out) {
@@ -344,13 +395,15 @@ void report(const Reference& ref, const SimulationConfig& cfg, const SlidingMode
                          within(std::abs(a.net_buoyancy - n.net_buoyancy), u.net_buoyancy) &&
                          within(a.inertia, smc.inertia_max()) && within(out.disturbance_bound, u.disturbance);
   const double layer = c.switching == SlidingModeController::Switching::Sign ? 0.0 : c.boundary_layer;
-  r.starts_in_layer = std::abs(loop.first_sliding()) <= layer;
+  // |e| <= phi/lambda follows from |s| <= phi only from an error already inside the bound.
+  r.starts_in_layer = std::abs(loop.first_sliding()) <= layer && std::abs(loop.first_error()) <= r.error_bound;
+  r.sampling_fast_enough = sampling_fast_enough(ref, cfg, smc, r.gain_max, layer, out.grid);
   r.sensing_exact = cfg.sensor.noise == 0 && cfg.sensor.bias == 0 && loop.ticks_per_sample() == 1 &&
                     cfg.estimator.kind == VelocityEstimator::Kind::TrueVelocity;
   r.actuator_ideal = ThrusterModel(cfg.actuator).ideal();
   r.command_within_actuator = !loop.any_saturated();
-  r.guarantee_applies = r.gain_covers_bounds && r.bounds_cover_truth && r.starts_in_layer && r.sensing_exact &&
-                        r.actuator_ideal && r.command_within_actuator;
+  r.guarantee_applies = r.gain_covers_bounds && r.bounds_cover_truth && r.starts_in_layer &&
+                        r.sampling_fast_enough && r.sensing_exact && r.actuator_ideal && r.command_within_actuator;
   r.bound_held = out.metrics.max_error <= r.error_bound;
 }
 

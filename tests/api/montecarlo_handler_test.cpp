@@ -57,6 +57,9 @@ TEST(MonteCarloHandler, AnswerEqualsRunMonteCarloBitForBit) {
   EXPECT_EQ(res["saturated"], r.saturated);
   EXPECT_EQ(res["bound_held"], r.bound_held);
   EXPECT_EQ(res["guarantee_applies"], r.guarantee_applies);
+  // The bound every run is held to: the controller's phi/lambda (defaults 0.02 m/s and 1/s).
+  EXPECT_EQ(res["error_bound_m"].get<double>(), r.worst.sliding_mode.error_bound);
+  EXPECT_DOUBLE_EQ(res["error_bound_m"].get<double>(), 0.02);
   ASSERT_EQ(res["summary"].size(), kMetricCount);
   for (const MetricSummary& s : r.summary) {
     const json& j = res["summary"][std::string(summary_key(s.metric))];

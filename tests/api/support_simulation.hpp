@@ -77,12 +77,13 @@ inline void expect_sliding_mode(const json& j, const SlidingModeReport& r) {
   EXPECT_EQ(j["gain_covers_bounds"], r.gain_covers_bounds);
   EXPECT_EQ(j["bounds_cover_truth"], r.bounds_cover_truth);
   EXPECT_EQ(j["starts_in_layer"], r.starts_in_layer);
+  EXPECT_EQ(j["sampling_fast_enough"], r.sampling_fast_enough);
   EXPECT_EQ(j["sensing_exact"], r.sensing_exact);
   EXPECT_EQ(j["actuator_ideal"], r.actuator_ideal);
   EXPECT_EQ(j["command_within_actuator"], r.command_within_actuator);
   EXPECT_EQ(j["guarantee_applies"], r.guarantee_applies);
   EXPECT_EQ(j["bound_held"], r.bound_held);
-  EXPECT_EQ(j.size(), 16u);
+  EXPECT_EQ(j.size(), 17u);
 }
 
 inline void expect_column(const json& j, const std::vector<double>& v, const char* name) {

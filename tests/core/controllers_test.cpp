@@ -151,6 +151,52 @@ TEST(SlidingMode, TheGuaranteeNeedsEveryOneOfItsConditions) {
     c.start_at_reference = false;
     c.initial = {0.1, 0.0};
   }, &SlidingModeReport::starts_in_layer);
+  // Regression: s(0) = 0 with e(0) = 3 cm (six times phi/lambda) was reported as starting in the layer.
+  check([](SimulationConfig& c) {
+    c.start_at_reference = false;
+    c.initial = {0.03, -0.03};  // s = e' + lambda e = -0.03 + 1 * 0.03 = 0
+  }, &SlidingModeReport::starts_in_layer);
+  // A controller at 10 Hz: K T/(phi a_min) is about 2.6.
+  check([](SimulationConfig& c) { c.controller_rate = 10; }, &SlidingModeReport::sampling_fast_enough);
+  // Sign switching: no layer for the held command to stay in.
+  check([](SimulationConfig& c) { c.sliding_mode.switching = SlidingModeController::Switching::Sign; },
+        &SlidingModeReport::sampling_fast_enough);
+}
+
+// Regression: at 10 Hz on the nominal plant with exact sensing every condition was reported true
+// while the held command let |e| pass phi/lambda and |s| reach five times phi. What the report now
+// says, the run confirms: not fast enough at 10 Hz and the bound breaks; fast enough at 1 kHz with
+// the thrust switches on ticks, and the bound holds.
+TEST(SlidingMode, AControllerTooSlowForItsLayerIsNotGuaranteed) {
+  const Reference ref(test::remus_plan(2.0, 20.0));
+  SimulationConfig c = test::section6_config(kRemusModel, 2.0, 0.01);
+  c.disturbance = {};
+  c.actuator = {-200, 200, 0, 0};
+  c.controller_rate = 10;
+  const SimulationResult slow = simulate(ref, c);
+  ASSERT_TRUE(slow.ok()) << message(slow.code);
+  EXPECT_FALSE(slow.sliding_mode.sampling_fast_enough);
+  EXPECT_FALSE(slow.sliding_mode.guarantee_applies);
+  EXPECT_FALSE(slow.sliding_mode.bound_held);
+  EXPECT_GT(slow.metrics.max_sliding, 0.01);
+  c.controller_rate = 1000;
+  c.sync_to_reference = true;
+  const SimulationResult fast = simulate(ref, c);
+  EXPECT_TRUE(fast.sliding_mode.sampling_fast_enough);
+  EXPECT_TRUE(fast.sliding_mode.guarantee_applies);
+  EXPECT_TRUE(fast.sliding_mode.bound_held);
+  EXPECT_LE(fast.metrics.max_sliding, 0.01);
+}
+
+// The switch kick: at 100 Hz without synchronisation the stale command after a 40 N thrust switch moves
+// s by up to 40 N x 10 ms / a_min, more than the layer's margin; synchronised, the switch is on a tick.
+TEST(SlidingMode, AThrustSwitchBetweenTicksMustFitInTheLayersMargin) {
+  const Reference ref(test::remus_plan(2.0, 20.0));
+  SimulationConfig c = test::section6_config(kRemusModel, 1.0, 0.02);
+  c.controller_rate = 100;
+  EXPECT_FALSE(simulate(ref, c).sliding_mode.sampling_fast_enough);
+  c.sync_to_reference = true;
+  EXPECT_TRUE(simulate(ref, c).sliding_mode.sampling_fast_enough);
 }
 
 TEST(SlidingMode, WithAnObserverAndNoisyDepthTheErrorStaysSmallButIsNotGuaranteed) {

@@ -402,6 +402,64 @@ TEST(Metrics, OvershootAndSteadyStateAreMeasuredFromTheTarget) {
   EXPECT_NEAR(r.metrics.steady_state_error, mean, 1e-4);
 }
 
+// Regression: overshoot was measured against the schedule's last target, so a perfectly tracked
+// 0 -> 5 -> 1 m schedule reported 4 m of it. Now each leg against its own target, checked against the
+// full-resolution series, leg by leg.
+TEST(Metrics, AScheduleOvershootsEachLegAgainstItsOwnTarget) {
+  const Leg legs[] = {{5.0, 3.0}, {1.0, 2.0}, {1.0, 1.0}};
+  const Schedule schedule =
+      plan_schedule(TimeOptimalPlanner(kRemusModel, Constraints{{-20, 20}}), {0, 0}, legs).schedule;
+  const Reference ref(schedule);
+  SimulationConfig c = perfect(ControllerKind::Feedforward);
+  const SimulationResult exact = simulate(ref, c);
+  ASSERT_TRUE(exact.ok()) << message(exact.code);
+  EXPECT_LE(exact.metrics.overshoot, 1e-9);
+  // Open loop on a vehicle 30 % lighter: it overshoots both moves.
+  c.plant = {kRemusModel.inertia * 0.7, kRemusModel.drag, kRemusModel.net_buoyancy};
+  c.sync_to_reference = false;
+  c.controller_rate = 1000;
+  c.series_points = 100000;  // every tick
+  const SimulationResult r = simulate(ref, c);
+  ASSERT_TRUE(r.ok()) << message(r.code);
+  double peak = 0;
+  const auto& sl = schedule.legs();
+  for (std::size_t k = 0; k < r.series.size(); ++k) {
+    const double t = r.series.time[k];
+    std::size_t i = 0;
+    while (i + 1 < sl.size() && t > sl[i + 1].start_time) ++i;
+    const double target = sl[i].plan.target_depth(), travel = target - sl[i].plan.start().depth;
+    const double past = r.series.depth[k] - target;
+    peak = std::max(peak, travel > 0 ? past : travel < 0 ? -past : std::abs(past));
+  }
+  EXPECT_GT(peak, 0.05);
+  // The metric samples every plant step, the series every tick (the same here: 1 ms).
+  EXPECT_NEAR(r.metrics.overshoot, peak, 1e-9);
+}
+
+// Regression: the series recorded the thrust just before the tick, so an ideal thruster plotted one
+// controller period late. Its applied thrust is the clipped command of the same row, and the rows
+// integrate (zero-order hold) to the metric's integral of u^2.
+TEST(Series, AnIdealThrustersAppliedThrustIsTheClippedCommandOfTheSameRow) {
+  const Reference ref(test::remus_plan(2.0, 20.0));
+  SimulationConfig c = perfect(ControllerKind::SlidingMode);
+  c.plant = test::corner(kRemusModel, 5, 0.3);
+  c.actuator = {-24, 24, 0, 0};  // the sliding-mode command clips at times
+  c.sync_to_reference = false;
+  c.series_points = 100000;
+  const SimulationResult r = simulate(ref, c);
+  ASSERT_TRUE(r.ok()) << message(r.code);
+  ASSERT_EQ(static_cast<std::int64_t>(r.series.size()), r.grid.controller_ticks + 1);
+  ASSERT_GT(r.metrics.time_saturated, 0.0);
+  double squared = 0;
+  for (std::size_t k = 0; k < r.series.size(); ++k) {
+    EXPECT_EQ(r.series.thrust_applied[k], std::clamp(r.series.thrust_command[k], -24.0, 24.0)) << k;
+    if (k + 1 < r.series.size()) {
+      squared += r.series.thrust_applied[k] * r.series.thrust_applied[k] * (r.series.time[k + 1] - r.series.time[k]);
+    }
+  }
+  EXPECT_NEAR(r.metrics.thrust_squared, squared, 1e-9 * squared);
+}
+
 TEST(Series, IsBoundedAndDoesNotChangeTheMetrics) {
   const Reference ref(test::remus_plan(2.0, 20.0));
   SimulationConfig c = busy(1e-3);

@@ -68,7 +68,7 @@ function simBody(margin) {
 
 // The guarantee's condition names as the page shows them (a failed one is named).
 const CONDITION_NAMES = {
-  gain_covers_bounds: 'gain covers the bounds', bounds_cover_truth: 'bounds cover the truth', starts_in_layer: 'starts in the layer',
+  gain_covers_bounds: 'gain covers the bounds', bounds_cover_truth: 'bounds cover the truth', starts_in_layer: 'starts in the layer', sampling_fast_enough: 'sampling fast enough',
   sensing_exact: 'exact sensing', actuator_ideal: 'ideal actuator', command_within_actuator: 'command within the actuator',
 };
 

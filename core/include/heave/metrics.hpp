@@ -88,12 +88,18 @@ struct SlidingModeReport {
   bool margin_covers_gain = false; // design check: both margins >= gain_required
   bool gain_covers_bounds = false; // the gain is at least what the bounds need (always, from bounds)
   bool bounds_cover_truth = false; // the stated bounds hold for this run's true plant and disturbance
-  bool starts_in_layer = false;    // |s| <= phi at the first tick (else a reaching phase comes first)
+  bool starts_in_layer = false;    // |s| <= phi and |e| <= error_bound at the first tick (else a
+                                   // reaching phase, or the initial error's decay, comes first)
+  bool sampling_fast_enough = false;  // the continuous-time argument carries over to the held command:
+                                   // K T / (phi a_min) <= 1 (the layer's sampled loop converges without
+                                   // alternating), and a feedforward jump between ticks moves s by at
+                                   // most the layer's margin phi a_max eta / K (0 with sync_to_reference)
   bool sensing_exact = false;      // noise-free, unbiased depth at every tick and the true velocity
   bool actuator_ideal = false;     // no lag and no rate limit
   bool command_within_actuator = false;  // the command never left the actuator range during the run
-  bool guarantee_applies = false;  // gain_covers_bounds, bounds_cover_truth, starts_in_layer, sensing_exact,
-                                   // actuator_ideal and command_within_actuator
+  bool guarantee_applies = false;  // gain_covers_bounds, bounds_cover_truth, starts_in_layer,
+                                   // sampling_fast_enough, sensing_exact, actuator_ideal and
+                                   // command_within_actuator
   bool bound_held = false;         // max_error <= error_bound in this run
 };
 

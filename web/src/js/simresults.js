@@ -12,7 +12,8 @@ const mm = (m, sig = 4) => withUnit(m * MM, 'mm', sig);
 export const CONDITIONS = [
   ['gain_covers_bounds', 'gain covers the bounds', 'K ≥ the gain the uncertainty bounds require'],
   ['bounds_cover_truth', 'bounds cover the truth', '|a − â| ≤ Δa, |b − b̂| ≤ Δb, |N − N̂| ≤ ΔN, disturbance ≤ D'],
-  ['starts_in_layer', 'starts in the layer', 'the run starts inside the boundary layer'],
+  ['starts_in_layer', 'starts in the layer', 'the run starts inside the boundary layer, its error within the bound'],
+  ['sampling_fast_enough', 'sampling fast enough', 'K·T/(φ·a_min) ≤ 1, and a thrust switch between ticks stays within the layer'],
   ['sensing_exact', 'exact sensing', 'noise-free, unbiased depth at every tick and the true velocity'],
   ['actuator_ideal', 'ideal actuator', 'no lag, no rate limit'],
   ['command_within_actuator', 'command within the actuator', 'the command never left the actuator range'],
@@ -54,7 +55,7 @@ export function renderSimulationSummary(container, sim) {
       flag(card('margin', 'Margin ≥ gain', sm.margin_covers_gain ? 'yes' : 'no', sm.margin_covers_gain,
         `margins ${fmt(sm.margin_low_n)}, ${fmt(sm.margin_high_n)} N; K ${fmt(sm.gain_required_n)} N`), sm.margin_covers_gain),
       flag(card('guarantee', 'Guarantee', sm.guarantee_applies ? 'holds' : 'does not hold', sm.guarantee_applies,
-        sm.guarantee_applies ? 'all six conditions met' : `failed: ${failed.join(', ')}`), sm.guarantee_applies),
+        sm.guarantee_applies ? `all ${CONDITIONS.length} conditions met` : `failed: ${failed.join(', ')}`), sm.guarantee_applies),
       flag(card('bound-held', 'Bound held', sm.bound_held ? 'yes' : 'no', sm.bound_held,
         `max |e| ${mm(m.max_error_m, 3)} ${sm.bound_held ? '≤' : '>'} ${mm(sm.error_bound_m, 3)}`), sm.bound_held),
     );
@@ -199,7 +200,7 @@ export function renderMonteCarloSummary(container, mc) {
   if (mc.bound_held !== undefined) {
     cards.push(
       flag(card('bound-held', 'Bound held', frac('bound_held'), mc.bound_held, 'runs with max |e| ≤ φ/λ'), mc.bound_held === n),
-      flag(card('guarantee', 'Guarantee holds', frac('guarantee_applies'), mc.guarantee_applies, 'runs meeting all six conditions'), mc.guarantee_applies === n),
+      flag(card('guarantee', 'Guarantee holds', frac('guarantee_applies'), mc.guarantee_applies, `runs meeting all ${CONDITIONS.length} conditions`), mc.guarantee_applies === n),
     );
   }
   const me = mc.summary.max_error_m;
