@@ -57,6 +57,9 @@ class Loop {
     } else {
       legs_.push_back({kInfinity, target_, direction(target_ - reference.start_depth())});
     }
+    const double per_second = config.controller_rate * static_cast<double>(grid.steps_per_tick);
+    exact_steps_ = config.controller_rate == std::floor(config.controller_rate) && per_second <= 0x1p53;
+    steps_per_second_ = per_second;
     steady_from_ = grid.horizon - config.metrics.steady_window;
     tolerance_ = config.metrics.arrival_tolerance;
     half_ = 0.5 * grid.plant_step;
@@ -93,8 +96,8 @@ class Loop {
     const double eps = 1e-9 * period;
     std::size_t next_event = 0;
     for (std::int64_t k = 0; k < g.controller_ticks; ++k) {
-      const double t0 = static_cast<double>(k) * period;
-      const double t1 = k + 1 == g.controller_ticks ? g.horizon : static_cast<double>(k + 1) * period;
+      const double t0 = step_time(k * g.steps_per_tick);
+      const double t1 = k + 1 == g.controller_ticks ? g.horizon : step_time((k + 1) * g.steps_per_tick);
       if (k % DisturbanceModel::kReanchorTicks == 0) disturbance_.anchor(t0, half_);
       const bool record_now = k == next_record_;
       if (record_now) {
@@ -116,7 +119,7 @@ class Loop {
         tick(start, g.ticks_per_sample == 1, false);
       }
       const bool regular = !split && std::abs((t1 - t0) - period) <= eps;
-      hold(start, t1, regular);
+      hold(start, t1, regular, k * g.steps_per_tick);
     }
     if (cfg_.series_points >= 2) record(g.horizon);
     finish();
@@ -170,7 +173,15 @@ class Loop {
 
   // Integrates the plant over the hold [ta, tb] under the held command. A regular hold uses the grid's
   // step and the precomputed decay and phasor rotation; a split or final hold its own.
-  void hold(double ta, double tb, bool regular) {
+  // The end of plant step i of the regular grid [s]. With whole rates, i / (steps per second): the
+  // double nearest the exact time (a 1 ms step reads 33.922 s, not 33.922000000000004 as ta + j h does).
+  double step_time(std::int64_t i) const {
+    return exact_steps_ ? static_cast<double>(i) / steps_per_second_
+                        : static_cast<double>(i) * grid_.plant_step;
+  }
+
+  // `first_step`: the grid index of the hold's first step (regular holds only).
+  void hold(double ta, double tb, bool regular, std::int64_t first_step = 0) {
     std::int64_t n;
     double h, half, decay;
     if (regular) {
@@ -195,7 +206,7 @@ class Loop {
       const double f = c + d;
       for (std::int64_t j = 1; j <= n; ++j) {
         rk4_step(z, v, h, f, f, f, inv_a_, b_, n_);
-        ref_now_ = observe(j == n ? tb : ta + static_cast<double>(j) * h, h, z);
+        ref_now_ = observe(j == n ? tb : regular ? step_time(first_step + j) : ta + static_cast<double>(j) * h, h, z);
       }
       impulse_ += (tb - ta) * std::abs(c);
       squared_ += (tb - ta) * c * c;
@@ -204,8 +215,8 @@ class Loop {
       // A thruster without lag or rate limit jumps to the new command at the start of the hold.
       double thrust = thruster_.start(thrust_, c);
       for (std::int64_t j = 1; j <= n; ++j) {
-        const double ts = ta + static_cast<double>(j - 1) * h;
-        const double te = j == n ? tb : ta + static_cast<double>(j) * h;
+        const double ts = regular ? step_time(first_step + j - 1) : ta + static_cast<double>(j - 1) * h;
+        const double te = j == n ? tb : regular ? step_time(first_step + j) : ta + static_cast<double>(j) * h;
         const double tm = thruster_.advance(thrust, c, half, decay);
         const double dm = disturbance_.advance(ts + half);
         const double t1 = thruster_.advance(tm, c, half, decay);
@@ -325,6 +336,8 @@ class Loop {
     double sigma;   // direction of travel: +1 down, -1 up, 0 none
   };
   std::vector<LegSpan> legs_;
+  bool exact_steps_ = false;     // whole rates: step times as i / steps_per_second_
+  double steps_per_second_ = 0;  // controller rate x plant steps per tick, a whole number
   std::size_t leg_ = 0;
   double steady_from_ = 0, tolerance_ = 0, half_ = 0, decay_half_ = 0;
   std::int64_t slots_ = 0, records_ = 0, next_record_ = -1;  // series decimation

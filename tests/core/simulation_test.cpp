@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <set>
 #include <string>
 
@@ -458,6 +459,32 @@ TEST(Series, AnIdealThrustersAppliedThrustIsTheClippedCommandOfTheSameRow) {
     }
   }
   EXPECT_NEAR(r.metrics.thrust_squared, squared, 1e-9 * squared);
+}
+
+// Regression: step times were ta + j h, so a 1 ms grid reported arrivals like 33.922000000000004 s.
+// With whole rates every time is the double nearest a whole number of plant steps.
+TEST(Series, AtWholeRatesEveryTimeIsTheNearestDoubleToAWholeNumberOfSteps) {
+  const Reference ref(test::remus_plan(10.0, 20.0));
+  const auto on_grid = [](double t) { return t == std::round(t * 1000.0) / 1000.0; };
+  SimulationConfig ideal = perfect(ControllerKind::SlidingMode);  // constant force over each hold
+  ideal.sync_to_reference = false;
+  int arrivals = 0;
+  for (SimulationConfig c : {busy(1e-3), ideal}) {  // busy: lag, ramp, noise: the stepped force path
+    c.controller_rate = 100;
+    c.plant_step = 1e-3;
+    c.series_points = 5000;
+    c.metrics.arrival_tolerance = 0.05;  // busy's noise and buoyancy loss keep it centimetres off
+    const SimulationResult r = simulate(ref, c);
+    ASSERT_TRUE(r.ok()) << message(r.code);
+    if (r.metrics.arrived) {
+      ++arrivals;
+      EXPECT_TRUE(on_grid(r.metrics.arrival_time)) << std::setprecision(17) << r.metrics.arrival_time;
+    }
+    for (std::size_t k = 0; k + 1 < r.series.size(); ++k) {
+      ASSERT_TRUE(on_grid(r.series.time[k])) << k << " " << std::setprecision(17) << r.series.time[k];
+    }
+  }
+  EXPECT_EQ(arrivals, 2);
 }
 
 TEST(Series, IsBoundedAndDoesNotChangeTheMetrics) {
