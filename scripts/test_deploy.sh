@@ -161,6 +161,18 @@ test_nginx() {
   gunzip -c "$d/page2.gz" | cmp -s - "$d/www/index.html" || fail "page cache: the gzipped page differs"
   pass "nginx caches the static page (MISS, then HIT, gzipped)"
 
+  # 3b. Request ids: a client's own is passed through; a cached answer carries this request's id,
+  # not the one that filled the cache; /metrics is never cached.
+  local id1 id2
+  id1=$(curl -sS --max-time 10 -o /dev/null -D - "$base/" | tr -d '\r' | sed -n 's/^X-Request-Id: //Ip')
+  id2=$(curl -sS --max-time 10 -o /dev/null -D - "$base/" | tr -d '\r' | sed -n 's/^X-Request-Id: //Ip')
+  [ -n "$id1" ] && [ "$id1" != "$id2" ] || fail "request ids: two cached answers carry '$id1' and '$id2'"
+  id1=$(post_plan "$base/api/v1/plan" -H 'X-Request-Id: deploy-test-42' -o /dev/null -D - | tr -d '\r' | sed -n 's/^X-Request-Id: //Ip')
+  [ "$id1" = deploy-test-42 ] || fail "request ids: the client's X-Request-Id came back as '$id1'"
+  curl -sS --max-time 10 -o /dev/null -D "$d/h-metrics" "$base/metrics" || fail "GET /metrics through nginx failed"
+  ! grep -qi '^X-Cache-Status:' "$d/h-metrics" || fail "/metrics went through the page cache"
+  pass "request ids through nginx (the client's kept, cached answers get their own); /metrics not cached"
+
   # 4. Fail-over: a client loop (batches of 100 plans, 4 connections) runs while replica A gets
   # SIGTERM; it goes on for 300 more requests after A has exited. No request may fail.
   args=()

@@ -370,7 +370,15 @@ httplib::Server::HandlerResponse HttpServer::Impl::on_error_status(const httplib
   return httplib::Server::HandlerResponse::Handled;
 }
 
+// A Range header is for the static files: httplib 0.11 would slice a generated answer too, under a
+// 200 with a Content-Range. The ranges are httplib's own parse of the header, on its non-const
+// Request (handlers see it as const); cleared, the whole answer goes out.
+namespace {
+void ignore_ranges(const httplib::Request& req) { const_cast<httplib::Request&>(req).ranges.clear(); }
+}  // namespace
+
 void HttpServer::Impl::send(const httplib::Request& req, httplib::Response& res, api::Response r) {
+  ignore_ranges(req);
   t_request.answered = true;
   skip_compression_if_small(req, r.body.size());
   res.status = r.status;
@@ -389,6 +397,7 @@ void HttpServer::Impl::send_and_close(const httplib::Request& req, httplib::Resp
     send(req, res, std::move(r));
     return;
   }
+  ignore_ranges(req);
   t_request.answered = true;
   res.status = r.status;
   res.set_header("Connection", "close");

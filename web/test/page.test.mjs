@@ -242,6 +242,18 @@ test('the shareable URL restores the inputs in a fresh browser profile', async (
   }
 });
 
+// Regression: a link pasted into an open tab showing a preset replaced the link's coefficients with the
+// preset's numbers (65.979, 131, 7) and planned those.
+test('a shared link pasted into an open tab plans the vehicle of the link', async () => {
+  assert.ok(shared, 'needs the test before the previous one');
+  await enterDive(page);
+  assert.equal(await plan(page), 'ok');
+  const hash = new URL(shared.url).hash;
+  assert.equal(await plan(page, () => page.evaluate((h) => { location.hash = h; }, hash)), 'ok');
+  await assertKept(page, 'after the hash changed');
+  assert.equal(await cardValue(page, 'duration'), shared.duration);
+});
+
 test('a multi-leg schedule goes to /schedule and shows the per-leg table the API computes', async () => {
   await enterDive(page);
   await setInputs(page, { legs: [[12, 20], [4, 5], [9, 0]], fields: { maxSpeed: 0.35 } });

@@ -242,6 +242,13 @@ test('Monte-Carlo: the bands plot drawn, P95 of the max error and the counts equ
   assert.equal(await cell(page, '#montecarlo-worst tr[data-row="index"] td'), api.worst.index);
   assert.equal(await cell(page, '#montecarlo-worst tr[data-row="inertia_kg"] td'), api.worst.inputs.plant.inertia_kg);
   assert.ok(api.worst.inputs.seed < 2 ** 53, 'seeds are exact JavaScript numbers');
+  // Regression: at 1366 px the worst-run table was wider than its card and its values were cut off.
+  const overflow = await page.evaluate(() => {
+    const card = document.querySelector('#montecarlo-worst').closest('.table-card').getBoundingClientRect();
+    const table = document.querySelector('#montecarlo-worst-table').getBoundingClientRect();
+    return { card: card.right, table: table.right, viewport: window.innerWidth };
+  });
+  assert.ok(overflow.table <= overflow.card + 1 && overflow.card <= overflow.viewport, `worst-run table inside its card: ${JSON.stringify(overflow)}`);
   // P50 drawn as a line, the P5..P95 band shaded: translucent blue pixels (the canvas is transparent
   // where nothing is drawn), many more than a line has.
   assert.ok((await colourPixels(page, 'montecarlo', 'error', '#1b5fb4')) > 100, 'P50 error line drawn');

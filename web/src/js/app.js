@@ -646,7 +646,8 @@ window.addEventListener('hashchange', () => {
   const s = hashToState(location.hash);
   if (!s || stateToHash(s) === stateToHash(app.state)) return;
   app.state = s;
-  applyPreset(s.preset, { thrust: false });
+  // A link in coefficient or physical form carries its own numbers: only a preset link takes the preset's.
+  if (s.vehicleMode === 'preset') applyPreset(s.preset, { thrust: false });
   writeForm(s);
   run('plan', { focus: false });
 });

@@ -73,9 +73,9 @@ export function renderGuarantee(table, sm) {
     table.replaceChildren(el('tbody', {}, el('tr', {}, el('td', { class: 'text muted' }, 'Only the sliding-mode controller has a guarantee.'))));
     return;
   }
-  const row = (key, label, unit, v, text) => el('tr', { 'data-row': key },
+  const row = (key, label, unit, v, text, cls) => el('tr', { 'data-row': key },
     el('th', { scope: 'row' }, label, unit ? el('span', { class: 'unit' }, ` ${unit}`) : null),
-    el('td', { 'data-value': JSON.stringify(v), title: String(v) }, text ?? fmt(v)));
+    el('td', { 'data-value': JSON.stringify(v), title: String(v), ...(cls ? { class: cls } : {}) }, text ?? fmt(v)));
   const cond = ([key, name, what]) => el('tr', { 'data-row': key, class: 'cond' },
     el('th', { scope: 'row', title: what }, name),
     el('td', { 'data-value': JSON.stringify(sm[key]) }, verdict(sm[key], 'yes', 'no')));
@@ -235,7 +235,8 @@ export function renderWorst(container, mc, nominal) {
     el('td', { 'data-value': JSON.stringify(v), title: String(v) }, text ?? fmt(v)));
   const byLabel = SUMMARY.find(([k]) => k === w.by)?.[1] ?? w.by;
   const sm = w.sliding_mode;
-  container.replaceChildren(el('table', { class: 'data', id: 'montecarlo-worst-table' }, el('tbody', {},
+  // In a scroll box, the guarantee's list of failed conditions wrapping: the card is half the width.
+  container.replaceChildren(el('div', { class: 'scroll-x' }, el('table', { class: 'data', id: 'montecarlo-worst-table' }, el('tbody', {},
     row('index', 'Run', '', w.index, `#${w.index} (largest ${byLabel})`),
     row('inertia_kg', 'Drawn a', 'kg', p.inertia_kg, `${fmt(p.inertia_kg, 5)}${pct(p.inertia_kg, nominal?.a)}`),
     row('drag_kg_per_m', 'Drawn b', 'kg/m', p.drag_kg_per_m, `${fmt(p.drag_kg_per_m, 5)}${pct(p.drag_kg_per_m, nominal?.b)}`),
@@ -244,6 +245,6 @@ export function renderWorst(container, mc, nominal) {
     row('seed', 'Run seed', '', w.inputs.seed, String(w.inputs.seed)),
     row('max_error_m', 'Max |e|', 'mm', w.metrics.max_error_m, fmt(w.metrics.max_error_m * MM)),
     row('arrival_time_s', 'Arrival', 's', w.metrics.arrived ? w.metrics.arrival_time_s : null, w.metrics.arrived ? fmt(w.metrics.arrival_time_s) : 'not arrived'),
-    ...(sm ? [row('guarantee_applies', 'Guarantee', '', sm.guarantee_applies, sm.guarantee_applies ? '✓ holds' : `✗ failed: ${failedConditions(sm).join(', ')}`)] : []),
-  )));
+    ...(sm ? [row('guarantee_applies', 'Guarantee', '', sm.guarantee_applies, sm.guarantee_applies ? '✓ holds' : `✗ failed: ${failedConditions(sm).join(', ')}`, 'wrap')] : []),
+  ))));
 }
