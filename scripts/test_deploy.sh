@@ -173,6 +173,15 @@ test_nginx() {
   ! grep -qi '^X-Cache-Status:' "$d/h-metrics" || fail "/metrics went through the page cache"
   pass "request ids through nginx (the client's kept, cached answers get their own); /metrics not cached"
 
+  # 3c. A body over nginx's own limit: a problem document, like heave's.
+  head -c 3000000 /dev/zero | tr '\0' ' ' >"$d/big.json"
+  curl -sS --max-time 10 -o "$d/big-answer" -D "$d/h-big" -H 'Content-Type: application/json' \
+    --data-binary @"$d/big.json" "$base/api/v1/plan" || fail "POST of 3 MB through nginx failed"
+  head -n 1 "$d/h-big" | grep -q ' 413' || fail "a 3 MB body through nginx: $(head -n 1 "$d/h-big")"
+  grep -qi '^content-type: application/problem+json' "$d/h-big" || fail "a 3 MB body through nginx: not a problem document"
+  grep -q '"status":413,' "$d/big-answer" || fail "a 3 MB body through nginx: $(head -c 200 "$d/big-answer")"
+  pass "a body over nginx's limit gets a 413 problem document"
+
   # 4. Fail-over: a client loop (batches of 100 plans, 4 connections) runs while replica A gets
   # SIGTERM; it goes on for 300 more requests after A has exited. No request may fail.
   args=()

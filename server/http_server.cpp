@@ -492,12 +492,19 @@ bool HttpServer::is_running() const { return impl_->http.is_running(); }
 bool HttpServer::is_ready() const { return impl_->ready; }
 const Metrics& HttpServer::metrics() const { return *impl_->metrics; }
 
+namespace {
+// An IPv6 literal goes in brackets in a URL: http://[::1]:8080.
+std::string url_host(const std::string& host) {
+  return host.find(':') != std::string::npos ? "[" + host + "]" : host;
+}
+}  // namespace
+
 void HttpServer::log_startup() const {
   const Impl& m = *impl_;
   if (!m.log.logger) return;
   LogLine line(m.log.format, "listening");
   line.field("version", m.config.version)
-      .field("address", "http://" + m.config.host + ":" + std::to_string(m.bound_port))
+      .field("address", "http://" + url_host(m.config.host) + ":" + std::to_string(m.bound_port))
       .field("host", m.config.host)
       .field("port", m.bound_port)
       .field("threads", m.config.threads)

@@ -13,12 +13,19 @@ namespace heave::api {
 namespace {
 
 // A count for a message: 3 significant digits, "3.2e8" rather than "3.2e+08".
-std::string count_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
+std::string count_text(double v, int digits = 3) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   std::string s(buf);
   if (const auto e = s.find("e+"); e != std::string::npos) s.erase(e + 1, s[e + 2] == '0' ? 2 : 1);
   return s;
+}
+
+// Digits enough that a need just over its limit does not read as equal to it ("2.001e7", not "2e7").
+int digits_apart(double need, double limit) {
+  int d = 3;
+  while (d < 17 && count_text(need, d) == count_text(limit, d)) ++d;
+  return d;
 }
 
 }  // namespace
@@ -49,14 +56,15 @@ FieldError cost_error(const SimulationRequest& req, const Reference& ref, std::i
            format_number((weight - 1.0) / kSinusoidStepCost) + " sinusoids";
   }
   std::string text = run.empty() ? "this request" : run;
+  const int digits = digits_apart(total, static_cast<double>(limit));
   if (runs > 1) {
-    text += " needs " + count_text(total) + " plant steps (runs x horizon / plant step: " + std::to_string(runs) +
+    text += " needs " + count_text(total, digits) + " plant steps (runs x horizon / plant step: " + std::to_string(runs) +
             " runs x " + count_text(static_cast<double>(g.plant_steps)) + " steps, " + why + "); the limit is " +
             count_text(static_cast<double>(limit)) + ": fewer runs, a shorter horizon, a longer plant_step_s or "
             "fewer random components";
     return {"/monte_carlo/runs", text, std::string(name(ReturnCode::MonteCarloTooExpensive))};
   }
-  text += " needs " + count_text(total) + " plant steps (" + why + "); the limit is " +
+  text += " needs " + count_text(total, digits) + " plant steps (" + why + "); the limit is " +
           count_text(static_cast<double>(limit)) + " per simulation: a shorter horizon, a longer plant_step_s, a "
           "lower controller_rate_hz or fewer random components";
   return {req.form.horizon ? "/simulation/horizon_s" : "/simulation/plant_step_s", text,

@@ -126,6 +126,10 @@ INSTANTIATE_TEST_SUITE_P(
         // Cost: the request's own numbers and the limit.
         BadField{"too_many_plant_steps", j(R"({"simulation": {"horizon_s": 30000}})"), "/simulation/horizon_s",
                  "too_many_plant_steps", "needs 3e7 plant steps (horizon 30000 s / plant step 0.001 s); the limit is 2e7"},
+        // Regression: 2.001e7 read "needs 2e7 ...; the limit is 2e7".
+        BadField{"just_over_the_plant_step_limit",
+                 j(R"({"simulation": {"horizon_s": 2001, "plant_step_s": 0.0001, "controller_rate_hz": 100}})"),
+                 "/simulation/horizon_s", "too_many_plant_steps", "needs 2.001e7 plant steps"},
         BadField{"too_many_plant_steps_of_an_automatic_horizon",
                  j(R"({"simulation": {"plant_step_s": 1e-5, "controller_rate_hz": 1e5, "settle_time_s": 300}})"),
                  "/simulation/plant_step_s", "too_many_plant_steps", "plus settle_time_s 300 s"}),
