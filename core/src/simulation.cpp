@@ -171,8 +171,6 @@ class Loop {
     ++ticks_;
   }
 
-  // Integrates the plant over the hold [ta, tb] under the held command. A regular hold uses the grid's
-  // step and the precomputed decay and phasor rotation; a split or final hold its own.
   // The end of plant step i of the regular grid [s]. With whole rates, i / (steps per second): the
   // double nearest the exact time (a 1 ms step reads 33.922 s, not 33.922000000000004 as ta + j h does).
   double step_time(std::int64_t i) const {
@@ -180,7 +178,9 @@ class Loop {
                         : static_cast<double>(i) * grid_.plant_step;
   }
 
-  // `first_step`: the grid index of the hold's first step (regular holds only).
+  // Integrates the plant over the hold [ta, tb] under the held command. A regular hold uses the grid's
+  // step and the precomputed decay and phasor rotation, its step ends on the grid from `first_step`
+  // on; a split or final hold its own.
   void hold(double ta, double tb, bool regular, std::int64_t first_step = 0) {
     std::int64_t n;
     double h, half, decay;
@@ -197,6 +197,10 @@ class Loop {
       disturbance_.anchor(ta, half);
     }
     if (saturated_) time_saturated_ += tb - ta;
+    // The end of the hold's j-th step, 0 <= j <= n.
+    const auto end_of = [&](std::int64_t j) {
+      return j == n ? tb : regular ? step_time(first_step + j) : ta + static_cast<double>(j) * h;
+    };
     const double c = command_;
     const double h6 = h * (1.0 / 6.0);
     // The state in locals over the hold: the compiler keeps them in registers.
@@ -206,7 +210,7 @@ class Loop {
       const double f = c + d;
       for (std::int64_t j = 1; j <= n; ++j) {
         rk4_step(z, v, h, f, f, f, inv_a_, b_, n_);
-        ref_now_ = observe(j == n ? tb : regular ? step_time(first_step + j) : ta + static_cast<double>(j) * h, h, z);
+        ref_now_ = observe(end_of(j), h, z);
       }
       impulse_ += (tb - ta) * std::abs(c);
       squared_ += (tb - ta) * c * c;
@@ -215,8 +219,7 @@ class Loop {
       // A thruster without lag or rate limit jumps to the new command at the start of the hold.
       double thrust = thruster_.start(thrust_, c);
       for (std::int64_t j = 1; j <= n; ++j) {
-        const double ts = regular ? step_time(first_step + j - 1) : ta + static_cast<double>(j - 1) * h;
-        const double te = j == n ? tb : regular ? step_time(first_step + j) : ta + static_cast<double>(j) * h;
+        const double ts = end_of(j - 1), te = end_of(j);
         const double tm = thruster_.advance(thrust, c, half, decay);
         const double dm = disturbance_.advance(ts + half);
         const double t1 = thruster_.advance(tm, c, half, decay);

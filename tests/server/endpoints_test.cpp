@@ -27,6 +27,20 @@ TEST_F(Endpoints, PlanIsByteIdenticalToTheApiHandler) {
   EXPECT_EQ(json::parse(r.body)["samples"]["count"], 200);
 }
 
+// Regression: cpp-httplib 0.11 sliced every answer to a Range header, under a 200: a client with
+// Range: bytes=0-9 got `{"plan":{"` as its plan.
+TEST_F(Endpoints, ARangeHeaderDoesNotSliceAnApiAnswer) {
+  const std::string body = plan_request().dump();
+  const HttpResult r = client.post("/api/v1/plan", body, "application/json", {{"Range", "bytes=0-9"}});
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.status, 200);
+  EXPECT_FALSE(r.has_header("Content-Range"));
+  EXPECT_EQ(r.body, api::handle_plan(body).body);
+  const HttpResult doc = client.get("/api/v1/openapi.json", {{"Range", "bytes=0-9"}});
+  EXPECT_EQ(doc.status, 200);
+  EXPECT_EQ(doc.body, api::openapi_document());
+}
+
 TEST_F(Endpoints, ScheduleIsByteIdenticalToTheApiHandler) {
   const std::string body = schedule_request(5).dump();
   const HttpResult r = client.post("/api/v1/schedule", body);

@@ -54,6 +54,14 @@ TEST_F(StaticFiles, ScriptsAreGzippedForBrowsersThatAlsoAcceptBrotli) {
   EXPECT_TRUE(r.body.starts_with("export const x = 1;"));
 }
 
+// Ranges stay what they are for: parts of a static file (the API ignores them).
+TEST_F(StaticFiles, ARangeOfAFileIsAPartialContentAnswer) {
+  const HttpResult r = client.get("/index.html", {{"Range", "bytes=0-8"}});
+  EXPECT_EQ(r.status, 206);
+  EXPECT_EQ(r.body, "<!doctype");
+  EXPECT_TRUE(r.header("Content-Range").starts_with("bytes 0-8/"));
+}
+
 TEST_F(StaticFiles, MissingFilesAndEscapesAre404Problems) {
   for (const char* path : {"/missing.js", "/../etc/passwd", "/assets/../../x"}) {
     const HttpResult r = client.get(path);
