@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include "buffered_sink.hpp"
+#include "heave/api/json_writer.hpp"
 
 #include <charconv>
 #include <cstdio>
@@ -10,29 +11,7 @@
 namespace heave::server {
 namespace {
 
-void append_json_string(std::string& out, std::string_view s) {
-  out += '"';
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (u < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", u);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  out += '"';
-}
+using api::append_json_string;
 
 // Text values are bare when they are plain, else quoted with JSON escapes: one event, one line.
 void append_text_value(std::string& out, std::string_view s) {
@@ -69,8 +48,7 @@ std::optional<spdlog::level::level_enum> parse_log_level(std::string_view name) 
     const auto sv = spdlog::level::to_string_view(level);
     if (name == std::string_view(sv.data(), sv.size())) return level;
   }
-  if (name == "warn" || name == "warning") return spdlog::level::warn;
-  if (name == "error") return spdlog::level::err;
+  if (name == "warn") return spdlog::level::warn;  // spdlog's own names are "warning" and "error"
   return std::nullopt;
 }
 

@@ -13,17 +13,15 @@ std::string clip(std::string_view s) {
   return s.size() <= kMax ? std::string(s) : std::string(s.substr(0, kMax)) + "...";
 }
 
-api::Response respond(api::Problem p) { return api::problem_response(p); }
-
 }  // namespace
 
 api::Response not_found(std::string_view path) {
-  return respond(api::Problem::of(404, "not-found", "Not found", "no resource at " + clip(path) +
+  return api::problem_response(api::Problem::of(404, "not-found", "Not found", "no resource at " + clip(path) +
                                                                      "; the API is described at /api/v1/openapi.json"));
 }
 
 api::Response method_not_allowed(std::string_view method, std::string_view path, std::string_view allow) {
-  return respond(api::Problem::of(405, "method-not-allowed", "Method not allowed",
+  return api::problem_response(api::Problem::of(405, "method-not-allowed", "Method not allowed",
                                   clip(method) + " is not allowed on " + clip(path) + "; allowed: " + std::string(allow)));
 }
 
@@ -34,7 +32,7 @@ api::Response payload_too_large(std::optional<std::size_t> bytes, std::size_t li
                                            : std::string("the request body is longer than the limit")) +
                                         "; the limit is " + limit_text);
   p.errors.push_back({"", "the request body may have at most " + limit_text, "size"});
-  return respond(std::move(p));
+  return api::problem_response(std::move(p));
 }
 
 api::Response unsupported_media_type(BodyType type, std::string_view content_type) {
@@ -46,34 +44,33 @@ api::Response unsupported_media_type(BodyType type, std::string_view content_typ
       break;
     default: detail = "send the request body as application/json, not " + clip(content_type); break;
   }
-  return respond(api::Problem::of(415, "unsupported-media-type", "Unsupported media type", std::move(detail)));
+  return api::problem_response(api::Problem::of(415, "unsupported-media-type", "Unsupported media type", std::move(detail)));
 }
 
 api::Response unsupported_content_encoding(std::string_view encoding) {
-  return respond(api::Problem::of(415, "unsupported-media-type", "Unsupported content encoding",
+  return api::problem_response(api::Problem::of(415, "unsupported-media-type", "Unsupported content encoding",
                                   "request bodies are accepted uncompressed only (Content-Encoding " + clip(encoding) +
                                       "); the body limit applies to what is sent"));
 }
 
 api::Response bad_request(std::string_view detail) {
-  return respond(api::Problem::of(400, "bad-request", "Bad request", std::string(detail)));
+  return api::problem_response(api::Problem::of(400, "bad-request", "Bad request", std::string(detail)));
 }
 
 api::Response internal_error() {
-  return respond(api::Problem::of(500, "internal-error", "Internal error", "the server failed on this request"));
+  return api::problem_response(api::Problem::of(500, "internal-error", "Internal error", "the server failed on this request"));
 }
 
 api::Response http_error(int status, std::size_t body_limit) {
   switch (status) {
     case 400: return bad_request("the request is not valid HTTP/1.1");
-    case 404: return respond(api::Problem::of(404, "not-found", "Not found", "no such resource"));
     case 413: return payload_too_large(std::nullopt, body_limit);
     case 414:
-      return respond(api::Problem::of(414, "uri-too-long", "URI too long", "the request line is longer than 8192 bytes"));
-    case 416: return respond(api::Problem::of(416, "range-not-satisfiable", "Range not satisfiable", "the Range header cannot be served"));
+      return api::problem_response(api::Problem::of(414, "uri-too-long", "URI too long", "the request line is longer than 8192 bytes"));
+    case 416: return api::problem_response(api::Problem::of(416, "range-not-satisfiable", "Range not satisfiable", "the Range header cannot be served"));
     case 500: return internal_error();
     default:
-      return respond(api::Problem::of(status, "http-error", "HTTP error", "the request failed with status " + std::to_string(status)));
+      return api::problem_response(api::Problem::of(status, "http-error", "HTTP error", "the request failed with status " + std::to_string(status)));
   }
 }
 

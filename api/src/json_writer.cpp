@@ -131,41 +131,45 @@ std::size_t utf8_sequence(std::string_view s, std::size_t i) {
 
 }  // namespace
 
-JsonWriter& JsonWriter::value(std::string_view v) {
-  separate();
-  out_.push_back('"');
+void append_json_string(std::string& out, std::string_view v) {
+  out.push_back('"');
   for (std::size_t i = 0; i < v.size(); ++i) {
     const char c = v[i];
     if (static_cast<unsigned char>(c) >= 0x80) {
-      // Messages may quote bytes of a malformed request: copy valid UTF-8, replace anything else
-      // with U+FFFD so the response is always valid JSON.
+      // Messages and log lines may quote bytes of a malformed request: copy valid UTF-8, replace
+      // anything else with U+FFFD so the output is always valid JSON.
       const std::size_t n = utf8_sequence(v, i);
       if (n == 0) {
-        out_.append("\\ufffd");
+        out.append("\\ufffd");
       } else {
-        out_.append(v.substr(i, n));
+        out.append(v.substr(i, n));
         i += n - 1;
       }
       continue;
     }
     switch (c) {
-      case '"': out_.append("\\\""); break;
-      case '\\': out_.append("\\\\"); break;
-      case '\n': out_.append("\\n"); break;
-      case '\r': out_.append("\\r"); break;
-      case '\t': out_.append("\\t"); break;
+      case '"': out.append("\\\""); break;
+      case '\\': out.append("\\\\"); break;
+      case '\n': out.append("\\n"); break;
+      case '\r': out.append("\\r"); break;
+      case '\t': out.append("\\t"); break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           static const char* hex = "0123456789abcdef";
-          out_.append("\\u00");
-          out_.push_back(hex[(c >> 4) & 0xf]);
-          out_.push_back(hex[c & 0xf]);
+          out.append("\\u00");
+          out.push_back(hex[(c >> 4) & 0xf]);
+          out.push_back(hex[c & 0xf]);
         } else {
-          out_.push_back(c);
+          out.push_back(c);
         }
     }
   }
-  out_.push_back('"');
+  out.push_back('"');
+}
+
+JsonWriter& JsonWriter::value(std::string_view v) {
+  separate();
+  append_json_string(out_, v);
   return *this;
 }
 

@@ -218,8 +218,9 @@ class Loop {
     } else {
       // A thruster without lag or rate limit jumps to the new command at the start of the hold.
       double thrust = thruster_.start(thrust_, c);
+      double ts = ta;  // the start of step j: the end of step j - 1
       for (std::int64_t j = 1; j <= n; ++j) {
-        const double ts = end_of(j - 1), te = end_of(j);
+        const double te = end_of(j);
         const double tm = thruster_.advance(thrust, c, half, decay);
         const double dm = disturbance_.advance(ts + half);
         const double t1 = thruster_.advance(tm, c, half, decay);
@@ -231,6 +232,7 @@ class Loop {
         thrust = t1;
         d = d1;
         ref_now_ = observe(te, h, z);
+        ts = te;
       }
       thrust_ = thrust;
     }

@@ -21,10 +21,18 @@ TEST(LogLines, JsonMembersAreEscaped) {
   EXPECT_EQ(s, R"("event":"access","path":"/\"\\\u0001","ms":0.412)");
 }
 
+// Regression: a decoded request path like /%ff went into JSON log lines byte for byte, which a log
+// collector cannot parse. Invalid UTF-8 becomes U+FFFD (the JsonWriter's escaping); valid is kept.
+TEST(LogLines, JsonLinesStayValidWhateverBytesAValueHolds) {
+  const std::string s = LogLine(LogFormat::Json, "access").field("path", "/\xff\xc3\xa9\xe2\x82").str();
+  EXPECT_EQ(s, std::string(R"("event":"access","path":"/\ufffd)") + "\xc3\xa9" + R"(\ufffd\ufffd")");
+}
+
 TEST(LogOptions, ParseNames) {
   EXPECT_EQ(parse_log_format("json"), LogFormat::Json);
   EXPECT_FALSE(parse_log_format("xml"));
   EXPECT_EQ(parse_log_level("warn"), spdlog::level::warn);
+  EXPECT_EQ(parse_log_level("warning"), spdlog::level::warn);
   EXPECT_EQ(parse_log_level("error"), spdlog::level::err);
   EXPECT_EQ(parse_log_level("off"), spdlog::level::off);
   EXPECT_FALSE(parse_log_level("loud"));

@@ -2,6 +2,7 @@
 // connections are refused, and serve() returns success.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <future>
 
 #include "support/http_client.hpp"
@@ -25,7 +26,11 @@ TEST(Shutdown, InFlightRequestsCompleteWhileReadinessSays503) {
   const int port = server.port();
 
   HttpResult slow;
-  std::thread client([&] { slow = HttpClient(port).post("/test/slow", R"({"n":1})"); });
+  std::atomic<bool> returned{false};  // the client's call came back (answered, or cut off)
+  std::thread client([&] {
+    slow = HttpClient(port).post("/test/slow", R"({"n":1})");
+    returned = true;
+  });
   entered.get_future().wait();  // the request is in the handler now
 
   server.server().begin_drain();
@@ -38,7 +43,7 @@ TEST(Shutdown, InFlightRequestsCompleteWhileReadinessSays503) {
   std::thread stopper([&] { stopped_ok = server.stop(); });
   // Once the listener is closed, new connections are refused, while the slow request still waits.
   EXPECT_TRUE(eventually([&] { return !HttpClient(port).get("/healthz", {{"Connection", "close"}}).ok; }));
-  EXPECT_FALSE(slow.ok);
+  EXPECT_FALSE(returned.load());  // not cut off by the closing listener
 
   release.set_value();
   client.join();

@@ -39,9 +39,7 @@ async function request(method, path, body) {
 
 export const api = {
   vehicles: () => request('GET', 'api/v1/vehicles'),
-  plan: (body) => request('POST', 'api/v1/plan', body),
-  schedule: (body) => request('POST', 'api/v1/schedule', body),
-  // simulate, compare, montecarlo and any other POST: api.post('/api/v1/simulate', body).
+  // Every POST: api.post('/api/v1/plan', body), '/api/v1/simulate', ...
   post: (endpoint, body) => request('POST', endpoint.replace(/^\//, ''), body),
 };
 
@@ -113,15 +111,14 @@ export function showBanner(banner, problem, errors = []) {
   title.textContent = problem.title || 'Error';
   banner.append(title);
   if (problem.status) banner.append(` (HTTP ${problem.status})`);
-  const list = errors.length > 0 ? errors : [];
-  if (list.length === 0 && problem.detail) {
+  if (errors.length === 0 && problem.detail) {
     const d = document.createElement('p');
     d.textContent = problem.detail;
     banner.append(d);
   }
-  if (list.length > 0) {
+  if (errors.length > 0) {
     const ul = document.createElement('ul');
-    for (const e of list) {
+    for (const e of errors) {
       const li = document.createElement('li');
       if (e.field) {
         const code = document.createElement('code');

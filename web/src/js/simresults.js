@@ -1,7 +1,7 @@
 // The simulation answers (/simulate, /compare, /montecarlo) -> summary cards and tables. Displays
 // round (lengths of errors in mm); every cell and card keeps the API's full value, in the API's unit,
 // in data-value.
-import { el, card, num } from './results.js';
+import { el, card } from './results.js';
 import { fmt, withUnit } from './format.js';
 import { COMPARE_RUNS } from './plots.js';
 
@@ -67,15 +67,18 @@ export function renderSimulationSummary(container, sim) {
   container.replaceChildren(...cards);
 }
 
+// A table row: label and unit, the value shown as `text` (default: rounded) with the API's full
+// value in data-value; `cls` a class for the cell.
+const row = (key, label, unit, v, text, cls) => el('tr', { 'data-row': key },
+  el('th', { scope: 'row' }, label, unit ? el('span', { class: 'unit' }, ` ${unit}`) : null),
+  el('td', { 'data-value': JSON.stringify(v), title: String(v), ...(cls ? { class: cls } : {}) }, text ?? fmt(v)));
+
 // The guarantee's report: the numbers and each condition.
 export function renderGuarantee(table, sm) {
   if (!sm) {
     table.replaceChildren(el('tbody', {}, el('tr', {}, el('td', { class: 'text muted' }, 'Only the sliding-mode controller has a guarantee.'))));
     return;
   }
-  const row = (key, label, unit, v, text, cls) => el('tr', { 'data-row': key },
-    el('th', { scope: 'row' }, label, unit ? el('span', { class: 'unit' }, ` ${unit}`) : null),
-    el('td', { 'data-value': JSON.stringify(v), title: String(v), ...(cls ? { class: cls } : {}) }, text ?? fmt(v)));
   const cond = ([key, name, what]) => el('tr', { 'data-row': key, class: 'cond' },
     el('th', { scope: 'row', title: what }, name),
     el('td', { 'data-value': JSON.stringify(sm[key]) }, verdict(sm[key], 'yes', 'no')));
@@ -230,9 +233,6 @@ export function renderWorst(container, mc, nominal) {
   const p = w.inputs.plant;
   const pct = (v, n) => (nominal && n ? ` (${v >= n ? '+' : ''}${fmt((v / n - 1) * 100, 3)} %)` : '');
   const dN = (v, n) => (nominal ? ` (${v >= n ? '+' : ''}${fmt(v - n, 3)} N)` : '');
-  const row = (key, label, unit, v, text) => el('tr', { 'data-row': key },
-    el('th', { scope: 'row' }, label, unit ? el('span', { class: 'unit' }, ` ${unit}`) : null),
-    el('td', { 'data-value': JSON.stringify(v), title: String(v) }, text ?? fmt(v)));
   const byLabel = SUMMARY.find(([k]) => k === w.by)?.[1] ?? w.by;
   const sm = w.sliding_mode;
   // In a scroll box, the guarantee's list of failed conditions wrapping: the card is half the width.

@@ -9,6 +9,10 @@
 
 namespace heave::api {
 
+// Appends v to out as a JSON string (quoted, escaped); bytes that are not valid UTF-8 become U+FFFD,
+// so the result is valid JSON whatever v holds.
+void append_json_string(std::string& out, std::string_view v);
+
 class JsonWriter {
  public:
   JsonWriter() { out_.reserve(4096); }
