@@ -21,7 +21,8 @@ add_library(heave_api
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
 )
 target_include_directories(heave_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(heave_api PUBLIC heave_core nlohmann_json::nlohmann_json PRIVATE heave_warnings)
+find_package(fmt REQUIRED)
+target_link_libraries(heave_api PUBLIC heave_core nlohmann_json::nlohmann_json PRIVATE fmt::fmt heave_warnings)
 # The document is one raw string literal of ~290 KB, which GCC and Clang both take; Clang's
 # -Wpedantic notes that the standard only guarantees 65536 characters.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp PROPERTIES

@@ -14,3 +14,9 @@ target_include_directories(heave_simulation_figures PRIVATE ${PROJECT_SOURCE_DIR
 # Cost of a request against its size, through the api handlers (docs/performance.md).
 add_executable(heave_bench_cost_scaling bench_cost_scaling.cpp)
 target_link_libraries(heave_bench_cost_scaling PRIVATE heave_api heave_warnings benchmark::benchmark_main)
+
+# The JSON of a trajectory: the /plan handler on the load body, the number formatting inside it.
+find_package(fmt REQUIRED)
+add_executable(heave_bench_serialisation bench_serialisation.cpp)
+target_link_libraries(heave_bench_serialisation PRIVATE heave_api fmt::fmt heave_warnings benchmark::benchmark_main)
+target_compile_definitions(heave_bench_serialisation PRIVATE HEAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

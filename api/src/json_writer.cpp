@@ -1,5 +1,8 @@
 #include "heave/api/json_writer.hpp"
 
+#include <fmt/compile.h>
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -54,7 +57,10 @@ namespace {
 
 // Writes v at p (room for 32 characters) and returns the end. Whole numbers below 1e5 in magnitude
 // (thrust bounds, zeros, counts) take the integer path, about ten times cheaper than the shortest
-// round-trip form of std::to_chars and identical to it for them.
+// round-trip form and identical to it for them. The others: fmt's compiled "{}" (Dragonbox), the
+// shortest form that reads back exactly, 27 ns per number here against 37 for std::to_chars
+// (heave_bench_serialisation); the two differ only in writing whole numbers from 1e16 up with an
+// exponent.
 char* write_number(char* p, double v) {
   if (!std::isfinite(v)) {
     std::memcpy(p, "null", 4);
@@ -68,7 +74,7 @@ char* write_number(char* p, double v) {
     const auto i = static_cast<long>(v);
     if (static_cast<double>(i) == v) return std::to_chars(p, p + 32, i).ptr;
   }
-  return std::to_chars(p, p + 32, v).ptr;
+  return fmt::format_to(p, FMT_COMPILE("{}"), v);
 }
 
 }  // namespace
