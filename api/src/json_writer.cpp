@@ -185,12 +185,6 @@ JsonWriter& JsonWriter::null() {
   return *this;
 }
 
-JsonWriter& JsonWriter::raw(std::string_view json) {
-  separate();
-  out_.append(json);
-  return *this;
-}
-
 JsonWriter& JsonWriter::numbers(std::span<const double> values) {
   begin_array();
   // Written straight into the string's storage: at most 24 characters and a comma per number.

@@ -20,8 +20,12 @@ std::optional<HeaveModel> read_vehicle(ObjectReader& parent, VehicleForm& form) 
   std::optional<HeaveModel> model;
   if (v->has("preset")) {
     form.kind = VehicleForm::Kind::Preset;
-    std::optional<std::string> id = v->choice("preset", Need::Required,
-                                              {"remus-like", "generic", "small-auv", "work-class-rov"});
+    static const std::vector<std::string_view> ids = [] {
+      std::vector<std::string_view> out;
+      for (const VehiclePreset& p : vehicle_presets()) out.push_back(p.id);
+      return out;
+    }();
+    std::optional<std::string> id = v->choice("preset", Need::Required, ids);
     if (id) {
       if (const VehiclePreset* p = find_preset(*id)) model = p->model();
     }

@@ -103,10 +103,7 @@ void read_monte_carlo(ObjectReader& root, MonteCarloRequest& req) {
   }
   mc.vary_disturbance = r->boolean("vary_disturbance", Need::Optional).value_or(mc.vary_disturbance);
   mc.vary_noise = r->boolean("vary_noise", Need::Optional).value_or(mc.vary_noise);
-  if (const auto by = r->choice("worst_by", Need::Optional,
-                                {kSummaryKeys[0], kSummaryKeys[1], kSummaryKeys[2], kSummaryKeys[3], kSummaryKeys[4],
-                                 kSummaryKeys[5], kSummaryKeys[6], kSummaryKeys[7], kSummaryKeys[8], kSummaryKeys[9],
-                                 kSummaryKeys[10]})) {
+  if (const auto by = r->choice("worst_by", Need::Optional, kSummaryKeys)) {
     for (std::size_t m = 0; m < kMetricCount; ++m) {
       if (kSummaryKeys[m] == *by) mc.worst_by = static_cast<Metric>(m);
     }

@@ -155,7 +155,7 @@ std::optional<bool> ObjectReader::boolean(std::string_view key, Need need) {
 }
 
 std::optional<std::string> ObjectReader::choice(std::string_view key, Need need,
-                                                std::initializer_list<std::string_view> options) {
+                                                std::span<const std::string_view> options) {
   const Json* j = get(key, need);
   if (j == nullptr) return std::nullopt;
   std::string list;

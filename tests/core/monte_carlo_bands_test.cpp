@@ -113,7 +113,9 @@ TEST(MonteCarloBands, BracketEveryRunsSeriesAndTheMedianIsTheMiddleRun) {
 TEST(MonteCarloBands, DoNotChangeTheMetricsAndAreAbsentByDefault) {
   const Reference ref(test::remus_plan(2.0, 20.0));
   const MonteCarloResult with = run_monte_carlo(ref, band_config(6, 100));
-  const MonteCarloResult without = run_monte_carlo(ref, band_config(6, 0));
+  MonteCarloConfig plain = band_config(6, 100);
+  plain.band_points = MonteCarloConfig{}.band_points;  // the default, whatever band_config sets
+  const MonteCarloResult without = run_monte_carlo(ref, plain);
   ASSERT_TRUE(with.ok() && without.ok());
   EXPECT_EQ(without.bands.size(), 0u);
   EXPECT_TRUE(without.bands.depth.p50.empty());

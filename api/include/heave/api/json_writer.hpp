@@ -26,13 +26,12 @@ class JsonWriter {
   JsonWriter& value(double v);  // a non-finite value is written as null (the core never returns one)
   JsonWriter& value(long long v);
   JsonWriter& value(int v) { return value(static_cast<long long>(v)); }
-  JsonWriter& value(unsigned long long v);  // e.g. 64-bit seeds, written exactly
+  JsonWriter& value(unsigned long long v);  // written exactly, every digit (seeds are below 2^53)
   JsonWriter& value(unsigned long v) { return value(static_cast<unsigned long long>(v)); }
   JsonWriter& value(bool v);
   JsonWriter& value(std::string_view v);
   JsonWriter& value(const char* v) { return value(std::string_view(v)); }
   JsonWriter& null();
-  JsonWriter& raw(std::string_view json);  // an already serialised value
   JsonWriter& numbers(std::span<const double> values);
 
   // key + value in one call

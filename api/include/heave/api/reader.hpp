@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,7 +24,6 @@ struct Bound {
   double value;
   bool inclusive = true;
   static Bound above(double v) { return {v, false}; }  // exclusive lower bound
-  static Bound none_low() { return {-std::numeric_limits<double>::infinity(), true}; }
   static Bound none_high() { return {std::numeric_limits<double>::infinity(), true}; }
 };
 
@@ -40,7 +40,6 @@ class ObjectReader {
   ObjectReader(const Json* value, std::string pointer, std::vector<FieldError>& errors);
 
   bool is_object() const { return obj_ != nullptr && obj_->is_object(); }
-  const std::string& pointer() const { return pointer_; }
   std::string pointer_of(std::string_view key) const { return json_pointer(pointer_, key); }
   bool has(std::string_view key) const;
   std::vector<FieldError>& errors() const { return *errors_; }
@@ -48,11 +47,13 @@ class ObjectReader {
 
   std::optional<double> number(std::string_view key, Need need, Bound lo, Bound hi, std::string_view unit);
   std::optional<long long> integer(std::string_view key, Need need, long long lo, long long hi);
-  // An integer in [0, 2^64 - 1], e.g. a random seed.
   // A random seed: an integer in [0, 2^53 - 1], so that every JSON client holds it exactly.
   std::optional<std::uint64_t> seed(std::string_view key, Need need);
   std::optional<bool> boolean(std::string_view key, Need need);
-  std::optional<std::string> choice(std::string_view key, Need need, std::initializer_list<std::string_view> options);
+  std::optional<std::string> choice(std::string_view key, Need need, std::span<const std::string_view> options);
+  std::optional<std::string> choice(std::string_view key, Need need, std::initializer_list<std::string_view> options) {
+    return choice(key, need, std::span<const std::string_view>(options.begin(), options.size()));
+  }
   // A nested object; its reader records into the same error list.
   std::optional<ObjectReader> object(std::string_view key, Need need);
   // An array of at most max_items elements.
