@@ -59,8 +59,7 @@ Response handle_simulate(std::string_view body) {
 Response handle_compare(std::string_view body) {
   SimulationRequest req;
   if (auto p = read_request(body, Endpoint::Compare, req, req, [](ObjectReader&, SimulationRequest&) {})) return *p;
-  const MissionRequest& m = req.mission;
-  // The three references compare_tracking designs, built here too for their description and their cost.
+  // The three references of compare_tracking, designed once here: their cost is checked before the runs.
   std::array<std::pair<ReferenceChoice, Reference>, 3> refs;
   const ReferenceChoice kinds[] = {ReferenceChoice::TimeOptimal, ReferenceChoice::Quintic, ReferenceChoice::FilteredStep};
   for (std::size_t i = 0; i < 3; ++i) {
@@ -73,7 +72,7 @@ Response handle_compare(std::string_view body) {
   for (const auto& [kind, ref] : refs) {
     if (auto e = check_run(req, ref, "the " + std::string(name(kind)) + " run")) return invalid(*e);
   }
-  const TrackingComparison t = compare_tracking(m.constraints.thrust, m.start.depth, *m.target_depth, req.config);
+  const TrackingComparison t = track_references(refs[0].second, refs[1].second, refs[2].second, req.config);
   if (!t.ok()) return invalid(config_error(t.field, t.code, req, refs[0].second));
   const SimulationResult* runs[] = {&t.time_optimal, &t.quintic, &t.filtered_step};
   for (const SimulationResult* r : runs) {

@@ -126,5 +126,9 @@ struct TrackingComparison {
 };
 TrackingComparison compare_tracking(const ThrustLimits& designed, double start_depth, double target_depth,
                                     const SimulationConfig& config);
+// The same runs for references already designed (a caller that checks their cost first); the
+// durations are the references' own.
+TrackingComparison track_references(const Reference& time_optimal, const Reference& quintic,
+                                    const Reference& filtered_step, const SimulationConfig& config);
 
 }  // namespace heave
