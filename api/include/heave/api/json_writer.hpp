@@ -1,7 +1,8 @@
 #pragma once
-// A small streaming JSON writer for responses. Numbers go through std::to_chars (shortest form that
-// round-trips), which is several times faster than building a nlohmann::json tree for the long numeric
-// columns of trajectories; commas are placed by the writer, so callers cannot produce invalid JSON.
+// A small streaming JSON writer for responses. Doubles are written in the shortest form that reads
+// back exactly (fmt's Dragonbox; whole numbers through the integer path), several times faster than
+// building a nlohmann::json tree for the long numeric columns of trajectories; commas are placed by
+// the writer, so callers cannot produce invalid JSON.
 #include <span>
 #include <string>
 #include <string_view>
