@@ -6,20 +6,18 @@
 #   HEAVE_BENCH_LOG_LEVEL=warn bench/load.sh     without the access log
 # Prints a markdown table (requests/s, p50, p99) for docs/performance.md.
 source "$(dirname "$0")/../scripts/lib.sh"
-apt_ensure wrk nginx curl
+apt_ensure wrk nginx "${HEAVE_SERVICE_TEST_PACKAGES[@]}"
 [ -x "$HEAVE_BUILD/server/heave" ] || heave_configure_and_build
 
 DURATION="${HEAVE_BENCH_DURATION:-10}"
 CONNECTIONS="${HEAVE_BENCH_CONNECTIONS:-64}"
 THREADS="${HEAVE_BENCH_WRK_THREADS:-2}"
-HEAVE_PORT="${HEAVE_BENCH_PORT:-18150}"
-NGINX_PORT="$((HEAVE_PORT + 1))"
 LOAD="$HEAVE_ROOT/bench/load"
 WORK="$(mktemp -d)"
 NGINX="$(command -v nginx || echo /usr/sbin/nginx)"
 
 cleanup() {
-  [ -n "${HEAVE_PID:-}" ] && kill -TERM "$HEAVE_PID" 2>/dev/null && wait "$HEAVE_PID" 2>/dev/null
+  heave_serve_stop "${HEAVE_SERVE_PID:-}"
   [ -n "${NGINX_PID:-}" ] && kill -QUIT "$NGINX_PID" 2>/dev/null && wait "$NGINX_PID" 2>/dev/null
   rm -rf "$WORK"
 }
@@ -27,9 +25,12 @@ trap cleanup EXIT
 
 # heave: one worker per connection (httplib holds a thread per keep-alive connection); the access
 # log on, to a file, as in production.
-"$HEAVE_BUILD/server/heave" serve --host 127.0.0.1 --port "$HEAVE_PORT" --threads "$((CONNECTIONS + 8))" \
-  --log-format json --log-level "${HEAVE_BENCH_LOG_LEVEL:-info}" 2> "$WORK/heave.log" &
-HEAVE_PID=$!
+# (the startup line that reports port 0's choice is an info line: at warn, a free port is picked here)
+[ "${HEAVE_BENCH_LOG_LEVEL:-info}" = info ] || HEAVE_SERVE_FIXED_PORT=$(heave_free_port)
+heave_serve "$WORK/heave.log" --threads "$((CONNECTIONS + 8))" \
+  --log-format json --log-level "${HEAVE_BENCH_LOG_LEVEL:-info}"
+HEAVE_PORT=$HEAVE_SERVE_PORT
+NGINX_PORT=$(heave_free_port)
 
 mkdir -p "$WORK/nginx/www" "$WORK/nginx/logs" "$WORK/nginx/tmp"
 printf '{"status":"ok"}' > "$WORK/nginx/www/healthz.json"  # the same 15 bytes as /healthz

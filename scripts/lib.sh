@@ -47,3 +47,59 @@ heave_configure_and_build() {
     -DHEAVE_WITH_IPOPT=ON "$@" >/dev/null
   cmake --build "$HEAVE_BUILD" -j "$(nproc)"
 }
+
+# Test tools the service scripts use: python3 picks free ports and runs the hostile-client suite
+# (tools/hostile), curl talks HTTP in the deploy and load scripts.
+HEAVE_SERVICE_TEST_PACKAGES=(python3 curl)
+
+# heave_free_port: prints a TCP port of 127.0.0.1 that nothing listens on now (the kernel's choice
+# for port 0). For programs that cannot listen on port 0 and report it (nginx, a published container
+# port); `heave serve --port 0` needs none (see heave_serve).
+heave_free_port() {
+  python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'
+}
+
+# heave_serve LOG [heave serve options...]: starts `heave serve --host 127.0.0.1 --port 0` (the
+# port: HEAVE_SERVE_FIXED_PORT when set) in the background, its log to LOG, and waits (at most 20 s) until
+# it reports its address and answers /healthz. Sets HEAVE_SERVE_PID, HEAVE_SERVE_PORT and
+# HEAVE_SERVE_URL (http://127.0.0.1:PORT). On failure prints the log and returns 1, the server
+# stopped. Stop it with heave_serve_stop.
+heave_serve() {
+  local log=$1; shift
+  "$HEAVE_BUILD/server/heave" serve --host 127.0.0.1 --port "${HEAVE_SERVE_FIXED_PORT:-0}" "$@" 2>"$log" &
+  HEAVE_SERVE_PID=$!
+  HEAVE_SERVE_URL=""
+  local i
+  for i in $(seq 200); do
+    HEAVE_SERVE_URL="$(grep -o 'http://127\.0\.0\.1:[0-9]*' "$log" | head -n 1 || true)"
+    [ -n "$HEAVE_SERVE_URL" ] && break
+    kill -0 "$HEAVE_SERVE_PID" 2>/dev/null || break
+    sleep 0.1
+  done
+  if [ -z "$HEAVE_SERVE_URL" ]; then
+    cat "$log" >&2
+    echo "heave: the server did not start" >&2
+    heave_serve_stop "$HEAVE_SERVE_PID"
+    return 1
+  fi
+  HEAVE_SERVE_PORT="${HEAVE_SERVE_URL##*:}"
+  local line=""
+  for i in $(seq 200); do
+    # (bash's /dev/tcp: no client program needed)
+    line="$( (exec 3<>"/dev/tcp/127.0.0.1/$HEAVE_SERVE_PORT" &&
+      printf 'GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n' >&3 &&
+      read -r -t 2 l <&3 && echo "$l") 2>/dev/null || true)"
+    [[ $line == 'HTTP/1.1 200 '* ]] && return 0
+    sleep 0.1
+  done
+  cat "$log" >&2
+  echo "heave: $HEAVE_SERVE_URL/healthz did not answer 200" >&2
+  heave_serve_stop "$HEAVE_SERVE_PID"
+  return 1
+}
+
+# heave_serve_stop PID: SIGTERM, then waits for it to exit (ignores a process already gone).
+heave_serve_stop() {
+  kill -TERM "$1" 2>/dev/null || true
+  wait "$1" 2>/dev/null || true
+}

@@ -12,14 +12,14 @@
 #        every replica exits with status 0 on `stop`.
 # manifests  docker/k8s/*.yaml against the Kubernetes API schemas and the deployment's own rules
 #        (scripts/deploy/validate_k8s.mjs), docker/compose.yaml against the compose schema; offline.
-# Everything listens on 127.0.0.1 ports 18300-18399; every loop is bounded in count and time.
+# Everything listens on free ports of 127.0.0.1 (scripts/lib.sh); every loop is bounded in count and time.
 source "$(dirname "$0")/lib.sh"
 source "$HEAVE_ROOT/scripts/lib_containers.sh"
 
 PARTS=("$@")
 [ ${#PARTS[@]} -gt 0 ] || PARTS=(nginx image compose manifests)
 
-NGINX_PORT=18320 REPLICA_A_PORT=18321 REPLICA_B_PORT=18322 CONTAINER_PORT=18310 COMPOSE_PORT=18340
+CONTAINER_PORT=
 IMAGE=localhost/heave:test
 BUILD_CACHE_IMAGE=localhost/heave:build-cache
 CONTAINER="heave-deploy-test-$$"
@@ -52,11 +52,6 @@ skip() {
   echo "deploy: SKIPPED: $*" >&2
   echo "deploy: ******************************************************************" >&2
   skipped=$((skipped + 1))
-}
-
-# port_free PORT: fails when something on this machine already listens on 127.0.0.1:PORT.
-port_free() {
-  if (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; then fail "port 127.0.0.1:$1 is already in use"; fi
 }
 
 # wait_http URL SECONDS: until URL answers 2xx.
@@ -95,32 +90,31 @@ served_by() {
 
 # ------------------------------------------------------------------------------------------------
 test_nginx() {
-  apt_ensure nginx curl
+  apt_ensure nginx "${HEAVE_SERVICE_TEST_PACKAGES[@]}"
   heave_configure_and_build >/dev/null
-  local heave="$HEAVE_BUILD/server/heave" d="$WORK/nginx"
-  for p in $NGINX_PORT $REPLICA_A_PORT $REPLICA_B_PORT; do port_free "$p"; done
+  local d="$WORK/nginx"
   mkdir -p "$d/conf" "$d/prefix/tmp" "$d/prefix/cache" "$d/www"
   chmod -R a+rX "$d"
   # The repository's configuration, with this test's two deployment includes beside it.
   cp "$HEAVE_ROOT/docker/nginx.conf" "$d/conf/nginx.conf"
-  echo "listen 127.0.0.1:$NGINX_PORT;" >"$d/conf/heave-listen.conf"
-  printf 'server 127.0.0.1:%s max_fails=1 fail_timeout=5s;\n' $REPLICA_A_PORT $REPLICA_B_PORT \
-    >"$d/conf/heave-upstreams.conf"
   # A static page of the test's own, to check gzip and the cache (the real page is web/'s).
   { echo '<!doctype html><html><head><title>heave deploy test</title></head><body>'
     for i in $(seq 1 40); do echo "<p>static line $i of the nginx cache test page</p>"; done
     echo '</body></html>'; } >"$d/www/index.html"
 
-  "$heave" serve --host 127.0.0.1 --port $REPLICA_A_PORT --threads 32 --web-root "$d/www" 2>"$d/a.log" &
-  local replica_a=$!; PIDS+=("$replica_a")
-  "$heave" serve --host 127.0.0.1 --port $REPLICA_B_PORT --threads 32 --web-root "$d/www" 2>"$d/b.log" &
-  local replica_b=$!; PIDS+=("$replica_b")
+  # The replicas on free ports, then nginx on one, pointed at them.
+  heave_serve "$d/a.log" --threads 32 --web-root "$d/www" || fail "replica A did not start"
+  local replica_a=$HEAVE_SERVE_PID REPLICA_A_PORT=$HEAVE_SERVE_PORT; PIDS+=("$replica_a")
+  heave_serve "$d/b.log" --threads 32 --web-root "$d/www" || fail "replica B did not start"
+  local replica_b=$HEAVE_SERVE_PID REPLICA_B_PORT=$HEAVE_SERVE_PORT; PIDS+=("$replica_b")
+  local NGINX_PORT; NGINX_PORT=$(heave_free_port)
+  echo "listen 127.0.0.1:$NGINX_PORT;" >"$d/conf/heave-listen.conf"
+  printf 'server 127.0.0.1:%s max_fails=1 fail_timeout=5s;\n' "$REPLICA_A_PORT" "$REPLICA_B_PORT" \
+    >"$d/conf/heave-upstreams.conf"
   local nginx_cmd=(nginx -e stderr -p "$d/prefix/" -c "$d/conf/nginx.conf")
   "${nginx_cmd[@]}" -t 2>"$d/nginx-t.log" || { cat "$d/nginx-t.log" >&2; fail "nginx -t refused docker/nginx.conf"; }
   "${nginx_cmd[@]}" -g 'daemon off;' 2>"$d/nginx.log" &
   local nginx_pid=$!; PIDS+=("$nginx_pid")
-  wait_http "http://127.0.0.1:$REPLICA_A_PORT/healthz" 20
-  wait_http "http://127.0.0.1:$REPLICA_B_PORT/healthz" 20
   wait_http "http://127.0.0.1:$NGINX_PORT/nginx-healthz" 20
   local base="http://127.0.0.1:$NGINX_PORT" log="$d/prefix/access.log"
 
@@ -258,7 +252,7 @@ test_nginx() {
 
 # ------------------------------------------------------------------------------------------------
 test_image() {
-  apt_ensure "${HEAVE_CONTAINER_PACKAGES[@]}" debootstrap curl
+  apt_ensure "${HEAVE_CONTAINER_PACKAGES[@]}" debootstrap "${HEAVE_SERVICE_TEST_PACKAGES[@]}"
   local t_base=$SECONDS
   podman_usable "the image was not built nor run" || return 0
   t_base=$((SECONDS - t_base))
@@ -274,7 +268,6 @@ test_image() {
 
   # Run it as hardened as Kubernetes will (read-only root, no capabilities), no --init: heave is
   # PID 1 and must handle SIGTERM itself.
-  port_free $CONTAINER_PORT
   run_container
   local base="http://127.0.0.1:$CONTAINER_PORT"
   curl -fsS --max-time 5 "$base/healthz" | grep -qF '"ok"' || fail "GET /healthz in the container"
@@ -337,11 +330,14 @@ build_image() {
   podman image prune -f >/dev/null  # earlier builds' layers
 }
 
-# run_container: starts the image as $CONTAINER on 127.0.0.1:$CONTAINER_PORT and waits for /healthz.
+# run_container: starts the image as $CONTAINER on a free port of 127.0.0.1 (in CONTAINER_PORT) and waits for /healthz.
 run_container() {
   podman run -d --name "$CONTAINER" --read-only --cap-drop ALL --security-opt no-new-privileges \
-    --health-interval disable -p "127.0.0.1:$CONTAINER_PORT:8080" "$IMAGE" >/dev/null 2>"$WORK/run.log" \
+    --health-interval disable -p "127.0.0.1::8080" "$IMAGE" >/dev/null 2>"$WORK/run.log" \
     || { cat "$WORK/run.log" >&2; fail "podman run failed"; }
+  # (published on a port podman picks: "127.0.0.1:PORT")
+  CONTAINER_PORT=$(podman port "$CONTAINER" 8080/tcp | head -n 1 | sed 's/.*://')
+  [ -n "$CONTAINER_PORT" ] || fail "podman port: the container's 8080 is not published"
   wait_http "http://127.0.0.1:$CONTAINER_PORT/healthz" 30
 }
 
@@ -372,9 +368,9 @@ podman_usable() {
 }
 
 test_compose() {
-  apt_ensure "${HEAVE_CONTAINER_PACKAGES[@]}" debootstrap docker-compose golang-github-containernetworking-plugin-dnsname curl
+  apt_ensure "${HEAVE_CONTAINER_PACKAGES[@]}" debootstrap docker-compose golang-github-containernetworking-plugin-dnsname "${HEAVE_SERVICE_TEST_PACKAGES[@]}"
   podman_usable "docker/compose.yaml was not brought up" || return 0
-  port_free $COMPOSE_PORT
+  local COMPOSE_PORT; COMPOSE_PORT=$(heave_free_port)
   # heave's image from buildah (docker-compose 1.29 cannot pass the build secret the web stage may
   # need); `up` builds the rest (nginx's image) and starts everything.
   build_image

@@ -8,16 +8,9 @@ source "$(dirname "$0")/lib.sh"
 heave_ensure_node
 
 log="$(mktemp)"
-"$HEAVE_BUILD/server/heave" serve --host 127.0.0.1 --port 0 2>"$log" &
-server=$!
-trap 'kill "$server" 2>/dev/null || true; wait "$server" 2>/dev/null || true; rm -f "$log"' EXIT
-url=""
-for _ in $(seq 100); do
-  url="$(grep -o 'http://127\.0\.0\.1:[0-9]*' "$log" | head -n 1 || true)"
-  [ -n "$url" ] && break
-  sleep 0.1
-done
-[ -n "$url" ] || { cat "$log" >&2; echo "heave: the server did not start" >&2; exit 1; }
+trap 'heave_serve_stop "${HEAVE_SERVE_PID:-}"; rm -f "$log"' EXIT
+heave_serve "$log"
+url="$HEAVE_SERVE_URL" server="$HEAVE_SERVE_PID"
 
 echo "heave: bad-request catalogue against $url" >&2
 node "$HEAVE_ROOT/tools/robustness/catalogue.mjs" "$url"
