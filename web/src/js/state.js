@@ -1,7 +1,9 @@
 // The mission inputs. State is a flat object of strings, exactly what the user typed (so that a
 // reload or a shared link restores "-40", not -40.0), plus the legs. This module has no DOM: it
-// defines the defaults, (de)serialises the state for localStorage and the URL hash, and builds the
-// API request the inputs stand for.
+// defines the defaults and (de)serialises the state for localStorage and the URL hash; request.js
+// builds the API request the inputs stand for (from the table in fields.js).
+
+import { parseNumber } from './fields.js';
 
 export const STORAGE_KEY = 'heave.mission.v1';
 
@@ -175,92 +177,12 @@ export function actuatorLimits(s) {
 
 export const isSchedule = (s) => s.legs.length > 1;
 
+// A number input's value, NaN when empty or not a number (read as the requests read it).
 function num(text) {
-  const t = String(text).trim();
-  return t === '' ? NaN : Number(t);
+  return parseNumber(text).value ?? NaN;
 }
 
-// Request building. `bad` is the set of state keys (or "legs.<i>.depth") whose input holds text that
-// is not a number: those give client-side errors, as the browser reports such an input as empty.
-// An empty field is left out, so that the server says "is required" next to it when it is.
-// Every builder returns { endpoint, body, errors: [{field, message, code}], toInput(pointer) }.
-
-// A writer of numeric fields: put(obj, apiKey, stateKey, pointer).
-function fieldWriter(s, bad, errors) {
-  return (obj, key, stateKey, pointer) => {
-    const text = String(stateKey.startsWith('legs.') ? legValue(s, stateKey) : s[stateKey]).trim();
-    const v = Number(text);
-    if (bad.has(stateKey) || (text !== '' && !Number.isFinite(v))) {
-      errors.push({ field: pointer, message: 'is not a number', code: 'client_type' });
-    } else if (text !== '') {
-      obj[key] = v; // as typed: the server refuses 3.5 samples with its own message
-    }
-  };
-}
-
-// The parts every request shares (vehicle, thrust, start): later builders (simulate, compare,
-// Monte-Carlo) start from these too.
-export function missionParts(s, put) {
-  const vehicle = {};
-  if (s.vehicleMode === 'preset') {
-    vehicle.preset = s.preset;
-  } else if (s.vehicleMode === 'coefficients') {
-    put(vehicle, 'inertia_kg', 'a', '/vehicle/inertia_kg');
-    put(vehicle, 'drag_kg_per_m', 'b', '/vehicle/drag_kg_per_m');
-    put(vehicle, 'net_buoyancy_n', 'n', '/vehicle/net_buoyancy_n');
-  } else {
-    put(vehicle, 'mass_kg', 'mass', '/vehicle/mass_kg');
-    put(vehicle, 'added_mass_kg', 'addedMass', '/vehicle/added_mass_kg');
-    put(vehicle, 'drag_kg_per_m', 'dragPhys', '/vehicle/drag_kg_per_m');
-    put(vehicle, 'weight_n', 'weight', '/vehicle/weight_n');
-    put(vehicle, 'buoyancy_n', 'buoyancy', '/vehicle/buoyancy_n');
-  }
-  const thrust = {};
-  if (s.thrustMode === 'actuator') {
-    put(thrust, 'actuator_min_n', 'actMin', '/thrust/actuator_min_n');
-    put(thrust, 'actuator_max_n', 'actMax', '/thrust/actuator_max_n');
-    put(thrust, 'margin_n', 'margin', '/thrust/margin_n');
-  } else {
-    put(thrust, 'min_n', 'uMin', '/thrust/min_n');
-    put(thrust, 'max_n', 'uMax', '/thrust/max_n');
-  }
-  const start = {};
-  put(start, 'depth_m', 'z0', '/start/depth_m');
-  put(start, 'velocity_m_s', 'v0', '/start/velocity_m_s');
-  return { vehicle, thrust, start };
-}
-
-// Plan: one leg -> POST /api/v1/plan, several -> POST /api/v1/schedule.
-export function buildPlanRequest(s, bad = new Set()) {
-  const errors = [];
-  const put = fieldWriter(s, bad, errors);
-  const schedule = isSchedule(s);
-  const body = missionParts(s, put);
-  if (schedule) {
-    body.legs = s.legs.map((_, i) => {
-      const leg = {};
-      put(leg, 'target_depth_m', `legs.${i}.depth`, `/legs/${i}/target_depth_m`);
-      put(leg, 'dwell_s', `legs.${i}.dwell`, `/legs/${i}/dwell_s`);
-      return leg;
-    });
-  } else {
-    put(body, 'target_depth_m', 'legs.0.depth', '/target_depth_m');
-    put(body, 'arrive_by_s', 'arriveBy', '/arrive_by_s');
-  }
-  put(body, 'max_speed_m_s', 'maxSpeed', '/max_speed_m_s');
-  put(body, 'samples', 'samples', '/samples');
-
-  // The JSON pointer of the request -> the pointer of the input (data-pointer) that holds it.
-  const toInput = (pointer) => (!schedule && pointer === '/target_depth_m' ? '/legs/0/target_depth_m' : pointer);
-  return { endpoint: schedule ? '/api/v1/schedule' : '/api/v1/plan', body, errors, toInput };
-}
-
-function legValue(s, key) {
-  const [, i, field] = key.split('.');
-  return s.legs[Number(i)]?.[field] ?? '';
-}
-
-// ---- simulation requests ----------------------------------------------------------------------
+// ---- the nominal and true vehicles (the simulation requests: request.js) ----------------------
 
 // The nominal coefficients {a, b, n} the inputs stand for (a preset's from the loaded list), or null.
 export function nominalVehicle(s, vehicles = []) {
@@ -285,160 +207,6 @@ export function truthFromErrors(s, nominal) {
 }
 
 function num0(text) {
-  const t = String(text).trim();
-  return t === '' ? 0 : Number(t);
-}
-
-// Drops empty objects, so that an untouched group falls to the API's defaults.
-function prune(obj) {
-  for (const [k, v] of Object.entries(obj)) {
-    if (v && typeof v === 'object' && !Array.isArray(v)) {
-      prune(v);
-      if (Object.keys(v).length === 0) delete obj[k];
-    }
-  }
-  return obj;
-}
-
-const on = (v) => v === '1';
-
-// The simulation fields every simulation request shares; `kind`: 'simulate' | 'compare' | 'montecarlo'.
-function simulationParts(s, put, body, kind) {
-  const ctl = { kind: s.ctrl };
-  if (s.ctrl === 'sliding_mode') {
-    const sm = {};
-    put(sm, 'lambda_per_s', 'smLambda', '/controller/sliding_mode/lambda_per_s');
-    sm.switching = s.smSwitching;
-    if (s.smSwitching === 'boundary_layer') put(sm, 'boundary_layer_m_s', 'smPhi', '/controller/sliding_mode/boundary_layer_m_s');
-    sm.surface = s.smSurface;
-    put(sm, 'gain_n', 'smGain', '/controller/sliding_mode/gain_n');
-    const u = {};
-    const up = '/controller/sliding_mode/uncertainty/';
-    put(u, 'inertia_kg', 'unA', `${up}inertia_kg`);
-    put(u, 'drag_kg_per_m', 'unB', `${up}drag_kg_per_m`);
-    put(u, 'net_buoyancy_n', 'unN', `${up}net_buoyancy_n`);
-    put(u, 'disturbance_n', 'unD', `${up}disturbance_n`);
-    put(u, 'inertia_max_kg', 'unAmax', `${up}inertia_max_kg`);
-    put(u, 'eta_m_s2', 'unEta', `${up}eta_m_s2`);
-    sm.uncertainty = u;
-    ctl.sliding_mode = sm;
-  } else if (s.ctrl === 'pid') {
-    const p = {};
-    put(p, 'bandwidth_rad_s', 'pidBw', '/controller/pid/bandwidth_rad_s');
-    put(p, 'kp_n_per_m', 'pidKp', '/controller/pid/kp_n_per_m');
-    put(p, 'ki_n_per_m_s', 'pidKi', '/controller/pid/ki_n_per_m_s');
-    put(p, 'kd_n_s_per_m', 'pidKd', '/controller/pid/kd_n_s_per_m');
-    p.anti_windup = s.pidAw;
-    if (s.pidAw === 'back_calculation') put(p, 'tracking_gain_per_s', 'pidKt', '/controller/pid/tracking_gain_per_s');
-    p.hover_feedforward = on(s.pidHover);
-    p.trajectory_feedforward = on(s.pidTraj);
-    ctl.pid = p;
-  }
-  body.controller = ctl;
-
-  const act = {};
-  put(act, 'min_n', 'simActMin', '/actuator/min_n');
-  put(act, 'max_n', 'simActMax', '/actuator/max_n');
-  put(act, 'time_constant_s', 'actLag', '/actuator/time_constant_s');
-  put(act, 'rate_limit_n_per_s', 'actRate', '/actuator/rate_limit_n_per_s');
-  body.actuator = act;
-
-  const d = {};
-  put(d, 'constant_n', 'dConst', '/disturbance/constant_n');
-  put(d, 'buoyancy_loss_n', 'dLoss', '/disturbance/buoyancy_loss_n');
-  put(d, 'ramp_start_s', 'dRampStart', '/disturbance/ramp_start_s');
-  put(d, 'ramp_end_s', 'dRampEnd', '/disturbance/ramp_end_s');
-  d.sine = {};
-  put(d.sine, 'amplitude_n', 'sineAmp', '/disturbance/sine/amplitude_n');
-  put(d.sine, 'frequency_hz', 'sineFreq', '/disturbance/sine/frequency_hz');
-  put(d.sine, 'phase_rad', 'sinePhase', '/disturbance/sine/phase_rad');
-  d.random = {};
-  put(d.random, 'rms_n', 'rndRms', '/disturbance/random/rms_n');
-  put(d.random, 'frequency_min_hz', 'rndFmin', '/disturbance/random/frequency_min_hz');
-  put(d.random, 'frequency_max_hz', 'rndFmax', '/disturbance/random/frequency_max_hz');
-  put(d.random, 'components', 'rndComp', '/disturbance/random/components');
-  body.disturbance = d;
-
-  const sensor = {};
-  put(sensor, 'rate_hz', 'senRate', '/sensor/rate_hz');
-  put(sensor, 'noise_m', 'senNoise', '/sensor/noise_m');
-  put(sensor, 'bias_m', 'senBias', '/sensor/bias_m');
-  body.sensor = sensor;
-  body.estimator = { kind: s.estKind };
-  if (s.estKind !== 'true_velocity') put(body.estimator, 'bandwidth_rad_s', 'estBw', '/estimator/bandwidth_rad_s');
-
-  const sim = {};
-  put(sim, 'controller_rate_hz', 'simRate', '/simulation/controller_rate_hz');
-  put(sim, 'plant_step_s', 'simStep', '/simulation/plant_step_s');
-  put(sim, 'horizon_s', 'simHorizon', '/simulation/horizon_s');
-  put(sim, 'settle_time_s', 'simSettle', '/simulation/settle_time_s');
-  if (on(s.simSync)) sim.sync_to_reference = true;
-  body.simulation = sim;
-  body.metrics = {};
-  put(body.metrics, 'arrival_tolerance_m', 'arrTol', '/metrics/arrival_tolerance_m');
-  if (kind !== 'montecarlo') put(body, 'series_points', 'seriesPts', '/series_points');
-}
-
-// Simulate: the mission (one leg: target_depth_m; several: legs, a schedule reference) through the
-// closed loop. Compare: one depth change, the three references. Monte-Carlo: drawn truths.
-// `ctx.vehicles`: the presets (for the nominal model the truth's % errors apply to).
-export function buildSimulationRequest(kind, s, bad = new Set(), ctx = {}) {
-  const errors = [];
-  const put = fieldWriter(s, bad, errors);
-  const schedule = isSchedule(s);
-  const body = missionParts(s, put);
-  if (kind === 'simulate' && schedule) {
-    body.legs = s.legs.map((_, i) => {
-      const leg = {};
-      put(leg, 'target_depth_m', `legs.${i}.depth`, `/legs/${i}/target_depth_m`);
-      put(leg, 'dwell_s', `legs.${i}.dwell`, `/legs/${i}/dwell_s`);
-      return leg;
-    });
-  } else if (kind === 'compare' && schedule) {
-    errors.push({ field: '/legs', message: 'Compare takes one depth change: keep a single leg', code: 'client_not_applicable' });
-  } else {
-    put(body, 'target_depth_m', 'legs.0.depth', '/target_depth_m');
-    if (kind !== 'compare') put(body, 'arrive_by_s', 'arriveBy', '/arrive_by_s');
-  }
-  // A speed limit is the time-optimal reference's: Compare sends it, for the API to refuse with its reason.
-  put(body, 'max_speed_m_s', 'maxSpeed', '/max_speed_m_s');
-  if (kind === 'simulate' && s.simRef !== 'time_optimal') body.reference = s.simRef;
-
-  if (kind !== 'montecarlo') {
-    const bad3 = ['truthA', 'truthB', 'truthN'].filter((k) => bad.has(k) || !Number.isFinite(num0(s[k])));
-    for (const k of bad3) errors.push({ field: { truthA: '/truth/inertia_kg', truthB: '/truth/drag_kg_per_m', truthN: '/truth/net_buoyancy_n' }[k], message: 'is not a number', code: 'client_type' });
-    const truth = bad3.length === 0 ? truthFromErrors(s, nominalVehicle(s, ctx.vehicles)) : null;
-    if (truth === undefined) {
-      errors.push({ field: '', message: 'the nominal vehicle is not known yet (presets not loaded, or a coefficient missing): the true vehicle cannot be derived from the % errors', code: 'client_nominal' });
-    } else if (truth) {
-      body.truth = truth;
-    }
-  }
-  simulationParts(s, put, body, kind);
-  if (kind === 'montecarlo') {
-    const mc = {};
-    put(mc, 'runs', 'mcRuns', '/monte_carlo/runs');
-    put(mc, 'seed', 'mcSeed', '/monte_carlo/seed');
-    mc.sampling = s.mcSampling;
-    mc.spread = {};
-    putScaled(s, bad, errors, mc.spread, 'inertia_fraction', 'mcSpreadA', '/monte_carlo/spread/inertia_fraction');
-    putScaled(s, bad, errors, mc.spread, 'drag_fraction', 'mcSpreadB', '/monte_carlo/spread/drag_fraction');
-    put(mc.spread, 'net_buoyancy_n', 'mcSpreadN', '/monte_carlo/spread/net_buoyancy_n');
-    mc.vary_disturbance = on(s.mcVaryDist);
-    mc.vary_noise = on(s.mcVaryNoise);
-    mc.worst_by = s.mcWorst;
-    put(mc, 'band_points', 'mcBand', '/monte_carlo/band_points');
-    body.monte_carlo = mc;
-  }
-  prune(body);
-  const toInput = (pointer) => (!schedule && pointer === '/target_depth_m' ? '/legs/0/target_depth_m' : pointer);
-  return { endpoint: `/api/v1/${kind}`, body, errors, toInput };
-}
-
-// A percentage input sent as a fraction (30 -> 0.3).
-function putScaled(s, bad, errors, obj, key, stateKey, pointer) {
-  const text = String(s[stateKey]).trim();
-  const v = Number(text);
-  if (bad.has(stateKey) || (text !== '' && !Number.isFinite(v))) errors.push({ field: pointer, message: 'is not a number', code: 'client_type' });
-  else if (text !== '') obj[key] = v / 100;
+  const r = parseNumber(text);
+  return r.empty ? 0 : r.value ?? NaN;
 }

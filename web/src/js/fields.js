@@ -1,0 +1,186 @@
+// The request fields of the page: one row per field of a request that an input holds. The row says
+// where the value goes (the JSON pointer of the request), which state key (input name) holds it, how
+// it is read (a number, a choice, a checkbox), its scale (a % input sent as a fraction) and when it
+// applies: which actions send it, for one leg or several, and under which choices of the form. Every
+// request the page makes is built from this table (request.js), and web/test/fields.test.mjs checks it
+// against index.html (an input of that name with that data-pointer, shown under the same choices) and
+// against api/openapi.json (the pointer is a field of the action's request schema).
+//
+// Row: { key, pointer, type, actions, legs?, when?, scale?, input?, unsent? }
+//   key      state key (= the input's name); 'legs.*.depth' for a field of every leg
+//   pointer  where it goes in the request; '/legs/*/...' for a field of every leg
+//   type     'number' (typed text, parsed by parseNumber; empty = left out, the API's default applies),
+//            'choice' (a select's value, sent as the string), 'bool' (a checkbox, sent as true/false),
+//            'flag' (a checkbox sent only when on), 'derived' (built from several inputs: request.js)
+//   actions  the actions that send it: 'plan' (POST /plan or /schedule), 'simulate', 'compare', 'montecarlo'
+//   legs     'one': only in a request of a single leg; 'many': only in a schedule (several legs)
+//   when     the choices under which it applies, ['ctrl=pid', 'pidAw=back_calculation']; index.html
+//            shows the input only under them (data-mode, data-show, data-enable), so that what is
+//            disabled is never sent
+//   scale    the factor from the input to the request (a percentage: 0.01)
+//   omit     a choice's value that is left out of the request (the API's default)
+//   input    the data-pointer of the input, when it differs from the request's pointer
+//   unsent   action -> why that action does not send the field although the form shows it; the
+//            panel says so (e.g. Compare flies every reference at its fastest: no arrive-by)
+
+export const ACTIONS = Object.freeze(['plan', 'simulate', 'compare', 'montecarlo']);
+const ALL = ACTIONS;
+const SIM = ['simulate', 'compare', 'montecarlo'];
+const MISSION_FLIGHTS = ['plan', 'simulate', 'montecarlo'];
+
+const n = (key, pointer, actions, extra = {}) => ({ key, pointer, type: 'number', actions, ...extra });
+const c = (key, pointer, actions, extra = {}) => ({ key, pointer, type: 'choice', actions, ...extra });
+
+const SM = ['ctrl=sliding_mode'];
+const PID = ['ctrl=pid'];
+const U = '/controller/sliding_mode/uncertainty';
+
+export const REQUEST_FIELDS = Object.freeze([
+  // The mission: every action.
+  c('preset', '/vehicle/preset', ALL, { when: ['vehicleMode=preset'] }),
+  n('a', '/vehicle/inertia_kg', ALL, { when: ['vehicleMode=coefficients'] }),
+  n('b', '/vehicle/drag_kg_per_m', ALL, { when: ['vehicleMode=coefficients'] }),
+  n('n', '/vehicle/net_buoyancy_n', ALL, { when: ['vehicleMode=coefficients'] }),
+  n('mass', '/vehicle/mass_kg', ALL, { when: ['vehicleMode=physical'] }),
+  n('addedMass', '/vehicle/added_mass_kg', ALL, { when: ['vehicleMode=physical'] }),
+  n('dragPhys', '/vehicle/drag_kg_per_m', ALL, { when: ['vehicleMode=physical'] }),
+  n('weight', '/vehicle/weight_n', ALL, { when: ['vehicleMode=physical'] }),
+  n('buoyancy', '/vehicle/buoyancy_n', ALL, { when: ['vehicleMode=physical'] }),
+  n('actMin', '/thrust/actuator_min_n', ALL, { when: ['thrustMode=actuator'] }),
+  n('actMax', '/thrust/actuator_max_n', ALL, { when: ['thrustMode=actuator'] }),
+  n('margin', '/thrust/margin_n', ALL, { when: ['thrustMode=actuator'] }),
+  n('uMin', '/thrust/min_n', ALL, { when: ['thrustMode=designed'] }),
+  n('uMax', '/thrust/max_n', ALL, { when: ['thrustMode=designed'] }),
+  n('z0', '/start/depth_m', ALL),
+  n('v0', '/start/velocity_m_s', ALL),
+  // One leg: its target at the top level; several: the legs (Compare takes one depth change only).
+  n('legs.0.depth', '/target_depth_m', ALL, { legs: 'one', input: '/legs/0/target_depth_m' }),
+  n('legs.*.depth', '/legs/*/target_depth_m', MISSION_FLIGHTS, { legs: 'many' }),
+  n('legs.*.dwell', '/legs/*/dwell_s', MISSION_FLIGHTS, { legs: 'many' }),
+  n('maxSpeed', '/max_speed_m_s', MISSION_FLIGHTS, {
+    unsent: { compare: 'Compare flies each reference at its fastest: the speed limit is not applied' },
+  }),
+  n('arriveBy', '/arrive_by_s', MISSION_FLIGHTS, {
+    legs: 'one',
+    unsent: { compare: 'Compare flies each reference at its fastest: the arrive-by deadline is not applied' },
+  }),
+  n('samples', '/samples', ['plan']),
+
+  // The closed loop: Simulate, Compare, Monte-Carlo.
+  c('simRef', '/reference', ['simulate'], { omit: 'time_optimal' }),
+  c('ctrl', '/controller/kind', SIM),
+  n('smLambda', '/controller/sliding_mode/lambda_per_s', SIM, { when: SM }),
+  c('smSwitching', '/controller/sliding_mode/switching', SIM, { when: SM }),
+  n('smPhi', '/controller/sliding_mode/boundary_layer_m_s', SIM, { when: [...SM, 'smSwitching=boundary_layer'] }),
+  c('smSurface', '/controller/sliding_mode/surface', SIM, { when: SM }),
+  n('smGain', '/controller/sliding_mode/gain_n', SIM, { when: SM }),
+  n('unA', `${U}/inertia_kg`, SIM, { when: SM }),
+  n('unB', `${U}/drag_kg_per_m`, SIM, { when: SM }),
+  n('unN', `${U}/net_buoyancy_n`, SIM, { when: SM }),
+  n('unD', `${U}/disturbance_n`, SIM, { when: SM }),
+  n('unAmax', `${U}/inertia_max_kg`, SIM, { when: SM }),
+  n('unEta', `${U}/eta_m_s2`, SIM, { when: SM }),
+  n('pidBw', '/controller/pid/bandwidth_rad_s', SIM, { when: PID }),
+  n('pidKp', '/controller/pid/kp_n_per_m', SIM, { when: PID }),
+  n('pidKi', '/controller/pid/ki_n_per_m_s', SIM, { when: PID }),
+  n('pidKd', '/controller/pid/kd_n_s_per_m', SIM, { when: PID }),
+  c('pidAw', '/controller/pid/anti_windup', SIM, { when: PID }),
+  n('pidKt', '/controller/pid/tracking_gain_per_s', SIM, { when: [...PID, 'pidAw=back_calculation'] }),
+  { key: 'pidHover', pointer: '/controller/pid/hover_feedforward', type: 'bool', actions: SIM, when: PID },
+  { key: 'pidTraj', pointer: '/controller/pid/trajectory_feedforward', type: 'bool', actions: SIM, when: PID },
+  // The true plant: the inputs are % errors on the nominal vehicle (request.js derives it; Monte-Carlo
+  // draws its truths from the spread instead).
+  { key: 'truthA', pointer: '/truth/inertia_kg', type: 'derived', actions: ['simulate', 'compare'] },
+  { key: 'truthB', pointer: '/truth/drag_kg_per_m', type: 'derived', actions: ['simulate', 'compare'] },
+  { key: 'truthN', pointer: '/truth/net_buoyancy_n', type: 'derived', actions: ['simulate', 'compare'] },
+  n('simActMin', '/actuator/min_n', SIM),
+  n('simActMax', '/actuator/max_n', SIM),
+  n('actLag', '/actuator/time_constant_s', SIM),
+  n('actRate', '/actuator/rate_limit_n_per_s', SIM),
+  n('dConst', '/disturbance/constant_n', SIM),
+  n('dLoss', '/disturbance/buoyancy_loss_n', SIM),
+  n('dRampStart', '/disturbance/ramp_start_s', SIM),
+  n('dRampEnd', '/disturbance/ramp_end_s', SIM),
+  n('sineAmp', '/disturbance/sine/amplitude_n', SIM),
+  n('sineFreq', '/disturbance/sine/frequency_hz', SIM),
+  n('sinePhase', '/disturbance/sine/phase_rad', SIM),
+  n('rndRms', '/disturbance/random/rms_n', SIM),
+  n('rndFmin', '/disturbance/random/frequency_min_hz', SIM),
+  n('rndFmax', '/disturbance/random/frequency_max_hz', SIM),
+  n('rndComp', '/disturbance/random/components', SIM),
+  n('senRate', '/sensor/rate_hz', SIM),
+  n('senNoise', '/sensor/noise_m', SIM),
+  n('senBias', '/sensor/bias_m', SIM),
+  c('estKind', '/estimator/kind', SIM),
+  n('estBw', '/estimator/bandwidth_rad_s', SIM, { when: ['estKind!=true_velocity'] }),
+  n('simRate', '/simulation/controller_rate_hz', SIM),
+  n('simStep', '/simulation/plant_step_s', SIM),
+  n('simHorizon', '/simulation/horizon_s', SIM),
+  n('simSettle', '/simulation/settle_time_s', SIM),
+  { key: 'simSync', pointer: '/simulation/sync_to_reference', type: 'flag', actions: SIM },
+  n('arrTol', '/metrics/arrival_tolerance_m', SIM),
+  n('seriesPts', '/series_points', ['simulate', 'compare']),
+
+  // Monte-Carlo.
+  n('mcRuns', '/monte_carlo/runs', ['montecarlo']),
+  n('mcSeed', '/monte_carlo/seed', ['montecarlo']),
+  c('mcSampling', '/monte_carlo/sampling', ['montecarlo']),
+  n('mcSpreadA', '/monte_carlo/spread/inertia_fraction', ['montecarlo'], { scale: 0.01 }),
+  n('mcSpreadB', '/monte_carlo/spread/drag_fraction', ['montecarlo'], { scale: 0.01 }),
+  n('mcSpreadN', '/monte_carlo/spread/net_buoyancy_n', ['montecarlo']),
+  { key: 'mcVaryDist', pointer: '/monte_carlo/vary_disturbance', type: 'bool', actions: ['montecarlo'] },
+  { key: 'mcVaryNoise', pointer: '/monte_carlo/vary_noise', type: 'bool', actions: ['montecarlo'] },
+  c('mcWorst', '/monte_carlo/worst_by', ['montecarlo']),
+  n('mcBand', '/monte_carlo/band_points', ['montecarlo']),
+].map((row) => Object.freeze(row)));
+
+// Whether a choice condition ("ctrl=pid", "estKind!=true_velocity") holds for the state.
+export function holds(s, cond) {
+  const [, key, not, value] = /^(\w+)(!?)=(.*)$/.exec(cond);
+  return (s[key] === value) !== (not === '!');
+}
+
+// Whether a row applies to a request of `action` for the state `s` (its choices and its number of legs).
+export function applies(row, s, action) {
+  if (!row.actions.includes(action)) return false;
+  const many = s.legs.length > 1;
+  if (row.legs === 'one' && many) return false;
+  if (row.legs === 'many' && !many) return false;
+  return (row.when ?? []).every((cond) => holds(s, cond));
+}
+
+// Typed text -> { value } | { empty: true } | { message, code }. The page's inputs are text, so that
+// what is typed is what is read: a number in JSON's grammar (with an optional sign, a leading or
+// trailing point, surrounding spaces), "1e3" is 1000; anything else is refused at the field, never
+// reinterpreted. A comma is refused with its own message: "2,5" is neither 2.5 nor 25 without a word.
+const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+export function parseNumber(text) {
+  const t = String(text ?? '').trim();
+  if (t === '') return { empty: true };
+  if (NUMBER.test(t)) {
+    const value = Number(t);
+    if (Number.isFinite(value)) return { value };
+    return { message: `is too large: ${t} is beyond any number the service takes`, code: 'client_range' };
+  }
+  if (/^[+-]?\d*,\d*$/.test(t) && /\d/.test(t)) {
+    return { message: `uses a comma: write the decimal point, ${t.replace(',', '.')} (not ${t})`, code: 'client_decimal_comma' };
+  }
+  return { message: 'is not a number', code: 'client_type' };
+}
+
+// The text of a row's input in the state: 'legs.3.depth' reads leg 3's depth.
+export function stateText(s, key) {
+  if (key.startsWith('legs.')) {
+    const [, i, field] = key.split('.');
+    return s.legs[Number(i)]?.[field] ?? '';
+  }
+  return s[key] ?? '';
+}
+
+// The rows of every leg: 'legs.*.depth' -> 'legs.0.depth', '/legs/0/target_depth_m', ...
+export function expandLegs(row, count) {
+  if (!row.key.includes('*')) return [row];
+  return Array.from({ length: count }, (_, i) => ({
+    ...row, key: row.key.replace('*', String(i)), pointer: row.pointer.replace('*', String(i)),
+  }));
+}

@@ -1,0 +1,24 @@
+// What the page's modules share: the elements every one uses and the page's state `app` (the
+// inputs, the presets, the results of the panels). form.js reads and writes the form, notes.js
+// derives its notes, panels.js runs the actions and shows their answers, app.js wires the events.
+export const $ = (id) => document.getElementById(id);
+export const form = $('mission');
+export const banner = $('banner');
+
+export const app = {
+  state: null,
+  vehicles: [],
+  results: {}, // panel id -> { endpoint, request, response, text, state, hash, result, unsent, replay? }
+  active: 'plan', // the tab shown
+  emptyFor: null, // the panel whose failure the empty area lists
+  seq: 0,
+  timing: {}, // panel id -> { requestMs, renderMs } of its last answer
+  runs: 0, // completed runs, also in <html data-runs data-outcome> for the browser tests
+};
+
+// One run finished: the browser tests wait on <html data-runs> and read <html data-outcome>.
+export function done(outcome) {
+  app.runs += 1;
+  document.documentElement.dataset.outcome = outcome;
+  document.documentElement.dataset.runs = String(app.runs);
+}

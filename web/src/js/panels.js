@@ -1,0 +1,272 @@
+// The actions and their result panels (tabs). Each action is a PANELS entry: its request, built
+// from the state by request.js, and how it renders the answer: Plan, Simulate, Compare and
+// Monte-Carlo (see docs/web.md). run() posts the request; a failure marks the inputs it names.
+import { stateToHash, actuatorLimits, nominalVehicle } from './state.js';
+import { buildRequest } from './request.js';
+import { api, ApiProblem, clearProblems, showProblem, hideBanner } from './api.js';
+import { createPlotGroup, trajectoryCharts, trackingCharts, comparisonCharts, monteCarloCharts } from './plots.js';
+import { normalize, renderSummary, renderLegs, renderFeasibility } from './results.js';
+import {
+  renderSimulationSummary, renderGuarantee, renderSimulationMetrics, renderCompareSummary, renderCompareTable,
+  renderMonteCarloSummary, renderMonteCarloTable, renderWorst,
+} from './simresults.js';
+import { $, form, banner, app, done } from './page.js';
+import { readForm, persist } from './form.js';
+
+// Two rows of plots fit above the fold of a 1366x768 laptop next to the cards. Every group shares
+const plotHeight = () => Math.round(Math.max(150, Math.min(250, (window.innerHeight - 320) / 2)));
+export const plots = createPlotGroup($('plots'), { height: plotHeight });
+export const groups = {
+  plan: plots,
+  simulate: createPlotGroup($('simulate-plots'), { height: plotHeight }),
+  compare: createPlotGroup($('compare-plots'), { height: plotHeight }),
+  montecarlo: createPlotGroup($('montecarlo-plots'), { height: () => Math.round(Math.max(170, Math.min(280, window.innerHeight - 480))) }),
+};
+const request = (action) => (s) => buildRequest(action, s, { vehicles: app.vehicles });
+
+// ---- panels ---------------------------------------------------------------------------------
+
+// id -> { section, stale (its "inputs changed" note), request(state), render(result), clear() }.
+// An element with data-action="<id>" runs the panel (the Plan button is the form's submit).
+export const PANELS = {
+  plan: {
+    section: $('panel-plan'),
+    stale: $('stale'),
+    request: request('plan'),
+    render: renderPlanPanel,
+    clear: () => plots.destroy(),
+  },
+  simulate: {
+    section: $('panel-simulate'),
+    stale: $('simulate-stale'),
+    request: request('simulate'),
+    render: renderSimulatePanel,
+    clear: () => groups.simulate.destroy(),
+    prompt: 'No simulation yet: press Simulate (the controller, true vehicle, actuator, disturbance, sensing and simulation groups set it up).',
+  },
+  compare: {
+    section: $('panel-compare'),
+    stale: $('compare-stale'),
+    request: request('compare'),
+    render: renderComparePanel,
+    clear: () => groups.compare.destroy(),
+    prompt: 'No comparison yet: press Compare (one depth change from rest, through the simulation settings).',
+  },
+  montecarlo: {
+    section: $('panel-montecarlo'),
+    stale: $('montecarlo-stale'),
+    request: request('montecarlo'),
+    render: renderMonteCarloPanel,
+    clear: () => groups.montecarlo.destroy(),
+    prompt: 'No Monte-Carlo yet: press Monte-Carlo (the true vehicle is drawn within the spread in each run).',
+  },
+};
+
+// Plots of a panel, or a note when there is nothing to plot.
+function renderPlots(id, specs, empty) {
+  const g = groups[id];
+  if (specs.length > 0) {
+    g.render(specs);
+  } else {
+    g.destroy();
+    const p = document.createElement('p');
+    p.className = 'note';
+    p.textContent = empty;
+    $(`${id}-plots`).append(p);
+  }
+  $(`${id}-export-csv`).disabled = specs.length === 0;
+  $(`${id}-reset-zoom`).disabled = specs.length === 0;
+}
+
+function renderSimulatePanel(res) {
+  const r = res.response;
+  $('simulate-endpoint').textContent = `POST ${res.endpoint}`;
+  const origin = $('simulate-origin');
+  origin.hidden = !res.replay;
+  if (res.replay) {
+    origin.textContent = `Replay of Monte-Carlo run #${res.replay.index} (the worst by ${res.replay.by}): its own request, `
+      + 'not the form\'s; its metrics equal that run\'s.';
+  }
+  renderSimulationSummary($('simulate-summary'), r);
+  renderPlots('simulate', trackingCharts(r), 'No series was requested (series points = 0): nothing to plot.');
+  $('simulate-guarantee-section').hidden = false;
+  renderGuarantee($('simulate-guarantee'), r.sliding_mode);
+  renderSimulationMetrics($('simulate-metrics'), r);
+  $('simulate-request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
+}
+
+function renderComparePanel(res) {
+  const r = res.response;
+  $('compare-endpoint').textContent = `POST ${res.endpoint}`;
+  renderCompareSummary($('compare-summary'), r);
+  renderCompareTable($('compare-table'), r);
+  renderPlots('compare', comparisonCharts(r), 'No series was requested (series points = 0): nothing to plot.');
+  $('compare-request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
+}
+
+function renderMonteCarloPanel(res) {
+  const r = res.response;
+  $('montecarlo-endpoint').textContent = `POST ${res.endpoint}`;
+  renderMonteCarloSummary($('montecarlo-summary'), r);
+  renderPlots('montecarlo', monteCarloCharts(r), 'No bands were requested (band points = 0): nothing to plot.');
+  renderMonteCarloTable($('montecarlo-table'), r);
+  renderWorst($('montecarlo-worst'), r, nominalVehicle(res.state, app.vehicles));
+  $('replay-worst').disabled = !r.worst?.replay;
+  $('montecarlo-request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
+}
+
+function renderPlanPanel(res) {
+  const r = normalize(res.endpoint, res.response);
+  res.result = r;
+  $('plan-endpoint').textContent = `POST ${res.endpoint}`;
+  renderSummary($('summary'), r);
+  const specs = trajectoryCharts(r, { actuator: actuatorLimits(res.state) });
+  if (specs.length > 0) {
+    plots.render(specs);
+  } else {
+    plots.destroy();
+    const p = document.createElement('p');
+    p.className = 'note';
+    p.textContent = 'No samples were requested (samples = 0): nothing to plot.';
+    $('plots').append(p);
+  }
+  $('export-csv').disabled = specs.length === 0;
+  $('reset-zoom').disabled = specs.length === 0;
+  $('legs-section').hidden = r.kind !== 'schedule';
+  if (r.kind === 'schedule') renderLegs($('legs-table'), r, (leg) => plots.zoomX(leg.start, leg.end));
+  renderFeasibility($('feas-table'), r);
+  $('request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
+}
+
+// Shows the active tab: its panel when it has a result, else the empty area (its failure's list of
+// invalid inputs, or a prompt).
+export function showTabs() {
+  for (const [id, panel] of Object.entries(PANELS)) {
+    const tab = $(`tab-${id}`);
+    const on = id === app.active;
+    tab.setAttribute('aria-selected', String(on));
+    tab.tabIndex = on ? 0 : -1;
+    tab.classList.toggle('has-result', Boolean(app.results[id]));
+    panel.section.hidden = !(on && app.results[id]);
+  }
+  const empty = $('empty');
+  empty.hidden = Boolean(app.results[app.active]);
+  if (!empty.hidden && app.emptyFor !== app.active) {
+    empty.replaceChildren(PANELS[app.active].prompt ?? 'Planning…');
+  }
+}
+
+export function activate(id, { focus = false } = {}) {
+  app.active = id;
+  showTabs();
+  if (focus) $(`tab-${id}`).focus();
+}
+
+// With no result, the results area lists the marked inputs: each entry focuses its input.
+function listInvalid(id) {
+  const empty = $('empty');
+  app.emptyFor = id;
+  const marked = [...form.querySelectorAll('[aria-invalid="true"]')];
+  empty.replaceChildren(marked.length > 0 ? 'No result. Invalid inputs:' : 'No result: see the message above.');
+  if (marked.length === 0) return;
+  const ul = document.createElement('ul');
+  ul.className = 'invalid-list';
+  for (const input of marked) {
+    const li = document.createElement('li');
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'link';
+    b.textContent = (input.labels?.[0]?.textContent ?? input.querySelector('legend')?.textContent ?? input.id).replace(/\s+/g, ' ').trim();
+    b.addEventListener('click', () => input.focus());
+    const msg = $(`${input.id}-err`)?.textContent ?? '';
+    li.append(b, ` ${msg}`);
+    ul.append(li);
+  }
+  empty.append(ul);
+}
+
+// Runs a panel's action on the current inputs. `focus`: move the focus to the first invalid input
+// (after a user action, not on page load).
+export async function run(id, { focus = true } = {}) {
+  const panel = PANELS[id];
+  const { state: s } = readForm();
+  app.state = s;
+  persist();
+  const req = panel.request(s);
+  await post(id, req, { state: s, hash: stateToHash(s) }, focus);
+}
+
+// Posts a request for a panel and shows the answer there (the tab becomes the active one).
+export async function post(id, req, extra, focus) {
+  const panel = PANELS[id];
+  clearProblems(form);
+  hideBanner(banner);
+  if (app.active !== id) activate(id);
+  if (req.errors.length > 0) {
+    const typed = req.errors.every((e) => ['client_type', 'client_decimal_comma', 'client_range'].includes(e.code));
+    fail(id, { title: typed ? 'Some inputs are not numbers' : 'The request cannot be made', errors: req.errors }, req.toInput, focus);
+    done('problem');
+    return;
+  }
+  const seq = ++app.seq;
+  setBusy(true, id);
+  try {
+    const t0 = performance.now();
+    const { data, text } = await api.post(req.endpoint, req.body);
+    if (seq !== app.seq) return;
+    const t1 = performance.now();
+    const res = { endpoint: req.endpoint, request: req.body, response: data, text, unsent: req.unsent ?? [], ...extra };
+    app.results[id] = res;
+    if (app.emptyFor === id) app.emptyFor = null;
+    activate(id);
+    panel.render(res);
+    showUnsent(id, res.unsent);
+    updateStale();
+    // Measured for docs/web.md: the API's answer and the page's render of it.
+    app.timing[id] = { requestMs: t1 - t0, renderMs: performance.now() - t1 };
+    done('ok');
+  } catch (e) {
+    if (seq !== app.seq) return;
+    if (!(e instanceof ApiProblem)) throw e;
+    fail(id, e.problem, req.toInput, focus);
+    done('problem');
+  } finally {
+    if (seq === app.seq) setBusy(false);
+  }
+}
+
+// The fields the form shows filled in that the action did not send, and why (fields.js `unsent`).
+function showUnsent(id, unsent) {
+  const note = $(`${id}-unsent`);
+  if (!note) return;
+  note.hidden = unsent.length === 0;
+  note.replaceChildren();
+  if (unsent.length === 0) return;
+  const labelOf = (u) => (form.elements[u.key]?.labels?.[0]?.textContent ?? u.key).replace(/\s+/g, ' ').trim();
+  note.append('Not applied: ', unsent.map((u) => `${labelOf(u)} = ${u.text} (${u.reason})`).join('; '), '.');
+}
+
+function fail(id, problem, toInput, focus) {
+  app.results[id] = null;
+  PANELS[id].clear();
+  showTabs();
+  const first = showProblem(form, banner, problem, toInput);
+  listInvalid(id);
+  if (focus) (first && first.tagName !== 'FIELDSET' ? first : banner.hidden ? null : banner)?.focus();
+  updateStale();
+}
+
+function setBusy(busy, id) {
+  form.setAttribute('aria-busy', String(busy));
+  $('results').setAttribute('aria-busy', String(busy));
+  for (const b of document.querySelectorAll('[data-action]')) b.classList.toggle('busy', busy && (!id || b.dataset.action === id));
+}
+
+// A result is stale when the inputs differ from those it was made with (a replay has its own).
+export function updateStale() {
+  const hash = stateToHash(app.state);
+  for (const [id, panel] of Object.entries(PANELS)) {
+    const res = app.results[id];
+    panel.stale.hidden = !res || res.replay !== undefined || res.hash === hash;
+  }
+}

@@ -1,0 +1,99 @@
+// The request of an action, built from the table of request fields (fields.js) and the state: the
+// rows that apply are written at their JSON pointers, nothing else. No DOM.
+// Every builder returns { endpoint, body, errors: [{field, message, code}], unsent, toInput(pointer) }:
+//   errors   inputs refused before sending (not a number, a decimal comma, ...), named by the request
+//            pointer the API would use
+//   unsent   fields the form shows filled in that this action does not send, with the reason, for the
+//            panel to say so: [{ key, field (the input's pointer), text, reason }]
+//   toInput  maps a pointer of the request (an API error's field) to the data-pointer of its input
+import { REQUEST_FIELDS, applies, parseNumber, stateText, expandLegs } from './fields.js';
+import { nominalVehicle, truthFromErrors } from './state.js';
+
+const ENDPOINTS = { simulate: '/api/v1/simulate', compare: '/api/v1/compare', montecarlo: '/api/v1/montecarlo' };
+
+// Writes `value` at a JSON pointer, creating the objects (and, for numeric tokens, arrays) on the way.
+export function setAt(obj, pointer, value) {
+  const tokens = pointer.split('/').slice(1);
+  let o = obj;
+  tokens.forEach((t, i) => {
+    if (i === tokens.length - 1) {
+      o[t] = value;
+      return;
+    }
+    o[t] ??= /^\d+$/.test(tokens[i + 1]) ? [] : {};
+    o = o[t];
+  });
+}
+
+// Drops empty objects, so that an untouched group falls to the API's defaults (legs stay objects).
+function prune(obj) {
+  for (const [k, v] of Object.entries(obj)) {
+    if (Array.isArray(v)) v.forEach((x) => x && typeof x === 'object' && prune(x));
+    else if (v && typeof v === 'object') {
+      prune(v);
+      if (Object.keys(v).length === 0) delete obj[k];
+    }
+  }
+  return obj;
+}
+
+// action: 'plan' | 'simulate' | 'compare' | 'montecarlo'; ctx.vehicles: the presets (the nominal
+// model the true vehicle's % errors apply to).
+export function buildRequest(action, s, ctx = {}) {
+  const many = s.legs.length > 1;
+  const body = {};
+  const errors = [];
+  const unsent = [];
+  const inputOf = new Map(); // request pointer -> input pointer, where they differ
+  if (many && ['plan', 'simulate', 'montecarlo'].includes(action)) body.legs = s.legs.map(() => ({}));
+  if (many && action === 'compare') {
+    errors.push({ field: '/legs', message: 'Compare takes one depth change: keep a single leg', code: 'client_not_applicable' });
+  }
+  for (const tableRow of REQUEST_FIELDS) {
+    for (const row of expandLegs(tableRow, s.legs.length)) {
+      if (row.input) inputOf.set(row.pointer, row.input);
+      if (!applies(row, s, action)) {
+        const reason = row.unsent?.[action];
+        const text = String(stateText(s, row.key)).trim();
+        if (reason && text !== '' && applies(row, s, row.actions[0])) unsent.push({ key: row.key, field: row.input ?? row.pointer, text, reason });
+        continue;
+      }
+      const text = stateText(s, row.key);
+      if (row.type === 'choice') { if (text !== row.omit) setAt(body, row.pointer, text); }
+      else if (row.type === 'bool') setAt(body, row.pointer, text === '1');
+      else if (row.type === 'flag') { if (text === '1') setAt(body, row.pointer, true); }
+      else if (row.type === 'number') {
+        const r = parseNumber(text);
+        if (r.message) errors.push({ field: row.pointer, message: r.message, code: r.code });
+        else if (!r.empty) setAt(body, row.pointer, row.scale ? r.value * row.scale : r.value);
+      }
+    }
+  }
+  if (action === 'simulate' || action === 'compare') addTruth(s, body, errors, ctx);
+  prune(body);
+  const endpoint = action === 'plan' ? (many ? '/api/v1/schedule' : '/api/v1/plan') : ENDPOINTS[action];
+  return { endpoint, body, errors, unsent, toInput: (pointer) => inputOf.get(pointer) ?? pointer };
+}
+
+// The true vehicle from the % errors on the nominal one (the derived rows of the table).
+function addTruth(s, body, errors, ctx) {
+  const rows = REQUEST_FIELDS.filter((r) => r.type === 'derived' && r.pointer.startsWith('/truth/'));
+  let ok = true;
+  for (const row of rows) {
+    const r = parseNumber(s[row.key]);
+    if (r.message) {
+      errors.push({ field: row.pointer, message: r.message, code: r.code });
+      ok = false;
+    }
+  }
+  if (!ok) return;
+  const truth = truthFromErrors(s, nominalVehicle(s, ctx.vehicles));
+  if (truth === undefined) {
+    errors.push({ field: '', message: 'the nominal vehicle is not known yet (presets not loaded, or a coefficient missing): the true vehicle cannot be derived from the % errors', code: 'client_nominal' });
+  } else if (truth) {
+    body.truth = truth;
+  }
+}
+
+
+

@@ -1,0 +1,216 @@
+// The table of request fields (web/src/js/fields.js) against the page (web/src/index.html) and the
+// API (api/openapi.json), and the request builder (request.js) on it. No browser, no server: node
+// reads the files. A field added to the form, the table or the API without the other two fails here.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { REQUEST_FIELDS, ACTIONS, parseNumber, applies } from '../src/js/fields.js';
+import { buildRequest } from '../src/js/request.js';
+import { DEFAULTS, defaultState } from '../src/js/state.js';
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
+const html = readFileSync(join(ROOT, 'web', 'src', 'index.html'), 'utf8');
+const openapi = JSON.parse(readFileSync(join(ROOT, 'api', 'openapi.json'), 'utf8'));
+
+// ---- index.html as a tree of tags (enough for attributes and ancestry) -------------------------
+const VOID = new Set(['input', 'meta', 'link', 'br', 'img', 'hr', 'col', 'source', 'wbr']);
+function parseTags(text) {
+  const elements = [];
+  const stack = [];
+  const re = /<(\/?)([a-zA-Z][a-zA-Z0-9]*)((?:[^>"']|"[^"]*"|'[^']*')*)>/g;
+  for (const m of text.replace(/<!--[^]*?-->/g, '').matchAll(re)) {
+    const [, close, tagName, rest] = m;
+    const tag = tagName.toLowerCase();
+    if (close) {
+      const i = stack.map((e) => e.tag).lastIndexOf(tag);
+      if (i >= 0) stack.length = i;
+      continue;
+    }
+    const attrs = Object.fromEntries([...rest.matchAll(/([\w-]+)(?:="([^"]*)")?/g)].map(([, k, v]) => [k, v ?? '']));
+    const e = { tag, attrs, ancestors: [...stack], children: [] };
+    stack[stack.length - 1]?.children.push(e);
+    elements.push(e);
+    if (!VOID.has(tag) && !rest.trim().endsWith('/')) stack.push(e);
+  }
+  return elements;
+}
+const elements = parseTags(html);
+const inputs = elements.filter((e) => (e.tag === 'input' || e.tag === 'select') && e.attrs.name && e.attrs.type !== 'radio');
+const byName = new Map(inputs.map((e) => [e.attrs.name, e]));
+
+// The choices under which index.html shows an input: the vehicle and thrust forms' data-mode, and
+// the data-show / data-enable of the groups around it.
+function shownUnder(e) {
+  const conds = [];
+  for (const a of e.ancestors) {
+    if (a.attrs['data-mode']) {
+      const fs = e.ancestors.find((x) => x.attrs.id === 'fs-vehicle' || x.attrs.id === 'fs-thrust');
+      conds.push(`${fs.attrs.id === 'fs-vehicle' ? 'vehicleMode' : 'thrustMode'}=${a.attrs['data-mode']}`);
+    }
+    if (a.attrs['data-show']) conds.push(a.attrs['data-show']);
+    if (a.attrs['data-enable']) conds.push(a.attrs['data-enable']);
+  }
+  return conds.sort();
+}
+
+// ---- the OpenAPI request schemas --------------------------------------------------------------
+const SCHEMAS = {
+  plan: { one: 'PlanRequest', many: 'ScheduleRequest' },
+  simulate: { one: 'SimulateRequest', many: 'SimulateRequest' },
+  compare: { one: 'CompareRequest', many: 'CompareRequest' },
+  montecarlo: { one: 'MonteCarloRequest', many: 'MonteCarloRequest' },
+};
+const deref = (s) => (s?.$ref ? deref(openapi.components.schemas[s.$ref.split('/').pop()]) : s);
+// Every schema a value at `pointer` may have to satisfy (through $ref, allOf, oneOf, anyOf).
+function schemasAt(schema, tokens) {
+  const s = deref(schema);
+  if (!s) return [];
+  const alternatives = [...(s.allOf ?? []), ...(s.oneOf ?? []), ...(s.anyOf ?? [])];
+  const here = tokens.length === 0 ? [s] : [];
+  const nested = alternatives.flatMap((x) => schemasAt(x, tokens));
+  if (tokens.length === 0) return [...here, ...nested];
+  const [t, ...rest] = tokens;
+  const next = /^(\d+|\*)$/.test(t) ? s.items : s.properties?.[t];
+  return [...(next ? schemasAt(next, rest) : []), ...nested];
+}
+const pointerTokens = (p) => p.split('/').slice(1);
+const typesOf = (list) => new Set(list.flatMap((s) => [s.type, ...(s.enum ? ['string'] : []), ...('const' in s ? [typeof s.const] : [])]).filter(Boolean));
+const defaultOf = (list) => list.map((s) => s.default).find((d) => d !== undefined);
+
+const shapes = (row) => (row.legs ? [row.legs] : ['one', 'many']);
+
+test('every request field has its input in index.html: the name, the data-pointer, shown under the same choices', () => {
+  for (const row of REQUEST_FIELDS) {
+    if (row.key.startsWith('legs.')) continue; // the legs' inputs are made by form.js (browser tests)
+    const e = byName.get(row.key);
+    assert.ok(e, `${row.key}: no input named ${row.key} in index.html`);
+    assert.equal(e.attrs['data-pointer'], row.input ?? row.pointer, `${row.key}: data-pointer`);
+    assert.deepEqual(shownUnder(e), [...(row.when ?? [])].sort(), `${row.key}: index.html shows it under other choices than the table applies it`);
+    if (row.type === 'number') {
+      assert.equal(e.attrs.type, 'text', `${row.key}: a number is typed as text, read by parseNumber (no browser reinterpretation)`);
+      assert.ok(/^(decimal|numeric)$/.test(e.attrs.inputmode), `${row.key}: inputmode for the phone's keypad`);
+    }
+    if (row.type === 'bool' || row.type === 'flag') assert.equal(e.attrs.type, 'checkbox', `${row.key}: a checkbox`);
+    if (row.type === 'choice') assert.equal(e.tag, 'select', `${row.key}: a select`);
+  }
+});
+
+test('every named input of index.html is in the table (none is read but never sent)', () => {
+  const keys = new Set(REQUEST_FIELDS.map((r) => r.key));
+  for (const name of byName.keys()) assert.ok(keys.has(name), `input ${name} of index.html is not in REQUEST_FIELDS`);
+  // ...and the state (localStorage, the link) holds exactly these fields, the vehicle and thrust forms and the legs.
+  const stateKeys = Object.keys(DEFAULTS).filter((k) => !['vehicleMode', 'thrustMode', 'legs'].includes(k)).sort();
+  assert.deepEqual(stateKeys, [...new Set([...keys].filter((k) => !k.startsWith('legs.')))].sort());
+});
+
+test('every request field is a field of the OpenAPI request schema of each action that sends it, of its type', () => {
+  for (const row of REQUEST_FIELDS) {
+    for (const action of row.actions) {
+      for (const shape of shapes(row)) {
+        if (action === 'compare' && shape === 'many') continue; // refused by the page: one depth change only
+        const name = SCHEMAS[action][shape];
+        const at = schemasAt(openapi.components.schemas[name], pointerTokens(row.pointer.replace('*', '0')));
+        assert.ok(at.length > 0, `${row.pointer} (${row.key}) is not a field of ${name}`);
+        const types = typesOf(at);
+        const want = { number: ['number', 'integer'], choice: ['string'], bool: ['boolean'], flag: ['boolean'], derived: ['number'] }[row.type];
+        assert.ok(want.some((t) => types.has(t)), `${row.pointer} in ${name}: ${[...types]} is not ${row.type}`);
+      }
+    }
+  }
+});
+
+test('every option of a choice is one the API takes', () => {
+  for (const row of REQUEST_FIELDS.filter((r) => r.type === 'choice')) {
+    const e = byName.get(row.key);
+    if (row.key === 'preset') continue; // the presets come from GET /api/v1/vehicles
+    const options = e.children.filter((c) => c.tag === 'option').map((o) => o.attrs.value);
+    assert.ok(options.length > 0, `${row.key}: options`);
+    for (const action of row.actions) {
+      const enums = schemasAt(openapi.components.schemas[SCHEMAS[action].one], pointerTokens(row.pointer)).flatMap((s) => s.enum ?? []);
+      for (const o of options) assert.ok(enums.includes(o), `${row.key} option ${o}: not in the API's enum (${enums})`);
+    }
+  }
+});
+
+test('an empty input shows the default the API then uses (its placeholder)', () => {
+  const missing = [];
+  for (const row of REQUEST_FIELDS.filter((r) => r.type === 'number' && !r.key.startsWith('legs.'))) {
+    const def = defaultOf(row.actions.flatMap((a) => schemasAt(openapi.components.schemas[SCHEMAS[a].one], pointerTokens(row.pointer))));
+    if (typeof def !== 'number') continue;
+    const ph = byName.get(row.key).attrs.placeholder;
+    if (ph === undefined) { missing.push(`${row.key} (${def})`); continue; }
+    if (!(Math.abs(parseFloat(ph) * (row.scale ?? 1) - def) < 1e-12)) missing.push(`${row.key}: "${ph}" is not ${def}`);
+  }
+  assert.deepEqual(missing, [], 'inputs without a placeholder for the API default they fall to');
+});
+
+test('typed numbers: what is typed is what is read, or it is refused with a reason', () => {
+  const cases = [
+    ['2.5', 2.5], [' 2.5 ', 2.5], ['-40', -40], ['+3', 3], ['.5', 0.5], ['5.', 5], ['1e3', 1000], ['1E-3', 0.001], ['-0', -0],
+  ];
+  for (const [t, v] of cases) assert.equal(parseNumber(t).value, v, `"${t}"`);
+  assert.deepEqual(parseNumber('   '), { empty: true });
+  assert.equal(parseNumber('2,5').code, 'client_decimal_comma');
+  assert.match(parseNumber('2,5').message, /2\.5/);
+  for (const t of ['0x10', 'Infinity', 'NaN', '1 000', '2.5.1', '1e', '--1', '5 m', '1,000.5']) assert.equal(parseNumber(t).code, 'client_type', `"${t}"`);
+  assert.equal(parseNumber('1e999').code, 'client_range');
+});
+
+// A state with several legs and every optional field filled in.
+function twoLegs(extra = {}) {
+  return { ...defaultState(), legs: [{ depth: '5', dwell: '10' }, { depth: '12', dwell: '0' }], maxSpeed: '0.8', arriveBy: '60', ...extra };
+}
+
+test('Monte-Carlo of several legs sends the legs (not leg 1 and an arrive-by)', () => {
+  const r = buildRequest('montecarlo', twoLegs());
+  assert.deepEqual(r.body.legs, [{ target_depth_m: 5, dwell_s: 10 }, { target_depth_m: 12, dwell_s: 0 }]);
+  assert.equal(r.body.target_depth_m, undefined);
+  assert.equal(r.body.arrive_by_s, undefined);
+  assert.equal(r.body.max_speed_m_s, 0.8);
+  assert.equal(r.body.monte_carlo.spread.inertia_fraction, 0.3);
+  assert.equal(r.body.series_points, undefined, 'Monte-Carlo has band points, not series points');
+  assert.equal(r.endpoint, '/api/v1/montecarlo');
+});
+
+test('Compare says what it does not apply; a plan maps its target back to the leg input', () => {
+  const s = { ...defaultState(), maxSpeed: '0.8', arriveBy: '60' };
+  const cmp = buildRequest('compare', s);
+  assert.equal(cmp.body.arrive_by_s, undefined);
+  assert.equal(cmp.body.max_speed_m_s, undefined);
+  assert.deepEqual(cmp.unsent.map((u) => u.key).sort(), ['arriveBy', 'maxSpeed']);
+  const p = buildRequest('plan', s);
+  assert.equal(p.body.arrive_by_s, 60);
+  assert.deepEqual(p.unsent, []);
+  assert.equal(p.toInput('/target_depth_m'), '/legs/0/target_depth_m');
+  assert.equal(p.endpoint, '/api/v1/plan');
+  assert.equal(buildRequest('plan', twoLegs()).endpoint, '/api/v1/schedule');
+  assert.equal(buildRequest('plan', twoLegs()).body.arrive_by_s, undefined, 'a schedule has no arrive-by');
+  assert.equal(buildRequest('compare', twoLegs()).errors[0].code, 'client_not_applicable');
+});
+
+test('a field is sent exactly when the table applies it: every action, both vehicle forms, the controllers', () => {
+  const states = [
+    defaultState(), twoLegs(), twoLegs({ vehicleMode: 'physical', thrustMode: 'designed', ctrl: 'pid', pidAw: 'back_calculation', estKind: 'true_velocity' }),
+    { ...defaultState(), vehicleMode: 'coefficients', smSwitching: 'sign', simSync: '1', simRef: 'quintic' },
+  ];
+  const get = (o, p) => p.split('/').slice(1).reduce((x, t) => (x === undefined ? x : x[t]), o);
+  for (const s of states) {
+    for (const action of ACTIONS) {
+      const { body, errors } = buildRequest(action, s, { vehicles: [{ id: 'remus-like', vehicle: { inertia_kg: 65, drag_kg_per_m: 131, net_buoyancy_n: 7 } }] });
+      if (action === 'compare' && s.legs.length > 1) { assert.equal(errors.length, 1); continue; }
+      assert.deepEqual(errors, []);
+      const rows = REQUEST_FIELDS.filter((r) => r.type !== 'derived' && !r.key.includes('*'));
+      for (const pointer of new Set(rows.map((r) => r.pointer))) {
+        // Two inputs may hold one field (the drag of the coefficient and the physical forms).
+        const expected = rows.filter((r) => r.pointer === pointer).some((row) => {
+          const text = row.key.startsWith('legs.') ? s.legs[0].depth : s[row.key];
+          const filled = row.type === 'flag' ? text === '1' : row.type === 'choice' ? text !== row.omit : text.trim() !== '';
+          return applies(row, s, action) && filled;
+        });
+        assert.equal(get(body, pointer) !== undefined, expected, `${action} ${pointer} with ${s.legs.length} legs, ${s.vehicleMode}, ${s.ctrl}`);
+      }
+    }
+  }
+});
