@@ -17,6 +17,7 @@
 #include "heave/plan.hpp"
 #include "heave/presets.hpp"
 #include "heave/simulation.hpp"
+#include "http_headers.hpp"
 #include "routes.hpp"
 
 namespace heave::server {
@@ -70,6 +71,21 @@ class OpenApi : public ::testing::Test {
     EXPECT_EQ(p.at("maximum").get<std::int64_t>(), max) << name << "." << field;
     EXPECT_EQ(p.at("default").get<std::int64_t>(), fallback) << name << "." << field;
     EXPECT_EQ(p.at("not"), json({{"const", 1}})) << name << "." << field;
+  }
+  // The schemas named in another schema's oneOf, anyOf or allOf (also one level down).
+  std::set<std::string> variant_names() const {
+    std::set<std::string> out;
+    const auto collect = [&](const json& s, const auto& self) -> void {
+      for (const char* k : {"oneOf", "anyOf", "allOf"}) {
+        if (!s.contains(k)) continue;
+        for (const json& sub : s.at(k)) {
+          if (sub.contains("$ref")) out.insert(sub.at("$ref").get<std::string>().substr(std::string("#/components/schemas/").size()));
+          else self(sub, self);
+        }
+      }
+    };
+    for (auto& [name, s] : doc.at("components").at("schemas").items()) collect(s, collect);
+    return out;
   }
   std::vector<std::string> post_paths() const {
     std::vector<std::string> out;
@@ -206,7 +222,7 @@ TEST_F(OpenApi, SimulationCountsAndDefaultsEqualTheConstants) {
   EXPECT_EQ(prop("MonteCarloBands", "count").at("maximum").get<std::int64_t>(), api::kMaxBandPoints);
   EXPECT_EQ(prop("MonteCarloBands", "time_s").at("maxItems").get<std::int64_t>(), api::kMaxBandPoints);
   for (const char* field : {"runs", "arrived", "saturated", "bound_held", "guarantee_applies"}) {
-    EXPECT_EQ(prop("MonteCarloResponse", field).at("maximum").get<std::int64_t>(), api::kMaxMonteCarloRuns) << field;
+    EXPECT_EQ(prop("MonteCarloStudy", field).at("maximum").get<std::int64_t>(), api::kMaxMonteCarloRuns) << field;
   }
   EXPECT_EQ(prop("MonteCarloWorst", "index").at("maximum").get<std::int64_t>(), api::kMaxMonteCarloRuns - 1);
   EXPECT_EQ(prop("SimulationGrid", "plant_steps").at("maximum").get<std::int64_t>(), kPlantStepsPerRun);
@@ -351,18 +367,24 @@ TEST_F(OpenApi, PhaseCountsAreThePlanners) {
 }
 
 TEST_F(OpenApi, PresetsAreTheLibrarys) {
-  std::set<std::string> documented, library;
-  for (const json& id : prop("VehiclePreset", "preset").at("enum")) documented.insert(id.get<std::string>());
-  for (const VehiclePreset& p : vehicle_presets()) library.insert(std::string(p.id));
-  EXPECT_EQ(documented, library);
+  // One enum, in the table's order, for the request's preset and the catalogue's ids.
+  std::vector<std::string> library;
+  for (const VehiclePreset& p : vehicle_presets()) library.emplace_back(p.id);
+  EXPECT_EQ(schema("VehiclePresetId").at("enum").get<std::vector<std::string>>(), library)
+      << "api/openapi.json components/schemas/VehiclePresetId/enum should be " << json(library).dump();
+  EXPECT_EQ(prop("VehiclePreset", "preset").at("$ref"), "#/components/schemas/VehiclePresetId");
+  EXPECT_EQ(prop("VehicleInfo", "id").at("$ref"), "#/components/schemas/VehiclePresetId");
 }
 
 TEST_F(OpenApi, EveryFieldDescriptionNamesItsUnitOrSaysItHasNone) {
-  // Numbers at the boundary carry their unit in the name (depth_m) and in the description.
+  // Numbers at the boundary carry their unit in the name (depth_m) and in the description. A variant
+  // (a schema named in another's oneOf, anyOf or allOf) restates or forbids fields its base describes.
+  const std::set<std::string> variants = variant_names();
   std::vector<std::string> missing;
   for (auto& [name, s] : doc.at("components").at("schemas").items()) {
-    if (!s.contains("properties")) continue;
+    if (!s.contains("properties") || variants.contains(name)) continue;
     for (auto& [field, p] : s.at("properties").items()) {
+      if (p.is_boolean()) continue;  // false: a field this form does not take
       if (!p.contains("description")) {
         missing.push_back(name + "." + field + " (no description)");
         continue;
@@ -377,8 +399,15 @@ TEST_F(OpenApi, EveryFieldDescriptionNamesItsUnitOrSaysItHasNone) {
 }
 
 TEST_F(OpenApi, DescribesExactlyTheServedRoutes) {
-  std::set<std::string> served = {"get /healthz", "get /readyz", "get /metrics"};
-  for (const Route& r : api_routes()) served.insert((r.method == Method::Get ? "get " : "post ") + r.path);
+  // Every GET route answers HEAD, and every path OPTIONS (http_server.cpp).
+  std::set<std::string> served;
+  const auto serve = [&](Method m, const std::string& path) {
+    served.insert((m == Method::Get ? "get " : "post ") + path);
+    if (m == Method::Get) served.insert("head " + path);
+    served.insert("options " + path);
+  };
+  for (const char* path : {"/healthz", "/readyz", "/metrics"}) serve(Method::Get, path);
+  for (const Route& r : api_routes()) serve(r.method, r.path);
   std::set<std::string> documented;
   for (auto& [path, item] : doc.at("paths").items()) {
     for (auto& [method, op] : item.items()) documented.insert(method + " " + path);
@@ -394,6 +423,113 @@ TEST_F(OpenApi, PostOperationsDocumentEveryRefusal) {
       EXPECT_TRUE(responses.contains(status)) << r.path << " " << status;
     }
   }
+}
+
+// Every answer of every operation is documented: the operation's own, 414 and 500 (which any request
+// may get), and a default problem document for the rest (404, 405 with Allow, 416, 431, 503 with
+// Retry-After), each with X-Request-Id; every operation takes X-Request-Id; OPTIONS answers 204 with
+// Allow, HEAD has GET's answers without bodies.
+TEST_F(OpenApi, EveryOperationDocumentsEveryAnswer) {
+  const json& responses = doc.at("components").at("responses");
+  const auto resolve = [&](const json& r) -> const json& {
+    return r.contains("$ref") ? responses.at(r.at("$ref").get<std::string>().substr(std::string("#/components/responses/").size())) : r;
+  };
+  const json& fallback = responses.at("Problem");
+  EXPECT_EQ(fallback.at("content").at("application/problem+json").at("schema").at("$ref"), "#/components/schemas/Problem");
+  for (const char* h : {"X-Request-Id", "Allow", "Retry-After"}) EXPECT_TRUE(fallback.at("headers").contains(h)) << h;
+  for (auto& [path, item] : doc.at("paths").items()) {
+    EXPECT_TRUE(item.contains("options")) << path;
+    for (auto& [method, op] : item.items()) {
+      const std::string where = method + " " + path;
+      const json& rs = op.at("responses");
+      for (const char* status : {"414", "500", "default"}) EXPECT_TRUE(rs.contains(status)) << where << " " << status;
+      EXPECT_EQ(rs.value("default", json::object()).value("$ref", ""), "#/components/responses/Problem") << where;
+      EXPECT_EQ(op.value("parameters", json::array()), json::parse(R"([{"$ref": "#/components/parameters/X-Request-Id"}])")) << where;
+      for (auto& [status, r] : rs.items()) {
+        EXPECT_TRUE(resolve(r).at("headers").contains("X-Request-Id")) << where << " " << status;
+        // HEAD and OPTIONS answers of their own have no body (shared refusals are described once).
+        if ((method == "head" || method == "options") && !r.contains("$ref")) {
+          EXPECT_FALSE(r.contains("content")) << where << " " << status;
+        }
+      }
+      if (method == "options") {
+        EXPECT_TRUE(rs.at("204").at("headers").contains("Allow")) << where;
+      }
+      if (method == "head") {
+        std::set<std::string> get_statuses, head_statuses;
+        for (auto& [status, r] : item.at("get").at("responses").items()) get_statuses.insert(status);
+        for (auto& [status, r] : rs.items()) head_statuses.insert(status);
+        EXPECT_EQ(head_statuses, get_statuses) << where;
+      }
+    }
+  }
+  const json& id = doc.at("components").at("parameters").at("X-Request-Id");
+  EXPECT_EQ(id.at("in"), "header");
+  EXPECT_EQ(id.at("schema").at("maxLength").get<std::size_t>(), kMaxRequestIdLength);
+}
+
+// Conditional keywords vanish in generated clients (openapi-typescript, hey-api and orval type them as
+// unknown): the document states its rules as oneOf/anyOf variants instead.
+TEST_F(OpenApi, StatesItsRulesAsVariantsNotConditions) {
+  std::vector<std::string> found;
+  const auto walk = [&](const json& s, const std::string& where, const auto& self) -> void {
+    if (s.is_array()) {
+      for (std::size_t i = 0; i < s.size(); ++i) self(s[i], where + "/" + std::to_string(i), self);
+      return;
+    }
+    if (!s.is_object()) return;
+    for (auto& [k, v] : s.items()) {
+      if (k == "if" || k == "then" || k == "else" || k == "dependentSchemas" || k == "dependentRequired") found.push_back(where + "/" + k);
+      if (k != "examples" && k != "example") self(v, where + "/" + k, self);
+    }
+  };
+  walk(doc.at("components").at("schemas"), "#/components/schemas", walk);
+  EXPECT_TRUE(found.empty()) << ::testing::PrintToString(found);
+}
+
+// A discriminator maps each value of its property to the variant whose property is that value, and
+// names every variant of its oneOf.
+TEST_F(OpenApi, DiscriminatorsMapEveryVariantByItsTag) {
+  int count = 0;
+  for (auto& [name, s] : doc.at("components").at("schemas").items()) {
+    if (!s.contains("discriminator")) continue;
+    ++count;
+    const std::string tag = s.at("discriminator").at("propertyName");
+    std::set<std::string> mapped, listed;
+    for (auto& [value, ref] : s.at("discriminator").at("mapping").items()) {
+      mapped.insert(ref.get<std::string>());
+      const json& variant = schema(ref.get<std::string>().substr(std::string("#/components/schemas/").size()));
+      EXPECT_EQ(variant.at("properties").at(tag).at("const"), value) << name << " " << value;
+      EXPECT_TRUE(prop(name, tag).at("enum").get<std::vector<std::string>>().size() >= s.at("discriminator").at("mapping").size()) << name;
+    }
+    for (const json& v : s.at("oneOf")) listed.insert(v.at("$ref").get<std::string>());
+    EXPECT_EQ(mapped, listed) << name;
+  }
+  EXPECT_GE(count, 6);  // references, controllers, estimators and their settings, sliding-mode settings
+}
+
+// Schema names must not collide with the names generators derive from operation ids (hey-api:
+// PlanData, PlanResponse, PlanResponses, PlanError, PlanErrors; orval: PlanBody, PlanParams, PlanResult,
+// PlanMutationResult, ...): a collision renames one of them (hey-api emitted PlanResponse2).
+TEST_F(OpenApi, SchemaNamesDoNotCollideWithGeneratedNames) {
+  std::vector<std::string> collisions;
+  const json& schemas = doc.at("components").at("schemas");
+  for (auto& [path, item] : doc.at("paths").items()) {
+    for (auto& [method, op] : item.items()) {
+      std::string id = op.at("operationId");
+      id[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(id[0])));
+      for (const char* suffix : {"Data", "Response", "Responses", "Error", "Errors", "Body", "Params", "Result",
+                                 "MutationResult", "MutationBody", "MutationError", "QueryResult", "QueryError"}) {
+        if (schemas.contains(id + suffix)) collisions.push_back(id + suffix);
+      }
+    }
+  }
+  for (auto& [name, s] : schemas.items()) {
+    for (const std::string suffix : {"Response", "Responses", "Data", "Body", "Params", "Result"}) {
+      if (name.size() > suffix.size() && name.ends_with(suffix)) collisions.push_back(name);
+    }
+  }
+  EXPECT_TRUE(collisions.empty()) << ::testing::PrintToString(collisions);
 }
 
 }  // namespace

@@ -3,8 +3,9 @@
 //   - starts the heave binary on an ephemeral port of 127.0.0.1 (its JSON startup line names the port),
 //   - sends every request example of the document, the refusals every POST operation shares (400,
 //     413, 415, 422, 405 for GET), and a list of cases for the limits and the other endpoints, plus
-//     the transport's own refusals (404, 405): documenting a new POST endpoint with an example
-//     covers it,
+//     the transport's own refusals (404, 405) and, on every path, OPTIONS (204 with the documented
+//     methods in Allow), HEAD (GET's headers, no body), a method it does not answer (405, Allow) and
+//     a request line over 8 KiB (414): documenting a new POST endpoint with an example covers it,
 //   - validates each response body against the schema of its operation, status and media type (or
 //     the Problem schema for paths and methods the document has no operation for), and each
 //     X-Request-Id header against its pattern,
@@ -17,8 +18,9 @@
 //   - replays what a simulation answer says replays it: the Monte-Carlo's worst.replay and a simulate
 //     request's settings merged into its mission fields, POSTed to /api/v1/simulate, give the same
 //     metrics bit for bit,
-//   - fails if a documented (operation, status) pair was never produced or a produced status is not
-//     documented, validates the document's own examples, then stops the server with SIGTERM
+//   - fails if a documented (operation, status) pair was never produced (but 500, which no request
+//     should cause, and default, the statuses a healthy server is not provoked into) or a produced
+//     status is not documented explicitly, validates the document's own examples, then stops the server with SIGTERM
 //     (checking readiness turns 503 while it drains) and requires exit status 0.
 // tools/openapi/refresh-examples.py rewrites the examples from the binary when the answers change.
 // Usage: node validate-responses.mjs [path/to/heave]   (default: ../../build/server/heave)
@@ -37,6 +39,9 @@ const doc = JSON.parse(readFileSync(resolve(here, '../../api/openapi.json'), 'ut
 const ajv = new Ajv2020({ allErrors: true, strict: true });
 addFormats(ajv);
 ajv.addKeyword('components'); // the document's root holds the schemas under components/schemas
+// An annotation for generated clients: the oneOf beside it does the validating. (Its tag may be absent
+// in a request where the tag has a default, which ajv's own discriminator mode would refuse.)
+ajv.addKeyword('discriminator');
 const DOC_ID = 'heave:openapi';
 ajv.addSchema({ $id: DOC_ID, components: { schemas: doc.components.schemas } });
 const compiled = new Map();
@@ -259,6 +264,19 @@ cases.push(
   { name: 'POST on a GET route', method: 'POST', path: '/api/v1/vehicles', ...json({}), status: 405 },
   { name: 'client request id', method: 'GET', path: '/healthz', headers: { 'X-Request-Id': 'planner-7:run.3' }, status: 200, requestId: 'planner-7:run.3' },
 );
+// Every path: OPTIONS (204, Allow: the documented methods), HEAD on the GET paths (the headers of GET,
+// no body), a method it does not answer (405, Allow), and a request line over 8 KiB (414), on every
+// documented method.
+const allowOf = (item) => Object.keys(item).map((m) => m.toUpperCase()).join(', ');
+for (const [path, item] of Object.entries(doc.paths)) {
+  cases.push({ name: 'OPTIONS', method: 'OPTIONS', path, status: 204, allow: allowOf(item) });
+  if (item.get) cases.push({ name: 'HEAD', method: 'HEAD', path, status: 200 });
+  cases.push({ name: 'PATCH (not answered)', method: 'PATCH', path, ...json({}), status: 405, allow: allowOf(item) });
+  for (const method of Object.keys(item)) {
+    const body = method === 'post' ? json(plan) : {};
+    cases.push({ name: 'URI over 8 KiB', method: method.toUpperCase(), path, query: `?q=${'a'.repeat(9000)}`, ...body, status: 414 });
+  }
+}
 
 // What a simulation answer says reproduces it: POSTed to /api/v1/simulate, the same metrics.
 const MISSION_FIELDS = ['vehicle', 'thrust', 'start', 'target_depth_m', 'legs', 'max_speed_m_s', 'arrive_by_s', 'reference'];
@@ -280,7 +298,7 @@ async function run(base, c) {
   if (c.type) headers['Content-Type'] = c.type;
   const init = { method: c.method, headers };
   if (c.body !== undefined) init.body = c.type === null ? Buffer.from(c.body) : c.body;
-  const res = await fetch(base + c.path, init);
+  const res = await fetch(base + c.path + (c.query ?? ''), init);
   const text = await res.text();
   const what = `${c.name} (${c.method} ${c.path} -> ${res.status})`;
   check(res.status === c.status, `${what}: expected status ${c.status}${res.status === 422 ? `: ${text.slice(0, 300)}` : ''}`);
@@ -288,6 +306,7 @@ async function run(base, c) {
   const id = res.headers.get('x-request-id');
   validate(doc.components.headers['X-Request-Id'].schema, id ?? '', `${what}: X-Request-Id header`);
   if (c.requestId) check(id === c.requestId, `${what}: X-Request-Id not echoed`);
+  if (c.allow) check(res.headers.get('allow') === c.allow, `${what}: Allow ${res.headers.get('allow')}, the document says ${c.allow}`);
 
   const method = c.method.toLowerCase();
   const operation = doc.paths[c.path]?.[method];
@@ -300,6 +319,10 @@ async function run(base, c) {
       return;
     }
     produced.add(`${method} ${c.path} ${res.status}`);
+    if (!response.content || c.method === 'HEAD') { // HEAD: the headers of GET, never a body
+      check(text === '', `${what}: a body although the document gives this answer none`);
+      return;
+    }
     schema = response.content?.[type]?.schema;
     check(schema !== undefined, `${what}: media type ${type} is not documented`);
     // The request schema against the server: what it answers is valid, what the case says the schema
@@ -322,7 +345,13 @@ async function run(base, c) {
     schema = { $ref: '#/components/schemas/Problem' };
   }
   if (!schema) return;
-  const body = type.endsWith('json') ? JSON.parse(text) : text;
+  let body;
+  try {
+    body = type.endsWith("json") ? JSON.parse(text) : text;
+  } catch {
+    check(false, `${what}: the body is not JSON: ${text.slice(0, 100)}`);
+    return;
+  }
   validate(schema, body, `${what}: response body`);
   if (type === 'application/problem+json') check(body.status === res.status, `${what}: problem status ${body.status}`);
   if (c.error) {
@@ -379,6 +408,9 @@ async function main() {
       for (const [method, op] of Object.entries(item)) {
         for (const status of Object.keys(op.responses)) {
           if (status === '503') continue; // checked below, while draining
+          // default: what no case can provoke from a healthy server (431, 503 when saturated, ...);
+          // 500: the answer to a handler's exception, which no request should ever cause.
+          if (status === 'default' || status === '500') continue;
           check(produced.has(`${method} ${path} ${status}`), `no case produced ${status} for ${method} ${path}`);
         }
       }
