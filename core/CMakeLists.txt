@@ -2,11 +2,14 @@ add_library(heave_core
   src/arc.cpp
   src/approach.cpp
   src/arrive_by.cpp
+  src/baselines.cpp
   src/disturbance.cpp
   src/feasibility.cpp
+  src/guarantee_report.cpp
   src/metrics.cpp
   src/model.cpp
   src/monte_carlo.cpp
+  src/monte_carlo_batch.cpp
   src/pid.cpp
   src/plan.cpp
   src/presets.cpp
@@ -18,6 +21,7 @@ add_library(heave_core
   src/simulation.cpp
   src/simulation_config.cpp
   src/sliding_mode.cpp
+  src/tracking_comparison.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(heave_core PUBLIC Threads::Threads)

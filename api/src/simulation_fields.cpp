@@ -63,6 +63,7 @@ constexpr std::array kPointers{
     Mapping{"series_points", "/series_points"},
     Mapping{"runs", "/monte_carlo/runs"},
     Mapping{"threads", "/monte_carlo"},
+    Mapping{"lanes", "/monte_carlo"},
     Mapping{"sampling", "/monte_carlo/sampling"},
     Mapping{"worst_by", "/monte_carlo/worst_by"},
     Mapping{"spread", "/monte_carlo/spread"},

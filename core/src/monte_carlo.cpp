@@ -10,6 +10,8 @@
 
 #include "heave/limits.hpp"
 #include "heave/random.hpp"
+#include "monte_carlo_batch.hpp"
+#include "reference_table.hpp"
 
 namespace heave {
 namespace {
@@ -53,6 +55,9 @@ ConfigCheck validate(const Reference& reference, const MonteCarloConfig& c) {
   const SimulationLimits& lim = kSimulationLimits;
   if (!(c.runs >= 1 && c.runs <= lim.max_monte_carlo_runs)) return fail(ReturnCode::RunsOutOfRange, "runs");
   if (!(c.threads >= 0 && c.threads <= lim.max_threads)) return fail(ReturnCode::ThreadsOutOfRange, "threads");
+  if (!(c.lanes == 0 || c.lanes == 1 || c.lanes == 2 || c.lanes == 4 || c.lanes == 8)) {
+    return fail(ReturnCode::ThreadsOutOfRange, "lanes");
+  }
   if (!(c.band_points >= 0 && c.band_points <= lim.max_band_points &&
         static_cast<double>(c.band_points) * static_cast<double>(c.runs) <= static_cast<double>(lim.max_band_samples))) {
     return fail(ReturnCode::BandsOutOfRange, "band_points");
@@ -134,38 +139,48 @@ MonteCarloResult run_monte_carlo(const Reference& reference, const MonteCarloCon
   out.runs.resize(n);
   std::vector<SlidingModeReport> reports(n);
   std::vector<ReturnCode> codes(n, ReturnCode::Ok);
+  const SimulationGrid g = grid(reference, config.base);
   // Band samples of run i at band time j for quantity q at (q * band_count + j) * n + i: each time's
   // values over the runs are contiguous for the percentiles.
-  const auto band_count = static_cast<std::size_t>(series_size(grid(reference, config.base), config.band_points));
+  const auto band_count = static_cast<std::size_t>(series_size(g, config.band_points));
   std::vector<double> band_values(3 * band_count * n);
   out.bands.time.resize(band_count);
+  // The reference on the plant-step grid, shared by every run (closed_loop.hpp), when it fits.
+  const ReferenceTable table = config.base.sync_to_reference || g.plant_steps > kReferenceTableSteps
+                                   ? ReferenceTable()
+                                   : ReferenceTable(reference, config.base, g);
+  const int lanes = config.lanes > 0 ? config.lanes : kDefaultLanes;
+  const auto batch = static_cast<std::size_t>(lanes);
+  // Run i's results, from its lane's.
+  const auto store = [&](std::size_t i, const SimulationResult& r) {
+    if (r.ok() && r.series.size() == band_count) {
+      const std::vector<double>* columns[3] = {&r.series.depth, &r.series.error, &r.series.thrust_applied};
+      for (std::size_t q = 0; q < 3; ++q) {
+        for (std::size_t j = 0; j < band_count; ++j) band_values[(q * band_count + j) * n + i] = (*columns[q])[j];
+      }
+      if (i == 0) std::copy(r.series.time.begin(), r.series.time.end(), out.bands.time.begin());
+    } else if (r.ok()) {
+      codes[i] = ReturnCode::BandsOutOfRange;  // not reached: series_size() is the series' length
+    }
+    MonteCarloRun& run = out.runs[i];
+    run.inputs = run_inputs(config, static_cast<std::int64_t>(i));
+    run.metrics = r.metrics;
+    run.bound_held = r.sliding_mode.valid && r.sliding_mode.bound_held;
+    run.guarantee_applies = r.sliding_mode.valid && r.sliding_mode.guarantee_applies;
+    reports[i] = r.sliding_mode;
+    if (codes[i] == ReturnCode::Ok) codes[i] = r.code;
+  };
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
-    for (std::size_t i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
-      const auto index = static_cast<std::int64_t>(i);
-      SimulationConfig c = run_config(config, index);
-      c.series_points = config.band_points;  // metrics do not depend on it
-      const SimulationResult r = simulate(reference, c);
-      if (r.ok() && r.series.size() == band_count) {
-        const std::vector<double>* columns[3] = {&r.series.depth, &r.series.error, &r.series.thrust_applied};
-        for (std::size_t q = 0; q < 3; ++q) {
-          for (std::size_t j = 0; j < band_count; ++j) band_values[(q * band_count + j) * n + i] = (*columns[q])[j];
-        }
-        if (i == 0) std::copy(r.series.time.begin(), r.series.time.end(), out.bands.time.begin());
-      } else if (r.ok()) {
-        codes[i] = ReturnCode::BandsOutOfRange;  // not reached: series_size() is the series' length
-      }
-      MonteCarloRun& run = out.runs[i];
-      run.inputs = run_inputs(config, index);
-      run.metrics = r.metrics;
-      run.bound_held = r.sliding_mode.valid && r.sliding_mode.bound_held;
-      run.guarantee_applies = r.sliding_mode.valid && r.sliding_mode.guarantee_applies;
-      reports[i] = r.sliding_mode;
-      if (codes[i] == ReturnCode::Ok) codes[i] = r.code;
+    for (std::size_t i = next.fetch_add(batch); i < n; i = next.fetch_add(batch)) {
+      fly_batch(reference, config, g, table, lanes, static_cast<std::int64_t>(i),
+                static_cast<std::int64_t>(std::min(batch, n - i)),
+                [&](std::int64_t index, const SimulationResult& r) { store(static_cast<std::size_t>(index), r); });
     }
   };
   unsigned wanted = config.threads > 0 ? static_cast<unsigned>(config.threads) : std::thread::hardware_concurrency();
-  wanted = std::clamp<unsigned>(wanted, 1u, static_cast<unsigned>(std::min<std::size_t>(n, 1u << 16)));
+  const std::size_t batches = (n + batch - 1) / batch;
+  wanted = std::clamp<unsigned>(wanted, 1u, static_cast<unsigned>(std::min<std::size_t>(batches, 1u << 16)));
   std::vector<std::thread> workers;
   workers.reserve(wanted - 1);
   for (unsigned t = 1; t < wanted; ++t) {

@@ -1,80 +1,20 @@
-// References and the fastest baselines; the derivations are in heave/reference.hpp.
+// References: evaluation, events, peaks and feedforward ranges; the derivations are in heave/reference.hpp.
 #include "heave/reference.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "extremum.hpp"
 #include "heave/limits.hpp"
-#include "heave/planner.hpp"
+#include "reference_shapes.hpp"
 
 namespace heave {
 namespace {
 
-// Quintic p(s) = 10 s^3 - 15 s^4 + 6 s^5 and its derivatives.
-double q0(double s) { return s * s * s * (10.0 + s * (-15.0 + 6.0 * s)); }
-double q1(double s) { return 30.0 * s * s * (1.0 - s) * (1.0 - s); }
-double q2(double s) { return 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s); }
-
-// The filtered step's range in x = w t beyond which every term is below 1e-15 of its scale.
-constexpr double kFilterSpan = 40.0;
-
-// The maximum of f on [lo, hi]: the best of `samples` + 1 equally spaced points, then golden-section
-// refinement on the two intervals around it. Exact to rounding for a function with fewer critical
-// points than samples, and never below the best sample.
-template <class F>
-double maximum(F&& f, double lo, double hi, int samples = 2048) {
-  int best_i = 0;
-  double best = f(lo);
-  for (int i = 1; i <= samples; ++i) {
-    const double v = f(lo + (hi - lo) * i / samples);
-    if (v > best) {
-      best = v;
-      best_i = i;
-    }
-  }
-  double a = lo + (hi - lo) * std::max(0, best_i - 1) / samples;
-  double b = lo + (hi - lo) * std::min(samples, best_i + 1) / samples;
-  constexpr double kInvPhi = 0.6180339887498949;
-  double c = b - kInvPhi * (b - a), d = a + kInvPhi * (b - a);
-  double fc = f(c), fd = f(d);
-  for (int it = 0; it < 200 && b - a > 1e-15 * (1.0 + std::abs(a) + std::abs(b)); ++it) {
-    if (fc > fd) {
-      b = d;
-      d = c;
-      fd = fc;
-      c = b - kInvPhi * (b - a);
-      fc = f(c);
-    } else {
-      a = c;
-      c = d;
-      fc = fd;
-      d = a + kInvPhi * (b - a);
-      fd = f(d);
-    }
-  }
-  return std::max({best, fc, fd});
-}
-
-template <class F>
-double minimum(F&& f, double lo, double hi) {
-  return -maximum([&](double x) { return -f(x); }, lo, hi);
-}
-
-// Net forces of a rest-to-rest travel of sign `dir`: along it and against it [N].
-struct Forces {
-  double accelerate, brake;
-};
-Forces forces(const HeaveModel& m, const ThrustLimits& t, double dir) {
-  const double f2 = t.max - m.net_buoyancy, f1 = m.net_buoyancy - t.min;
-  return dir > 0 ? Forces{f2, f1} : Forces{f1, f2};
-}
-
-ReturnCode check_design(const HeaveModel& model, const ThrustLimits& thrust, double z0, double ze) {
-  if (const ReturnCode c = validate(model, thrust); c != ReturnCode::Ok) return c;
-  if (!std::isfinite(z0) || !std::isfinite(ze)) return ReturnCode::NonFiniteInput;
-  if (std::abs(z0) > kValidRange.depth || std::abs(ze) > kValidRange.depth) return ReturnCode::DepthOutOfRange;
-  return ReturnCode::Ok;
-}
+using shapes::kFilterSpan;
+using shapes::q0;
+using shapes::q1;
+using shapes::q2;
 
 // Along the arcs of a plan, |z''| and z'^2 (and z'|z'|) are affine in the squared speed ratio, which is
 // monotone over each arc: every extremum of a combination of them is at a phase end. `each` sees the
@@ -317,69 +257,6 @@ ThrustLimits Reference::feedforward_range(const HeaveModel& m) const {
     }
     default: return {m.net_buoyancy, m.net_buoyancy};
   }
-}
-
-QuinticDesign fastest_quintic(const HeaveModel& model, const ThrustLimits& thrust, double z0, double ze) {
-  QuinticDesign out;
-  out.code = check_design(model, thrust, z0, ze);
-  if (out.code != ReturnCode::Ok) return out;
-  out.reference = {z0, ze, 0.0};
-  const double d = std::abs(ze - z0);
-  if (d == 0) return out;
-  const Forces f = forces(model, thrust, ze > z0 ? 1.0 : -1.0);
-  // Along the travel: g > 0 accelerates (needs f.accelerate), g < 0 brakes (needs f.brake).
-  const auto g = [&](double s) { return model.inertia * q2(s) + model.drag * d * q1(s) * q1(s); };
-  const double g_max = maximum(g, 0.0, 1.0), g_min = minimum(g, 0.0, 1.0);
-  out.reference.duration = std::sqrt(d * std::max(g_max / f.accelerate, -g_min / f.brake));
-  if (!(out.reference.duration <= kValidRange.duration)) out.code = ReturnCode::DurationTooLong;
-  return out;
-}
-
-FilteredStepDesign fastest_filtered_step(const HeaveModel& model, const ThrustLimits& thrust, double z0, double ze,
-                                         double tolerance) {
-  FilteredStepDesign out;
-  out.code = check_design(model, thrust, z0, ze);
-  if (out.code != ReturnCode::Ok) return out;
-  if (!std::isfinite(tolerance)) {
-    out.code = ReturnCode::NonFiniteInput;
-    return out;
-  }
-  if (!(tolerance > 0 && tolerance <= kValidRange.depth)) {
-    out.code = ReturnCode::ToleranceOutOfRange;
-    return out;
-  }
-  out.reference = {z0, ze, 0.0, 0.0};
-  const double d = std::abs(ze - z0);
-  if (d == 0) return out;
-  const Forces f = forces(model, thrust, ze > z0 ? 1.0 : -1.0);
-  const auto h = [&](double x) {
-    const double e = std::exp(-x);
-    return model.inertia * (1.0 - x) * e + model.drag * d * x * x * e * e;
-  };
-  const double h_max = maximum(h, 0.0, kFilterSpan), h_min = minimum(h, 0.0, kFilterSpan);
-  const double w2 = std::min(f.accelerate / (d * h_max), f.brake / (d * -h_min));
-  out.reference.natural_frequency = std::sqrt(w2);
-  out.reference.duration = FilteredStepReference::settling_time(d, out.reference.natural_frequency, tolerance);
-  if (!(out.reference.duration <= kValidRange.duration)) out.code = ReturnCode::DurationTooLong;
-  return out;
-}
-
-BaselineComparison compare_baselines(const HeaveModel& model, const ThrustLimits& thrust, double z0, double ze,
-                                     double tolerance) {
-  BaselineComparison out;
-  const PlanResult plan = TimeOptimalPlanner(model, Constraints{thrust}).plan({z0, 0.0}, ze);
-  const QuinticDesign q = fastest_quintic(model, thrust, z0, ze);
-  const FilteredStepDesign f = fastest_filtered_step(model, thrust, z0, ze, tolerance);
-  for (const ReturnCode c : {plan.code, q.code, f.code}) {
-    if (c != ReturnCode::Ok) {
-      out.code = c;
-      return out;
-    }
-  }
-  out.time_optimal = plan.plan.duration();
-  out.quintic = q.reference.duration;
-  out.filtered_step = f.reference.duration;
-  return out;
 }
 
 }  // namespace heave

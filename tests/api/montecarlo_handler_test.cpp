@@ -51,7 +51,7 @@ TEST(MonteCarloHandler, AnswerEqualsRunMonteCarloBitForBit) {
   mc.spread = {0.2, 0.25, 2.0};
   mc.threads = 1;
   const MonteCarloResult r = run_monte_carlo(Reference(test::remus_plan(2.0, 20.0)), mc);
-  ASSERT_TRUE(r.ok());
+  ASSERT_TRUE(r.ok()) << static_cast<int>(r.code) << " " << r.field;
   EXPECT_EQ(res["runs"], 24);
   EXPECT_EQ(res["arrived"], r.arrived);
   EXPECT_EQ(res["saturated"], r.saturated);

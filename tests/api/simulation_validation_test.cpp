@@ -147,7 +147,7 @@ std::string slurp(const std::string& path) {
 TEST(SimulationFields, EveryCoreConfigCheckFieldHasAPointer) {
   std::set<std::string> names;
   const std::regex literal(R"re((?:fail|check_model)\([^;]*?"([a-z_.]+)"\))re");
-  for (const char* file : {"simulation_config.cpp", "monte_carlo.cpp", "simulation.cpp"}) {
+  for (const char* file : {"simulation_config.cpp", "monte_carlo.cpp", "simulation.cpp", "tracking_comparison.cpp"}) {
     const std::string src = slurp(std::string(HEAVE_SOURCE_DIR) + "/core/src/" + file);
     ASSERT_FALSE(src.empty()) << file;
     for (auto it = std::sregex_iterator(src.begin(), src.end(), literal); it != std::sregex_iterator(); ++it) {

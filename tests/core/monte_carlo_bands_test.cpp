@@ -41,18 +41,19 @@ const std::vector<double>& column(const TimeSeries& s, int q) {
   return q == 0 ? s.depth : q == 1 ? s.error : s.thrust_applied;
 }
 
-TEST(MonteCarloBands, BitIdenticalOnOneTwoAndThreeThreads) {
+TEST(MonteCarloBands, BitIdenticalOnOneTwoAndThreeThreadsAndAnyLaneWidth) {
   const Reference ref(test::remus_plan(2.0, 20.0));
   MonteCarloConfig mc = band_config(13, 60);
   mc.threads = 1;
   const MonteCarloResult one = run_monte_carlo(ref, mc);
   ASSERT_TRUE(one.ok()) << message(one.code) << " " << one.field;
   ASSERT_EQ(one.bands.size(), 60u);
-  for (const int threads : {2, 3}) {
+  for (const auto& [threads, lanes] : {std::pair{2, 1}, {3, 2}, {1, 4}, {2, 8}}) {
     mc.threads = threads;
+    mc.lanes = lanes;
     const MonteCarloResult other = run_monte_carlo(ref, mc);
     ASSERT_TRUE(other.ok());
-    EXPECT_EQ(other.threads, threads);
+    EXPECT_EQ(other.threads, std::min(threads, (13 + lanes - 1) / lanes));
     EXPECT_EQ(other.bands.time, one.bands.time);
     for (int q = 0; q < 3; ++q) {
       EXPECT_EQ(band(other.bands, q).p5, band(one.bands, q).p5) << q;

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 #include <vector>
 
 #include "heave/monte_carlo.hpp"
 #include "heave/random.hpp"
+#include "heave/schedule.hpp"
 #include "simulation_cases.hpp"
 
 namespace heave {
@@ -51,20 +53,28 @@ void expect_same(const MonteCarloResult& a, const MonteCarloResult& b) {
   EXPECT_EQ(a.arrived, b.arrived);
 }
 
-TEST(MonteCarlo, TheSameSeedGivesTheSameNumbersOnOneTwoAndFourThreads) {
+TEST(MonteCarlo, TheSameSeedGivesTheSameNumbersOnAnyThreadCountAndLaneWidth) {
   const Reference ref(test::remus_plan(2.0, 20.0));
   MonteCarloConfig mc = small_config(24);
   mc.threads = 1;
+  mc.lanes = 1;
   const MonteCarloResult one = run_monte_carlo(ref, mc);
   ASSERT_TRUE(one.ok()) << message(one.code) << " " << one.field;
   EXPECT_EQ(one.threads, 1);
-  mc.threads = 2;
-  const MonteCarloResult two = run_monte_carlo(ref, mc);
-  mc.threads = 4;
-  const MonteCarloResult four = run_monte_carlo(ref, mc);
-  EXPECT_EQ(four.threads, 4);
-  expect_same(one, two);
-  expect_same(one, four);
+  for (const int lanes : {1, 2, 4, 8}) {
+    for (const int threads : {1, 2, 4}) {
+      mc.lanes = lanes;
+      mc.threads = threads;
+      const MonteCarloResult other = run_monte_carlo(ref, mc);
+      ASSERT_TRUE(other.ok());
+      // A thread takes a batch of `lanes` runs at a time: no more threads than batches.
+      EXPECT_EQ(other.threads, std::min(threads, (24 + lanes - 1) / lanes)) << lanes << " lanes";
+      SCOPED_TRACE(std::to_string(lanes) + " lanes, " + std::to_string(threads) + " threads");
+      expect_same(one, other);
+    }
+  }
+  mc.lanes = 0;
+  mc.threads = 1;
   // Another seed, other numbers.
   mc.seed = 2025;
   const MonteCarloResult other = run_monte_carlo(ref, mc);
@@ -88,6 +98,64 @@ TEST(MonteCarlo, TheWorstRunAndAnyOtherReplayExactlyFromTheirInputs) {
   for (const MonteCarloRun& run : r.runs) EXPECT_LE(run.metrics.max_error, r.worst.metrics.max_error);
   for (std::int64_t i : {0, 5, 15}) {
     test::expect_same_metrics(simulate(ref, run_config(mc, i)).metrics, r.runs[static_cast<std::size_t>(i)].metrics);
+  }
+}
+
+// The lanes of a batch (closed_loop.hpp) fly every run exactly as simulate() does, whatever else the
+// configuration holds: a lagged and rate-limited thruster, a buoyancy ramp, sampling every other tick,
+// ticks synchronised with the plan's switches (split holds), a PID, open-loop feedforward, a schedule.
+TEST(MonteCarlo, EveryRunOfABatchIsItsOwnSimulationBitForBit) {
+  struct Case {
+    const char* name;
+    std::function<void(MonteCarloConfig&)> change;
+    bool schedule = false;
+  };
+  const std::vector<Case> cases = {
+      {"default", [](MonteCarloConfig&) {}},
+      {"lagged_rate_limited_thruster_and_ramp",
+       [](MonteCarloConfig& mc) {
+         mc.base.actuator.time_constant = 0.05;
+         mc.base.actuator.rate_limit = 300;
+         mc.base.disturbance.buoyancy_loss = 1.5;
+         mc.base.disturbance.ramp_start = 1;
+         mc.base.disturbance.ramp_end = 4;
+       }},
+      {"sensor_every_other_tick",
+       [](MonteCarloConfig& mc) {
+         mc.base.sensor.rate = 50;
+         mc.base.estimator.kind = VelocityEstimator::Kind::DifferenceFilter;
+       }},
+      {"synchronised_ticks", [](MonteCarloConfig& mc) { mc.base.sync_to_reference = true; }},
+      {"constant_force_fast_path",
+       [](MonteCarloConfig& mc) {
+         mc.base.disturbance = {};
+         mc.base.disturbance.constant = 0.7;
+       }},
+      {"pid", [](MonteCarloConfig& mc) { mc.base.controller = ControllerKind::Pid; }},
+      {"feedforward", [](MonteCarloConfig& mc) { mc.base.controller = ControllerKind::Feedforward; }},
+      {"schedule", [](MonteCarloConfig&) {}, true},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    MonteCarloConfig mc = small_config(11);  // one full batch of 8 and one of 3
+    mc.band_points = 7;
+    c.change(mc);
+    mc.base.pid = PidController::Config::tuned(kRemusModel, 1.0);
+    const Leg legs[] = {{1.5, 1.0}, {0.5, 0.0}};
+    const Reference ref = c.schedule ? Reference(plan_schedule(TimeOptimalPlanner(kRemusModel, Constraints{{-20, 20}}),
+                                                               {0, 0}, legs).schedule)
+                                     : Reference(test::remus_plan(2.0, 20.0));
+    const MonteCarloResult r = run_monte_carlo(ref, mc);
+    ASSERT_TRUE(r.ok()) << message(r.code) << " " << r.field;
+    for (std::int64_t i = 0; i < mc.runs; ++i) {
+      SimulationConfig one = run_config(mc, i);
+      one.series_points = mc.band_points;
+      const SimulationResult s = simulate(ref, one);
+      ASSERT_TRUE(s.ok());
+      test::expect_same_metrics(s.metrics, r.runs[static_cast<std::size_t>(i)].metrics);
+      EXPECT_EQ(s.sliding_mode.guarantee_applies, r.runs[static_cast<std::size_t>(i)].guarantee_applies);
+      EXPECT_EQ(s.sliding_mode.bound_held, r.runs[static_cast<std::size_t>(i)].bound_held);
+    }
   }
 }
 

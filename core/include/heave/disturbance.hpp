@@ -81,6 +81,9 @@ class DisturbanceModel {
   bool oscillates() const { return count_ > 0; }
 
  private:
+  template <int W>
+  friend class DisturbanceLanes;  // the simulator's lanes (core/src/disturbance_lanes.hpp)
+
   double smooth(double t) const {
     if (config_.buoyancy_loss == 0) return config_.constant;
     double ramp;

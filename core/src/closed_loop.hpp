@@ -1,0 +1,325 @@
+#pragma once
+// The closed loop: the controller's ticks and the plant's integration over the holds, for W runs in
+// lock-step (lanes.hpp); simulate() is W = 1, a Monte-Carlo batch W > 1. The model and the order of
+// events are in heave/simulation.hpp; the metrics and the series it feeds are metrics_accumulator.hpp
+// and series_recorder.hpp.
+//
+// The lanes share what a Monte-Carlo does not vary: the reference, the grid, the controller's, the
+// thruster's, the estimator's and the metrics' settings, the disturbance's constant and ramp. They
+// differ in the truth (a, b, N), the sinusoids' phases and frequencies and the noise seed. Per lane every
+// operation is the single run's, in the same order (no fused multiply-add: the project compiles in ISO
+// mode, -ffp-contract=off), so lane l's numbers are bit for bit those of simulate() on its config.
+//
+// A Monte-Carlo also shares the reference's values on the plant-step grid between all its runs
+// (ReferenceTable): a plan costs a tanh, an expm1 and a log per step, which every run would repeat.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "disturbance_lanes.hpp"
+#include "guarantee_report.hpp"
+#include "heave/simulation.hpp"
+#include "lanes.hpp"
+#include "metrics_accumulator.hpp"
+#include "reference_table.hpp"
+#include "rk4.hpp"
+#include "series_recorder.hpp"
+
+namespace heave {
+
+template <class Controller, int W>
+class Loop {
+ public:
+  // `configs[l]` lane l's configuration (equal to configs[0] outside what a Monte-Carlo varies),
+  // `controllers[l]` its controller, `out[l]` its result (grid set); `table` empty or the reference
+  // on this grid.
+  Loop(const Reference& reference, const std::array<const SimulationConfig*, W>& configs, const SimulationGrid& grid,
+       const std::array<Controller*, W>& controllers, const std::array<SimulationResult*, W>& out,
+       const ReferenceTable& table)
+      : ref_(reference),
+        cfg_(*configs[0]),
+        grid_(grid),
+        ctl_(controllers),
+        out_(out),
+        table_(table),
+        clock_(cfg_, grid),
+        metrics_(reference, cfg_, grid),
+        series_(grid, cfg_.series_points),
+        thruster_(cfg_.actuator),
+        models_(make_models(configs)),
+        disturbance_(pointers(models_)) {
+    for (int l = 0; l < W; ++l) {
+      const SimulationConfig& c = *configs[l];
+      sensor_[l] = DepthSensor(c.sensor);
+      estimator_[l] = VelocityEstimator(c.estimator, c.nominal,
+                                        grid.controller_period * static_cast<double>(grid.ticks_per_sample));
+      inv_a_[l] = 1.0 / c.plant.inertia;
+      b_[l] = c.plant.drag;
+      n_[l] = c.plant.net_buoyancy;
+      series_.reserve(out[l]->series);
+    }
+    half_ = 0.5 * grid.plant_step;
+    decay_half_ = thruster_.decay(half_);
+    saturation_tolerance_ = 1e-9 * std::max(std::abs(cfg_.actuator.min), std::abs(cfg_.actuator.max));
+    constant_force_ = thruster_.ideal() && !disturbance_.oscillates() && cfg_.disturbance.buoyancy_loss == 0;
+    if (cfg_.sync_to_reference) reference.events(grid.horizon, events_);
+  }
+
+  void run() {
+    const SimulationGrid& g = grid_;
+    for (int l = 0; l < W; ++l) {
+      const SimulationConfig& c = cfg_;
+      if (c.start_at_reference) {
+        // Where the reference starts from (a step's z_d is already at its target at t = 0).
+        z_[l] = ref_.start_depth();
+        v_[l] = ref_.at(0.0).velocity;
+      } else {
+        z_[l] = c.initial.depth;
+        v_[l] = c.initial.velocity;
+      }
+      thrust_[l] = c.initial_thrust;
+      d_[l] = models_[l].at(0.0);
+    }
+    ref_now_ = observe(0.0, 0.0, z_, table_.empty() ? ref_.at(0.0) : table_.points[0]);
+
+    const double period = g.controller_period;
+    const double eps = 1e-9 * period;
+    std::size_t next_event = 0;
+    for (std::int64_t k = 0; k < g.controller_ticks; ++k) {
+      const double t0 = clock_(k * g.steps_per_tick);
+      const bool last = k + 1 == g.controller_ticks;
+      const double t1 = last ? g.horizon : clock_((k + 1) * g.steps_per_tick);
+      if (k % DisturbanceModel::kReanchorTicks == 0) disturbance_.anchor(t0, half_);
+      const bool record_now = series_.due(k);
+      // A countdown rather than k % ticks_per_sample: no integer division per tick.
+      const bool sample_now = --until_sample_ == 0;
+      if (sample_now) until_sample_ = g.ticks_per_sample;
+      tick(t0, sample_now, record_now);
+      double start = t0;
+      bool split = false;
+      while (next_event < events_.size() && events_[next_event] < t1 - eps) {
+        const double te = events_[next_event++];
+        if (te <= start + eps) continue;
+        hold(start, te, false);
+        start = te;
+        split = true;
+        tick(start, g.ticks_per_sample == 1, false);
+      }
+      const bool regular = !split && std::abs((t1 - t0) - period) <= eps;
+      hold(start, t1, regular, k * g.steps_per_tick, last);
+    }
+    if (cfg_.series_points >= 2) record(g.horizon);
+    finish();
+  }
+
+  // For the sliding-mode report of lane l.
+  LoopFacts facts(int l) const {
+    return {first_sliding_[l], first_error_[l], gain_max_[l], any_saturated_[l], grid_.ticks_per_sample};
+  }
+
+ private:
+  static std::array<DisturbanceModel, W> make_models(const std::array<const SimulationConfig*, W>& configs) {
+    std::array<DisturbanceModel, W> m;
+    for (int l = 0; l < W; ++l) m[l] = DisturbanceModel(configs[l]->disturbance);
+    return m;
+  }
+  static std::array<const DisturbanceModel*, W> pointers(const std::array<DisturbanceModel, W>& models) {
+    std::array<const DisturbanceModel*, W> p;
+    for (int l = 0; l < W; ++l) p[l] = &models[l];
+    return p;
+  }
+
+  // The controllers' tick at time t: estimate, control, saturate. `sample`: a depth sample is due.
+  void tick(double t, bool sample, bool record_it) {
+    const bool first = ticks_ == 0;
+    const double dt = first ? 0.0 : t - last_tick_;
+    for (int l = 0; l < W; ++l) {
+      VelocityEstimator& est = estimator_[l];
+      if (!first) est.predict(dt, command_[l]);
+      if (sample) {
+        measured_[l] = sensor_[l].sample(z_[l]);
+        if (first) {
+          est.start(measured_[l], ref_now_.velocity);
+        } else {
+          est.correct(measured_[l], t - last_sample_);
+        }
+      }
+      est.set_true_velocity(v_[l]);
+
+      ControlInput in;
+      in.time = t;
+      in.dt = dt;
+      in.depth = est.depth();
+      in.velocity = est.velocity();
+      in.reference = ref_now_;
+      in.saturated = saturated_[l];
+      const ControlOutput o = ctl_[l]->update(in);
+      raw_[l] = o.thrust;
+      const double c = thruster_.saturate(raw_[l]);
+      // Clipped by more than rounding: a command designed at the limit itself is not "saturated".
+      saturated_[l] = std::abs(raw_[l] - c) > saturation_tolerance_;
+      any_saturated_[l] = any_saturated_[l] || saturated_[l];
+      metrics_.tick(l, o.sliding, first ? 0.0 : std::abs(c - command_[l]), std::abs(est.velocity() - v_[l]));
+      command_[l] = c;
+      if (first && cfg_.hold_first_command) thrust_[l] = c;
+      sliding_[l] = o.sliding;
+      if (first) {
+        first_sliding_[l] = o.sliding;
+        first_error_[l] = z_[l] - ref_now_.depth;
+      }
+      gain_max_[l] = std::max(gain_max_[l], o.gain);
+    }
+    if (sample) last_sample_ = t;
+    if (record_it) record(t);
+    last_tick_ = t;
+    ++ticks_;
+  }
+
+  // Integrates the plant over the hold [ta, tb] under the held commands. A regular hold uses the grid's
+  // step and the precomputed decay and phasor rotation, its step ends on the grid from `first_step`
+  // on (the table's points, but for the end of the last hold, the horizon); a split or final hold its
+  // own.
+  void hold(double ta, double tb, bool regular, std::int64_t first_step = 0, bool last = true) {
+    std::int64_t n;
+    double h, half, decay;
+    if (regular) {
+      n = grid_.steps_per_tick;
+      h = grid_.plant_step;
+      half = half_;
+      decay = decay_half_;
+    } else {
+      n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((tb - ta) / cfg_.plant_step - 1e-9)));
+      h = (tb - ta) / static_cast<double>(n);
+      half = 0.5 * h;
+      decay = thruster_.decay(half);
+      disturbance_.anchor(ta, half);
+    }
+    for (int l = 0; l < W; ++l) {
+      if (saturated_[l]) metrics_.saturated_for(l, tb - ta);
+    }
+    const bool tabled = regular && !table_.empty();
+    // The end of the hold's j-th step, 0 <= j <= n, and the reference there.
+    const auto end_of = [&](std::int64_t j) {
+      return j == n ? tb : regular ? clock_(first_step + j) : ta + static_cast<double>(j) * h;
+    };
+    const auto reference_at = [&](std::int64_t j, double te) {
+      return tabled && (j < n || !last) ? table_.points[static_cast<std::size_t>(first_step + j)] : ref_.at(te);
+    };
+    const double h6 = h * (1.0 / 6.0);
+    const Lanes<W> c = command_;
+    // The state in locals over the hold: the compiler keeps them in registers.
+    Lanes<W> z = z_, v = v_, d = d_;
+    const Lanes<W> inv_a = inv_a_, b = b_, nb = n_;
+    if (constant_force_) {
+      // Ideal thruster and a constant disturbance: the force is constant over the hold.
+      Lanes<W> f;
+      HEAVE_LANES(W) f[l] = c[l] + d[l];
+      for (std::int64_t j = 1; j <= n; ++j) {
+        HEAVE_LANES(W) rk4_step(z[l], v[l], h, f[l], f[l], f[l], inv_a[l], b[l], nb[l]);
+        const double te = end_of(j);
+        ref_now_ = observe(te, h, z, reference_at(j, te));
+      }
+      for (int l = 0; l < W; ++l) metrics_.thrust(l, (tb - ta) * std::abs(c[l]), (tb - ta) * c[l] * c[l]);
+      thrust_ = c;
+    } else {
+      // A thruster without lag or rate limit jumps to the new command at the start of the hold.
+      Lanes<W> thrust, tm, t1, dm, d1, impulse{}, squared{};
+      const bool ideal = thruster_.ideal();
+      for (int l = 0; l < W; ++l) thrust[l] = thruster_.start(thrust_[l], c[l]);
+      double ts = ta;  // the start of step j: the end of step j - 1
+      for (std::int64_t j = 1; j <= n; ++j) {
+        const double te = end_of(j);
+        if (ideal) {
+          tm = c;  // ThrusterModel::advance of an ideal thruster
+          t1 = c;
+        } else {
+          for (int l = 0; l < W; ++l) {
+            tm[l] = thruster_.advance(thrust[l], c[l], half, decay);
+            t1[l] = thruster_.advance(tm[l], c[l], half, decay);
+          }
+        }
+        disturbance_.advance(ts + half, dm);
+        disturbance_.advance(te, d1);
+        HEAVE_LANES(W) {
+          rk4_step(z[l], v[l], h, thrust[l] + d[l], tm[l] + dm[l], t1[l] + d1[l], inv_a[l], b[l], nb[l]);
+          // Simpson's rule on the stage values of the applied thrust.
+          impulse[l] = h6 * (std::abs(thrust[l]) + 4.0 * std::abs(tm[l]) + std::abs(t1[l]));
+          squared[l] = h6 * (thrust[l] * thrust[l] + 4.0 * tm[l] * tm[l] + t1[l] * t1[l]);
+          thrust[l] = t1[l];
+          d[l] = d1[l];
+        }
+        for (int l = 0; l < W; ++l) metrics_.thrust(l, impulse[l], squared[l]);
+        ref_now_ = observe(te, h, z, reference_at(j, te));
+        ts = te;
+      }
+      thrust_ = thrust;
+    }
+    z_ = z;
+    v_ = v;
+    d_ = d;
+    steps_ += n;
+    if (!regular) disturbance_.anchor(tb, half_);
+  }
+
+  // The metrics' sample at time t, the end of a plant step of length h, for the reference there.
+  ReferencePoint observe(double t, double h, const Lanes<W>& z, const ReferencePoint& r) {
+    metrics_.observe(t, h, z, r.depth);
+    return r;
+  }
+
+  void record(double t) {
+    for (int l = 0; l < W; ++l) {
+      // At t+: an ideal thruster applies the new command from the tick on.
+      SeriesRecorder::add(out_[l]->series,
+                          {t, z_[l], ref_now_.depth, v_[l], ref_now_.velocity, raw_[l],
+                           thruster_.start(thrust_[l], command_[l]), z_[l] - ref_now_.depth, sliding_[l],
+                           measured_[l], estimator_[l].velocity()});
+    }
+  }
+
+  void finish() {
+    for (int l = 0; l < W; ++l) {
+      SimulationResult& o = *out_[l];
+      metrics_.finish(l, ref_, grid_.horizon, z_[l], o.metrics);
+      o.plant_steps = steps_;
+      o.controller_ticks = ticks_;
+      o.disturbance_bound = models_[l].bound();
+    }
+  }
+
+  const Reference& ref_;
+  const SimulationConfig& cfg_;  // lane 0's: what the lanes share
+  const SimulationGrid& grid_;
+  std::array<Controller*, W> ctl_;
+  std::array<SimulationResult*, W> out_;
+  const ReferenceTable& table_;
+  StepClock clock_;
+  MetricsAccumulator<W> metrics_;
+  SeriesRecorder series_;
+  ThrusterModel thruster_;
+  std::array<DisturbanceModel, W> models_;
+  DisturbanceLanes<W> disturbance_;
+  std::array<DepthSensor, W> sensor_;
+  std::array<VelocityEstimator, W> estimator_;
+  std::vector<double> events_;
+
+  Lanes<W> inv_a_{}, b_{}, n_{};
+  double saturation_tolerance_ = 0;  // [N]
+  bool constant_force_ = false;  // ideal thruster and constant disturbance: the fast path of hold()
+  double half_ = 0, decay_half_ = 0;
+  std::int64_t until_sample_ = 1;  // ticks to the next depth sample
+
+  // Plant, thruster and disturbance of each lane, and the reference, at the current time.
+  Lanes<W> z_{}, v_{}, thrust_{}, d_{};
+  ReferencePoint ref_now_;
+  // Controller side.
+  Lanes<W> command_{}, raw_{}, sliding_{}, measured_{};
+  double last_tick_ = 0, last_sample_ = 0;
+  std::array<bool, W> saturated_{}, any_saturated_{};
+  std::int64_t ticks_ = 0, steps_ = 0;
+  Lanes<W> first_sliding_{}, first_error_{}, gain_max_{};
+};
+
+}  // namespace heave

@@ -1,0 +1,111 @@
+#pragma once
+// The metrics of a run (docs/simulation.md section 4), accumulated as the loop goes, for W lanes at
+// once (lanes.hpp): sampled at t = 0 and at the end of every plant step (observe), at the ticks (tick)
+// and over the holds (saturated_for, thrust). Per lane the arithmetic is that of a single run.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "heave/limits.hpp"
+#include "heave/metrics.hpp"
+#include "heave/reference.hpp"
+#include "heave/simulation.hpp"
+#include "lanes.hpp"
+
+namespace heave {
+
+template <int W>
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(const Reference& reference, const SimulationConfig& config, const SimulationGrid& grid)
+      : target_(reference.target_depth()) {
+    // Overshoot is past the target of the leg being flown, in its direction of travel: a schedule's
+    // legs each count from their start to the next leg's start.
+    const auto direction = [](double travel) { return travel > 0 ? 1.0 : travel < 0 ? -1.0 : 0.0; };
+    if (const Schedule* schedule = reference.schedule(); schedule && !schedule->legs().empty()) {
+      const auto& legs = schedule->legs();
+      for (std::size_t i = 0; i < legs.size(); ++i) {
+        const Plan& p = legs[i].plan;
+        const double until = i + 1 < legs.size() ? legs[i + 1].start_time : kInfinity;
+        legs_.push_back({until, p.target_depth(), direction(p.target_depth() - p.start().depth)});
+      }
+    } else {
+      legs_.push_back({kInfinity, target_, direction(target_ - reference.start_depth())});
+    }
+    steady_from_ = grid.horizon - config.metrics.steady_window;
+    tolerance_ = config.metrics.arrival_tolerance;
+    inside_since_.fill(-1.0);
+  }
+
+  // The sample at time t, the end of a plant step of length h (0 at the start), true depths z, the
+  // reference depth zd.
+  void observe(double t, double h, const Lanes<W>& z, double zd) {
+    HEAVE_LANES(W) {
+      const double e = z[l] - zd;
+      max_error_[l] = std::max(max_error_[l], std::abs(e));
+      error_squared_[l] += e * e * h;
+    }
+    while (t > legs_[leg_].until) ++leg_;
+    const LegSpan& leg = legs_[leg_];
+    if (leg.sigma != 0) {
+      HEAVE_LANES(W) overshoot_[l] = std::max(overshoot_[l], leg.sigma * (z[l] - leg.target));
+    } else {
+      HEAVE_LANES(W) overshoot_[l] = std::max(overshoot_[l], std::abs(z[l] - leg.target));
+    }
+    HEAVE_LANES(W) {
+      const double dz = z[l] - target_;
+      inside_since_[l] = std::abs(dz) > tolerance_ ? -1.0 : inside_since_[l] < 0 ? t : inside_since_[l];
+    }
+    if (t > steady_from_) {
+      HEAVE_LANES(W) steady_sum_[l] += (z[l] - target_) * h;
+      steady_time_ += h;
+    }
+  }
+
+  // At a tick of lane l: the surface value, the clipped command's change since the last tick (0 at the
+  // first) and the velocity estimate's error.
+  void tick(int l, double sliding, double command_change, double velocity_error) {
+    max_sliding_[l] = std::max(max_sliding_[l], std::abs(sliding));
+    variation_[l] += command_change;
+    max_velocity_error_[l] = std::max(max_velocity_error_[l], velocity_error);
+  }
+  // A hold of `duration` [s] whose command lane l clipped.
+  void saturated_for(int l, double duration) { time_saturated_[l] += duration; }
+  // The applied thrust's integrals over a part of a hold: int |T| dt and int T^2 dt.
+  void thrust(int l, double impulse, double squared) {
+    impulse_[l] += impulse;
+    squared_[l] += squared;
+  }
+
+  // The metrics of lane l's run of `horizon` [s] ending at true depth z_end.
+  void finish(int l, const Reference& reference, double horizon, double z_end, Metrics& m) const {
+    m.arrived = inside_since_[l] >= 0;
+    m.arrival_time = m.arrived ? inside_since_[l] : kInfinity;
+    m.reference_duration = reference.duration();
+    m.overshoot = std::max(0.0, overshoot_[l]);
+    m.max_error = max_error_[l];
+    m.rms_error = std::sqrt(error_squared_[l] / horizon);
+    m.steady_state_error = steady_time_ > 0 ? steady_sum_[l] / steady_time_ : z_end - target_;
+    m.max_sliding = max_sliding_[l];
+    m.time_saturated = time_saturated_[l];
+    m.chattering = variation_[l] / horizon;
+    m.thrust_impulse = impulse_[l];
+    m.thrust_squared = squared_[l];
+    m.max_velocity_estimate_error = max_velocity_error_[l];
+  }
+
+ private:
+  struct LegSpan {
+    double until;   // [s] the leg is flown up to this time
+    double target;  // [m]
+    double sigma;   // direction of travel: +1 down, -1 up, 0 none
+  };
+  std::vector<LegSpan> legs_;
+  std::size_t leg_ = 0;
+  const double target_;
+  double steady_from_ = 0, tolerance_ = 0, steady_time_ = 0;
+  Lanes<W> max_error_{}, error_squared_{}, overshoot_{}, inside_since_{}, steady_sum_{};
+  Lanes<W> max_sliding_{}, time_saturated_{}, variation_{}, impulse_{}, squared_{}, max_velocity_error_{};
+};
+
+}  // namespace heave
