@@ -101,8 +101,10 @@ std::vector<Leg> read_legs(ObjectReader& root) {
       if (!leg.is_object()) continue;
       const auto target = leg.number("target_depth_m", Need::Required, {-R.depth}, {R.depth}, "m");
       const auto dwell = leg.number("dwell_s", Need::Optional, {0}, {R.duration}, "s");
+      const auto max_speed = leg.number("max_speed_m_s", Need::Optional, Bound::above(0), {R.velocity}, "m/s");
+      const auto arrive_by = leg.number("arrive_by_s", Need::Optional, {0}, {R.duration}, "s");
       leg.no_other_fields();
-      if (target) out.push_back({*target, dwell.value_or(0.0)});
+      if (target) out.push_back({*target, dwell.value_or(0.0), max_speed, arrive_by});
     }
   }
   return out;
@@ -138,12 +140,37 @@ std::variant<Schedule, FieldError> make_schedule(const ScheduleRequest& r) {
   ScheduleResult res = plan_schedule(planner, r.start, r.legs);
   if (res.ok()) return std::move(res.schedule);
   const std::string leg = json_pointer("/legs", res.failed_leg);
-  const bool dwell = res.code == ReturnCode::DwellOutOfRange || res.failed_in_dwell;
-  FieldError e = field_error(res.code, r.vehicle_form, r.thrust_form, r.model, r.constraints,
-                             leg + (dwell ? "/dwell_s" : "/target_depth_m"));
-  if (res.code == ReturnCode::DurationTooLong) {
+  const auto leg_field = [&](LegField f) {
+    switch (f) {
+      case LegField::Dwell: return leg + "/dwell_s";
+      case LegField::MaxSpeed: return leg + "/max_speed_m_s";
+      case LegField::ArriveBy: return leg + "/arrive_by_s";
+      case LegField::TargetDepth: break;
+    }
+    return leg + "/target_depth_m";
+  };
+  FieldError e = field_error(res.code, r.vehicle_form, r.thrust_form, r.model, r.constraints, leg_field(res.failed_field));
+  if (res.failed_leg >= r.legs.size()) return e;  // a code about the planner or the list as a whole
+  const Leg& failed = r.legs[res.failed_leg];
+  const double start_s = res.schedule.duration();  // the failed leg starts where the planned ones end
+  if (res.code == ReturnCode::DeadlineTooShort) {
+    // Round-trip digits: the deadline may be short by less than the usual ten digits show.
+    e.message = "cannot arrive by " + format_exact(*failed.arrive_by) + " s: the leg starts at " + format_exact(start_s) +
+                " s and its minimum time is " + format_exact(res.failed_at - start_s) + " s, so it arrives at " +
+                format_exact(res.failed_at) + " s at the earliest";
+  } else if (res.code == ReturnCode::DurationTooLong) {
+    const bool in_dwell = res.failed_field == LegField::Dwell;
+    // A move too slow under a speed limit blames the limit (the leg's own or the request's) when it
+    // would fit without one.
+    const double limit = failed.max_speed.value_or(r.constraints.max_speed);
+    const State from = res.failed_leg == 0 ? r.start : State{r.legs[res.failed_leg - 1].target_depth, 0.0};
+    const PlanResult unlimited = TimeOptimalPlanner(r.model, {r.constraints.thrust}).plan(from, failed.target_depth);
+    const bool limited = !in_dwell && limit != kInfinity && unlimited.ok() &&
+                         start_s + unlimited.plan.duration() <= kValidRange.duration;
+    if (limited) e.field = failed.max_speed ? leg + "/max_speed_m_s" : "/max_speed_m_s";
     e.message = "the schedule would reach " + format_number(res.failed_at) + " s " +
-                (res.failed_in_dwell ? "in this leg's dwell" : "on this leg's move") + ", beyond the limit of " +
+                (in_dwell ? "in this leg's dwell" : "on this leg's move") +
+                (limited ? " at the speed limit of " + format_number(limit) + " m/s" : "") + ", beyond the limit of " +
                 format_number(kValidRange.duration) + " s on a schedule's duration";
   }
   return e;
@@ -194,6 +221,7 @@ void write_schedule(JsonWriter& w, const Schedule& s) {
     w.begin_object();
     w.field("start_s", leg.start_time).field("arrival_s", leg.arrival_time()).field("end_s", leg.end_time());
     w.field("dwell_s", leg.dwell).field("target_depth_m", leg.plan.target_depth());
+    if (leg.arrive_by) w.field("arrive_by_s", *leg.arrive_by);
     write_energy_fields(w, leg.energy());
     w.key("plan");
     write_plan(w, leg.plan);

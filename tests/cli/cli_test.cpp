@@ -131,6 +131,25 @@ TEST(Cli, ScheduleVehiclesVersionAndHelp) {
   EXPECT_NE(heave("frobnicate").exit_code, 0);
 }
 
+// Per-leg speed limits and arrive-by times through the command line: the second leg arrives by its
+// deadline (the dwell ends at 10 s plus the first move); a deadline before the leg can arrive exits 2
+// naming the leg's field.
+TEST(Cli, ScheduleWithPerLegSpeedLimitsAndDeadlines) {
+  const std::string base = R"({"vehicle":{"preset":"remus-like"},"thrust":{"min_n":-30,"max_n":30},"samples":0,
+    "legs":[{"target_depth_m":5,"dwell_s":10,"max_speed_m_s":0.25},{"target_depth_m":1,"arrive_by_s":)";
+  const CliRun ok = heave("schedule -", base + "60}]}");
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const json legs = json::parse(ok.out)["schedule"]["legs"];
+  EXPECT_EQ(legs[0]["plan"]["speed_limit_m_s"], 0.25);
+  EXPECT_LE(legs[0]["plan"]["peak_speed_m_s"].get<double>(), 0.25);
+  EXPECT_NEAR(legs[1]["arrival_s"].get<double>(), 60.0, 1e-9);
+  const CliRun late = heave("schedule -", base + "25}]}");
+  EXPECT_EQ(late.exit_code, 2);
+  const json p = json::parse(late.err);
+  EXPECT_EQ(p["errors"][0]["field"], "/legs/1/arrive_by_s") << late.err;
+  EXPECT_EQ(p["errors"][0]["code"], "deadline_too_short");
+}
+
 const char* kSimulation = R"({"vehicle":{"preset":"remus-like"},"thrust":{"min_n":-20,"max_n":20},
   "actuator":{"min_n":-40,"max_n":40},"target_depth_m":2,"series_points":5,"simulation":{"settle_time_s":1}})";
 

@@ -162,6 +162,9 @@ TEST_F(OpenApi, ValidRangesEqualTheCoreLimits) {
   expect_range("PlanRequest", "arrive_by_s", 0, R.duration);
   expect_range("Leg", "target_depth_m", -R.depth, R.depth);
   expect_range("Leg", "dwell_s", 0, R.duration);
+  expect_range("Leg", "arrive_by_s", 0, R.duration);
+  EXPECT_EQ(prop("Leg", "max_speed_m_s").at("exclusiveMinimum").get<double>(), 0);
+  EXPECT_EQ(prop("Leg", "max_speed_m_s").at("maximum").get<double>(), R.velocity);
   for (const char* request : {"PlanRequest", "ScheduleRequest"}) {
     EXPECT_EQ(prop(request, "max_speed_m_s").at("exclusiveMinimum").get<double>(), 0) << request;
     EXPECT_EQ(prop(request, "max_speed_m_s").at("maximum").get<double>(), R.velocity) << request;

@@ -176,6 +176,9 @@ cases.push(
   { name: 'schedule at the leg limit', method: 'POST', path: '/api/v1/schedule', ...json(schedule(limits.max_legs)), status: 200 },
   { name: 'schedule over the leg limit', method: 'POST', path: '/api/v1/schedule', ...json(schedule(limits.max_legs + 1)), status: 422, schemaRejects: true },
   { name: 'schedule not an object', method: 'POST', path: '/api/v1/schedule', body: '[1,2]', type: 'application/json', status: 422, schemaRejects: true },
+  { name: 'schedule with every leg a speed limit and a deadline', method: 'POST', path: '/api/v1/schedule', status: 200,
+    ...json({ ...schedule(20), legs: schedule(20).legs.map((l, i) => ({ ...l, max_speed_m_s: 0.2 + 0.01 * i, arrive_by_s: 40 * (i + 1) })) }),
+    check: (b) => b.schedule.legs.every((l, i) => l.arrive_by_s === 40 * (i + 1) && l.arrival_s <= l.arrive_by_s) },
 
   // simulate: the other branches of the schemas, the series limit, refusals.
   { name: 'simulate at the series limit', method: 'POST', path: SIM, status: 200,
@@ -196,6 +199,13 @@ cases.push(
   refused('simulate over the plant-step bound', SIM, { ...dive, simulation: { horizon_s: 30000 } }, '/simulation/horizon_s', 'too_many_plant_steps', false),
   refused('simulate over the plant-step bound, automatic horizon', SIM, { ...dive, simulation: { plant_step_s: 1e-5, controller_rate_hz: 1e5, settle_time_s: 300 } },
     '/simulation/plant_step_s', 'too_many_plant_steps', false),
+  { name: 'simulate a schedule with per-leg speed limits and deadlines', method: 'POST', path: SIM, status: 200,
+    ...json({ ...dive, target_depth_m: undefined, legs: [{ target_depth_m: 3, dwell_s: 1, max_speed_m_s: 0.15 }, { target_depth_m: 0, arrive_by_s: 60 }] }),
+    check: (b) => Math.abs(b.reference.schedule.legs[1].arrival_s - 60) < 1e-6 },
+  refused('schedule a deadline before the leg can arrive', '/api/v1/schedule', { ...schedule(2), legs: [{ target_depth_m: 5, dwell_s: 10 }, { target_depth_m: 1, arrive_by_s: 12 }] },
+    '/legs/1/arrive_by_s', 'deadline_too_short', false),
+  refused('schedule a leg speed limit of zero', '/api/v1/schedule', { ...schedule(2), legs: [{ target_depth_m: 5, max_speed_m_s: 0 }] },
+    '/legs/0/max_speed_m_s', 'range', true),
   refused('simulate target_depth_m and legs', SIM, { ...dive, legs: [{ target_depth_m: 3 }] }, '/target_depth_m', 'not_applicable', true),
   refused('simulate neither target_depth_m nor legs', SIM, { ...dive, target_depth_m: undefined }, '/target_depth_m', 'required', true),
   refused('simulate arrive_by_s with legs', SIM, { ...dive, target_depth_m: undefined, legs: [{ target_depth_m: 3 }], arrive_by_s: 60 }, '/arrive_by_s', 'not_applicable', true),

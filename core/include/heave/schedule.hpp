@@ -1,6 +1,8 @@
 #pragma once
 // Multi-leg depth schedules: each leg is planned from the state the previous one ended in, and the
-// vehicle hovers (u = N) at each target for the leg's dwell time.
+// vehicle hovers (u = N) at each target for the leg's dwell time. A leg may carry its own speed limit
+// (in place of the planner's) and an arrive-by time on the schedule's clock (heave-model.md section 9).
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -11,12 +13,19 @@ namespace heave {
 struct Leg {
   double target_depth = 0;  // [m]
   double dwell = 0;         // hover at the target after arrival [s]
+  // This leg's speed limit [m/s], in place of the planner's own for this leg only (which may be none).
+  std::optional<double> max_speed{};
+  // Arrive at the target by this time [s] since the start of the schedule (the clock of
+  // ScheduledLeg::arrival_time()): the leg flies the plan with the lowest speed limit, at most its own,
+  // that arrives by then (TimeOptimalPlanner::plan_arrive_by with the time left when the leg starts).
+  std::optional<double> arrive_by{};
 };
 
 struct ScheduledLeg {
   Plan plan;               // times relative to start_time
   double start_time = 0;   // [s] since the start of the schedule
   double dwell = 0;        // [s]
+  std::optional<double> arrive_by{};  // the leg's deadline when it had one [s] since the start
   double arrival_time() const { return start_time + plan.duration(); }
   double end_time() const { return arrival_time() + dwell; }
   Energy energy() const;   // plan plus the dwell's hover thrust
@@ -36,12 +45,19 @@ class Schedule {
   std::vector<ScheduledLeg> legs_;
 };
 
+// The field of a leg a failed schedule's code refers to.
+enum class LegField { TargetDepth, Dwell, MaxSpeed, ArriveBy };
+
 struct ScheduleResult {
   ReturnCode code = ReturnCode::Ok;
   std::size_t failed_leg = 0;  // index of the leg `code` refers to, when not Ok
-  bool failed_in_dwell = false;  // DurationTooLong reached during that leg's dwell, not its move
-  double failed_at = 0;          // with DurationTooLong: the time [s] the schedule would reach
-  Schedule schedule;
+  // Which of that leg's fields: Dwell also for DurationTooLong reached in the dwell rather than the
+  // move; MaxSpeed for the leg's own limit out of range.
+  LegField failed_field = LegField::TargetDepth;
+  // With DurationTooLong: the time [s] the schedule would reach; with DeadlineTooShort: the earliest
+  // arrival of the failed leg [s] since the start (its start time plus its minimum time).
+  double failed_at = 0;
+  Schedule schedule;  // the legs planned before the failed one
   bool ok() const { return code == ReturnCode::Ok; }
 };
 
