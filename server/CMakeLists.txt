@@ -9,10 +9,12 @@ find_package(spdlog REQUIRED)
 # The HTTP service. Only http_server.cpp includes httplib.h.
 add_library(heave_http STATIC
   buffered_sink.cpp
+  connection_front.cpp
   http_headers.cpp
   http_server.cpp
   log.cpp
   metrics.cpp
+  request_head.cpp
   routes.cpp
   transport_problems.cpp
 )

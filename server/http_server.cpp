@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
 #include <charconv>
 #include <chrono>
 #include <optional>
@@ -17,6 +20,7 @@
 
 #include "heave/api/limits.hpp"
 #include "heave/limits.hpp"
+#include "connection_front.hpp"
 #include "http_headers.hpp"
 #include "metrics.hpp"
 #include "transport_problems.hpp"
@@ -47,12 +51,100 @@ struct RequestContext {
 };
 thread_local RequestContext t_request;
 
-// Exposes the listening socket for the backlog re-listen: Debian's library was built with a listen
-// backlog of 5, which overflows (1 s SYN-retry tails) with a few dozen clients connecting at once.
+// One whole request, read and checked by the connection front, as httplib's stream: reads come from
+// the request's bytes (then end of stream), writes go to the response's. No socket is touched.
+class MemoryStream final : public httplib::Stream {
+ public:
+  MemoryStream(const FrontRequest& request, std::string& out) : request_(request), out_(out) {}
+  using httplib::Stream::write;
+  bool is_readable() const override { return pos_ < request_.bytes.size(); }
+  bool is_writable() const override { return true; }
+  ssize_t read(char* ptr, size_t size) override {
+    const std::size_t n = std::min(size, request_.bytes.size() - pos_);
+    std::copy_n(request_.bytes.data() + pos_, n, ptr);
+    pos_ += n;
+    return static_cast<ssize_t>(n);
+  }
+  ssize_t write(const char* ptr, size_t size) override {
+    out_.append(ptr, size);
+    return static_cast<ssize_t>(size);
+  }
+  void get_remote_ip_and_port(std::string& ip, int& port) const override {
+    ip = request_.remote_ip;
+    port = request_.remote_port;
+  }
+  void get_local_ip_and_port(std::string& ip, int& port) const override {
+    ip = request_.local_ip;
+    port = request_.local_port;
+  }
+  // (httplib compares it with FD_SETSIZE before its select(); there is no socket to select on)
+  socket_t socket() const override { return INVALID_SOCKET; }
+
+ private:
+  const FrontRequest& request_;
+  std::string& out_;
+  std::size_t pos_ = 0;
+};
+
+// Whether the head of an HTTP response says Connection: close (as httplib writes it).
+bool says_close(std::string_view response) {
+  const std::size_t end = response.find("\r\n\r\n");
+  const std::string_view head = end == std::string_view::npos ? response : response.substr(0, end + 2);
+  return head.find("\r\nConnection: close\r\n") != std::string_view::npos;
+}
+
+// httplib's accept loop hands each connection to its task queue, whose job calls the virtual
+// process_and_close_socket(): the queue runs that job at once on the accepting thread, and the
+// override gives the socket to the connection front; the queue's shutdown (when stop() has closed
+// the listener) is the front's. Workers answer whole requests with httplib's process_request() on a
+// MemoryStream. Also exposes the listening socket for the backlog re-listen: Debian's library was
+// built with a listen backlog of 5, which overflows (1 s SYN-retry tails) with a few dozen clients
+// connecting at once.
 class TunedServer : public httplib::Server {
  public:
   socket_t listening_socket() const { return svr_sock_; }
+  void set_front(ConnectionFront* front) { front_ = front; }
+
+  FrontResponse answer(FrontRequest& request) {
+    FrontResponse response;
+    MemoryStream stream(request, response.bytes);
+    bool connection_closed = false;
+    const bool ok = process_request(stream, request.close, connection_closed, nullptr);
+    response.close = !ok || connection_closed || request.close || says_close(response.bytes);
+    return response;
+  }
+
+ private:
+  bool process_and_close_socket(socket_t sock) override {
+    front_->adopt(sock);
+    return true;
+  }
+  ConnectionFront* front_ = nullptr;
 };
+
+class FrontQueue final : public httplib::TaskQueue {
+ public:
+  explicit FrontQueue(ConnectionFront& front) : front_(front) {}
+  void enqueue(std::function<void()> fn) override { fn(); }
+  void shutdown() override { front_.shutdown(); }
+
+ private:
+  ConnectionFront& front_;
+};
+
+const char* reason_phrase(int status) {
+  switch (status) {
+    case 400: return "Bad Request";
+    case 408: return "Request Timeout";
+    case 413: return "Payload Too Large";
+    case 414: return "URI Too Long";
+    case 431: return "Request Header Fields Too Large";
+    case 501: return "Not Implemented";
+    case 503: return "Service Unavailable";
+    case 505: return "HTTP Version Not Supported";
+    default: return "Error";
+  }
+}
 
 bool is_get(const httplib::Request& req) { return req.method == "GET" || req.method == "HEAD"; }
 
@@ -124,6 +216,7 @@ struct HttpServer::Impl {
   std::unique_ptr<Metrics> metrics;
   RequestIdGenerator ids;
   TunedServer http;
+  std::unique_ptr<ConnectionFront> front;
   int bound_port = -1;
 
   std::atomic<bool> ready{true};
@@ -133,6 +226,8 @@ struct HttpServer::Impl {
   void add_operational_routes();
   void index_routes();
   void configure_http();
+  void configure_front();
+  std::string render_refusal(const FrontRefusal& r);
 
   // Request life cycle, in httplib's order.
   httplib::Server::HandlerResponse pre_route(const httplib::Request& req, httplib::Response& res);
@@ -142,6 +237,8 @@ struct HttpServer::Impl {
   void after_write(const httplib::Request& req, const httplib::Response& res);
 
   void begin_request(const httplib::Request& req);
+  bool inside_web_root(const std::string& path) const;
+  std::string canonical_web_root;  // realpath of config.web_root, "" when none
   std::optional<api::Response> refuse_post(const httplib::Request& req, const Route& route) const;
   httplib::Server::HandlerResponse refuse(const httplib::Request& req, httplib::Response& res, api::Response r);
   void send(const httplib::Request& req, httplib::Response& res, api::Response r);
@@ -154,6 +251,54 @@ HttpServer::Impl::Impl(ServerConfig c, std::vector<Route> r, ServiceLog l)
   add_operational_routes();
   index_routes();
   configure_http();
+  configure_front();
+}
+
+void HttpServer::Impl::configure_front() {
+  FrontConfig f;
+  f.workers = std::max(config.threads, 1);
+  f.request_timeout = std::chrono::milliseconds(static_cast<std::int64_t>(config.request_timeout_s * 1000));
+  f.write_timeout = f.request_timeout;
+  f.keep_alive_timeout = std::chrono::seconds(config.keep_alive_timeout_s);
+  f.max_body_bytes = std::max(max_body_bytes, kMaxDrainBytes);
+  f.max_connections = static_cast<std::size_t>(std::max(config.max_connections, 1));
+  f.keep_alive_max_requests = std::max(config.keep_alive_max_requests, 1);
+  front = std::make_unique<ConnectionFront>(
+      f, [this](FrontRequest& r) { return http.answer(r); },
+      [this](const FrontRefusal& r) { return render_refusal(r); });
+  http.set_front(front.get());
+  ConnectionFront* fp = front.get();
+  http.new_task_queue = [fp] { return new FrontQueue(*fp); };
+}
+
+// A refusal of the front: a problem document on a connection that closes, counted and logged like
+// any answer (route "unmatched": the path of a refused request is not trusted).
+std::string HttpServer::Impl::render_refusal(const FrontRefusal& r) {
+  api::Response p = front_refusal(r.status, r.detail, std::max(max_body_bytes, kMaxDrainBytes));
+  const std::string id = ids.next();
+  std::string out = "HTTP/1.1 " + std::to_string(r.status) + " " + reason_phrase(r.status) + "\r\n";
+  out += "Content-Type: " + p.content_type + "\r\n";
+  out += "Content-Length: " + std::to_string(p.body.size()) + "\r\n";
+  out += "Connection: close\r\n";
+  if (r.retry_after_s > 0) out += "Retry-After: " + std::to_string(r.retry_after_s) + "\r\n";
+  out += "X-Content-Type-Options: nosniff\r\nX-Request-Id: " + id + "\r\n\r\n";
+  out += p.body;
+  metrics->request_started();
+  metrics->request_finished(unmatched_label, Metrics::method_index(r.method), r.status, 0, p.body.size());
+  if (log.logger && log.logger->should_log(spdlog::level::info)) {
+    constexpr std::size_t kMaxLoggedPath = 512;
+    LogLine line(log.format, "access");
+    line.field("method", r.method.empty() ? std::string_view("-") : std::string_view(r.method))
+        .field("path", std::string_view(r.target).substr(0, kMaxLoggedPath))
+        .field("status", r.status)
+        .field_fixed("duration_ms", 0.0, 3)
+        .field("bytes", static_cast<unsigned long long>(p.body.size()))
+        .field("request_id", id)
+        .field("remote", r.remote_ip)
+        .field("refused", r.detail);
+    log.logger->info(line.str());
+  }
+  return out;
 }
 
 void HttpServer::Impl::add_operational_routes() {
@@ -163,6 +308,7 @@ void HttpServer::Impl::add_operational_routes() {
                  : api::Response{503, "application/json", R"({"status":"draining"})"};
   }));
   routes.push_back(get("/metrics", [this] {
+    metrics->set_open_connections(static_cast<std::int64_t>(front->open_connections()));
     return api::Response{200, "text/plain; version=0.0.4; charset=utf-8", metrics->render(config.version)};
   }));
 }
@@ -194,8 +340,6 @@ void HttpServer::Impl::index_routes() {
 
 void HttpServer::Impl::configure_http() {
   httplib::Server& s = http;
-  const auto threads = static_cast<std::size_t>(std::max(config.threads, 1));
-  s.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   s.set_tcp_nodelay(true);  // else Nagle + delayed ACK hold every small response ~40 ms
   // httplib's default sets SO_REUSEPORT, with which a second server binds the same port and silently
   // takes half the connections. SO_REUSEADDR alone still allows a restart while old connections
@@ -210,6 +354,10 @@ void HttpServer::Impl::configure_http() {
   s.set_default_headers({{"X-Content-Type-Options", "nosniff"}});
 
   if (!config.web_root.empty()) {
+    if (char* real = ::realpath(config.web_root.c_str(), nullptr)) {
+      canonical_web_root = real;
+      std::free(real);
+    }
     s.set_mount_point("/", config.web_root, {{"Cache-Control", "no-cache"}});
     s.set_file_request_handler([](const httplib::Request& req, httplib::Response& res) {
       skip_compression_if_small(req, res.body.size());
@@ -261,16 +409,38 @@ void HttpServer::Impl::begin_request(const httplib::Request& req) {
   metrics->request_started();
 }
 
+// Whether the file httplib would serve for `path` (index.html for a directory) resolves, symbolic
+// links followed, to a place inside the web root: a link inside it may not lead out. A file that does
+// not exist is left to httplib (its 404).
+bool HttpServer::Impl::inside_web_root(const std::string& path) const {
+  if (canonical_web_root.empty()) return false;
+  std::string file = config.web_root + path;
+  if (!file.empty() && file.back() == '/') file += "index.html";
+  char* real = ::realpath(file.c_str(), nullptr);
+  if (real == nullptr) return errno == ENOENT || errno == ENOTDIR;
+  const std::string resolved = real;
+  std::free(real);
+  return resolved == canonical_web_root ||
+         (resolved.size() > canonical_web_root.size() && resolved.compare(0, canonical_web_root.size(), canonical_web_root) == 0 &&
+          (canonical_web_root.back() == '/' || resolved[canonical_web_root.size()] == '/'));
+}
+
 httplib::Server::HandlerResponse HttpServer::Impl::pre_route(const httplib::Request& req, httplib::Response& res) {
   using HR = httplib::Server::HandlerResponse;
   begin_request(req);
   negotiate_encoding(req);
   RequestContext& t = t_request;
 
+  // httplib decodes %00 and the like into the path, then opens the file by its C string (the part
+  // before a NUL) while it takes the media type from the whole: no control byte is a path.
+  if (std::any_of(req.path.begin(), req.path.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+    return refuse(req, res, bad_request("the request path holds a control byte (after percent-decoding)"));
+  }
   const auto it = paths.find(req.path);
   if (it == paths.end()) {
     if (is_get(req) && !config.web_root.empty() && !has_body(req)) {
       t.route = static_label;
+      if (!inside_web_root(req.path)) return refuse(req, res, not_found(req.path));
       return HR::Unhandled;  // httplib serves the file, or 404 through on_error_status
     }
     return refuse(req, res, not_found(req.path));
@@ -467,13 +637,17 @@ bool HttpServer::serve() {
   Impl& m = *impl_;
   m.serve_called = true;
   bool ok = true;
-  if (!m.stop_requested) ok = m.http.listen_after_bind();
+  if (!m.stop_requested) {
+    m.front->start();
+    ok = m.http.listen_after_bind();
+  }
   m.serve_returned = true;
   return ok;
 }
 
 void HttpServer::begin_drain() {
   impl_->ready = false;
+  impl_->front->begin_drain();  // every response from now on says Connection: close
   impl_->metrics->set_ready(false);
 }
 

@@ -16,12 +16,14 @@ class Metrics;
 struct ServerConfig {
   std::string host = "127.0.0.1";
   int port = 8080;           // 0: any free port (see HttpServer::port())
-  int threads = 64;          // workers; each holds one keep-alive connection while it is open
+  int threads = 64;          // workers: requests answered at once (connections wait in the front, not on a worker)
   std::string web_root;      // directory served at /, empty for none
   std::string version = "0.0.0";  // reported by /metrics and the startup line
   int listen_backlog = 1024;      // pending connections the kernel queues (capped by somaxconn)
   int keep_alive_max_requests = 1000;  // requests on one connection before it is closed
   int keep_alive_timeout_s = 5;        // idle time before a keep-alive connection is closed
+  double request_timeout_s = 10;       // a whole request (head and body) from its first byte: 408 beyond
+  int max_connections = 2048;          // open connections: 503 at once beyond
 };
 
 struct ServiceLog {

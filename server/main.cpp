@@ -1,5 +1,7 @@
 // heave: time-optimal depth changes for underwater vehicles. One executable, CLI11 subcommands.
 #include <CLI/CLI.hpp>
+#include <sys/resource.h>
+
 #include <csignal>
 #include <iostream>
 #include <atomic>
@@ -31,6 +33,13 @@ struct ServeOptions {
 // runs outside any signal handler, and the requests in flight are answered before serve() returns.
 int serve(ServeOptions options) {
   using namespace heave::server;
+  // Each open connection is a descriptor: the soft limit (often 1024) goes up to the hard one, so
+  // that --max-connections, not the descriptor limit, decides.
+  rlimit files{};
+  if (::getrlimit(RLIMIT_NOFILE, &files) == 0 && files.rlim_cur < files.rlim_max) {
+    files.rlim_cur = files.rlim_max;
+    ::setrlimit(RLIMIT_NOFILE, &files);
+  }
   sigset_t signals;
   sigemptyset(&signals);
   sigaddset(&signals, SIGTERM);
@@ -101,9 +110,16 @@ int main(int argc, char** argv) {
   serve_cmd->add_option("--port", config.port, "Port (0: any free port)")
       ->envname("HEAVE_PORT")->check(CLI::Range(0, 65535))->capture_default_str();
   serve_cmd->add_option("--threads", config.threads,
-                        "Worker threads; each serves one connection at a time, so at least the number of "
-                        "concurrent keep-alive clients")
+                        "Worker threads: requests answered at the same time (open connections wait in the "
+                        "front, not on a worker)")
       ->envname("HEAVE_THREADS")->check(CLI::Range(1, 1024))->capture_default_str();
+  serve_cmd->add_option("--request-timeout", config.request_timeout_s,
+                        "Seconds a whole request (head and body) may take from its first byte; 408 and "
+                        "the connection closed beyond")
+      ->envname("HEAVE_REQUEST_TIMEOUT")->check(CLI::Range(0.1, 10.0))->capture_default_str();
+  serve_cmd->add_option("--max-connections", config.max_connections,
+                        "Open connections; beyond, a new one is answered 503 with Retry-After and closed")
+      ->envname("HEAVE_MAX_CONNECTIONS")->check(CLI::Range(1, 65536))->capture_default_str();
   serve_cmd->add_option("--web-root", config.web_root, "Directory of the built web page, served at /")
       ->envname("HEAVE_WEB_ROOT")->check(CLI::ExistingDirectory);
   serve_cmd->add_option("--log-level", serve_options.log_level,

@@ -139,6 +139,12 @@ std::string Metrics::render(std::string_view version) const {
   append_number(out, static_cast<std::uint64_t>(std::max<std::int64_t>(in_flight(), 0)));
   out += '\n';
 
+  header(out, "heave_http_connections_open", "gauge",
+         "Client connections open now (idle, being read, answered or written), this one included.");
+  out += "heave_http_connections_open ";
+  append_number(out, static_cast<std::uint64_t>(std::max<std::int64_t>(open_connections_.load(std::memory_order_relaxed), 0)));
+  out += '\n';
+
   header(out, "heave_ready", "gauge", "1 while the server accepts traffic, 0 while it drains before shutting down.");
   out += ready_.load(std::memory_order_relaxed) ? "heave_ready 1\n" : "heave_ready 0\n";
 

@@ -33,6 +33,7 @@ class Metrics {
   // A status outside 100..599 is counted as 500.
   void request_finished(int route, int method, int status, std::int64_t duration_ns, std::uint64_t bytes);
   void set_ready(bool ready) { ready_.store(ready, std::memory_order_relaxed); }
+  void set_open_connections(std::int64_t n) { open_connections_.store(n, std::memory_order_relaxed); }
 
   std::uint64_t requests(int route, int method, int status) const;  // for tests
   std::int64_t in_flight() const { return in_flight_.load(std::memory_order_relaxed); }
@@ -54,6 +55,7 @@ class Metrics {
   std::vector<std::string> routes_;
   std::vector<std::unique_ptr<RouteSeries>> series_;
   std::atomic<std::int64_t> in_flight_{0};
+  std::atomic<std::int64_t> open_connections_{0};
   std::atomic<bool> ready_{false};
 };
 

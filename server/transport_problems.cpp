@@ -61,6 +61,27 @@ api::Response internal_error() {
   return api::problem_response(api::Problem::of(500, "internal-error", "Internal error", "the server failed on this request"));
 }
 
+api::Response front_refusal(int status, std::string_view detail, std::size_t body_limit) {
+  const auto of = [&](const char* slug, const char* title) {
+    return api::problem_response(api::Problem::of(status, slug, title, std::string(detail)));
+  };
+  switch (status) {
+    case 400: return bad_request(detail);
+    case 408: return of("request-timeout", "Request timeout");
+    case 413: {
+      api::Problem p = api::Problem::of(413, "payload-too-large", "The request body is too large", std::string(detail));
+      p.errors.push_back({"", "the request body may have at most " + std::to_string(body_limit) + " bytes", "size"});
+      return api::problem_response(std::move(p));
+    }
+    case 414: return of("uri-too-long", "URI too long");
+    case 431: return of("request-header-fields-too-large", "Request header fields too large");
+    case 501: return of("not-implemented", "Not implemented");
+    case 503: return of("service-unavailable", "Service unavailable");
+    case 505: return of("http-version-not-supported", "HTTP version not supported");
+    default: return of("http-error", "HTTP error");
+  }
+}
+
 api::Response http_error(int status, std::size_t body_limit) {
   switch (status) {
     case 400: return bad_request("the request is not valid HTTP/1.1");

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
 
 #include "heave/api/limits.hpp"
 
@@ -58,6 +60,21 @@ std::string range_text(Bound lo, Bound hi, std::string_view unit) {
   return s;
 }
 
+// A number too large for a double is read as +-DBL_MAX (see parse_request), which no field accepts:
+// it is refused at its field as too large rather than the whole document as unreadable.
+constexpr double kOverflowed = std::numeric_limits<double>::max();
+bool overflowed(double v) { return std::abs(v) == kOverflowed; }
+constexpr const char* kTooLarge = "is too large a number (beyond the range of a double, about 1.8e308)";
+
+// An integer field takes any JSON number with an integral value (JSON Schema's integer: 3.0 is 3);
+// nullopt for a number with a fraction or beyond long long.
+std::optional<long long> integral_value(const Json& j) {
+  if (j.is_number_integer()) return std::nullopt;  // (read by the caller, signed or unsigned)
+  const double v = j.get<double>();
+  if (!std::isfinite(v) || std::trunc(v) != v || std::abs(v) >= 9.2e18) return std::nullopt;
+  return static_cast<long long>(v);
+}
+
 }  // namespace
 
 ObjectReader::ObjectReader(const Json* value, std::string pointer, std::vector<FieldError>& errors)
@@ -92,6 +109,10 @@ std::optional<double> ObjectReader::number(std::string_view key, Need need, Boun
     return std::nullopt;
   }
   const double v = j->get<double>();
+  if (overflowed(v)) {
+    error(key, kTooLarge, "range");
+    return std::nullopt;
+  }
   if (!std::isfinite(v)) {
     error(key, "must be a finite number", "range");
     return std::nullopt;
@@ -108,17 +129,36 @@ std::optional<double> ObjectReader::number(std::string_view key, Need need, Boun
 std::optional<long long> ObjectReader::integer(std::string_view key, Need need, long long lo, long long hi) {
   const Json* j = get(key, need);
   if (j == nullptr) return std::nullopt;
-  if (!j->is_number_integer()) {
+  const std::string range = "between " + std::to_string(lo) + " and " + std::to_string(hi);
+  if (!j->is_number()) {
     error(key, "must be an integer, not " + type_name(*j), "type");
     return std::nullopt;
   }
+  if (j->is_number_float()) {
+    const double d = j->get<double>();
+    if (overflowed(d) || (std::isfinite(d) && std::trunc(d) == d && !integral_value(*j))) {
+      error(key, "must be " + range + " (got " + (overflowed(d) ? std::string("a number beyond the range of a double") : format_number(d)) + ")",
+            "range");
+      return std::nullopt;
+    }
+    const std::optional<long long> v = integral_value(*j);
+    if (!v) {
+      error(key, "must be an integer, not a number with a fraction (got " + format_number(d) + ")", "type");
+      return std::nullopt;
+    }
+    if (*v < lo || *v > hi) {
+      error(key, "must be " + range + " (got " + std::to_string(*v) + ")", "range");
+      return std::nullopt;
+    }
+    return v;
+  }
   if (j->is_number_unsigned() && j->get<unsigned long long>() > static_cast<unsigned long long>(hi)) {
-    error(key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi), "range");
+    error(key, "must be " + range, "range");
     return std::nullopt;
   }
   const long long v = j->get<long long>();
   if (v < lo || v > hi) {
-    error(key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " + std::to_string(v) + ")", "range");
+    error(key, "must be " + range + " (got " + std::to_string(v) + ")", "range");
     return std::nullopt;
   }
   return v;
@@ -129,9 +169,22 @@ std::optional<std::uint64_t> ObjectReader::seed(std::string_view key, Need need)
   const std::string range = "between 0 and 9007199254740991 (2^53 - 1, exact as a number in every JSON client)";
   const Json* j = get(key, need);
   if (j == nullptr) return std::nullopt;
-  if (!j->is_number_integer()) {
+  if (!j->is_number()) {
     error(key, "must be an integer " + range + ", not " + type_name(*j), "type");
     return std::nullopt;
+  }
+  if (j->is_number_float()) {
+    const double d = j->get<double>();
+    if (std::isfinite(d) && std::trunc(d) != d) {
+      error(key, "must be an integer " + range + ", not a number with a fraction (got " + format_number(d) + ")", "type");
+      return std::nullopt;
+    }
+    if (overflowed(d) || d < 0 || d > static_cast<double>(kMaxSeed)) {
+      error(key, "must be " + range + " (got " + (overflowed(d) ? std::string("a number beyond the range of a double") : format_number(d)) + ")",
+            "range");
+      return std::nullopt;
+    }
+    return static_cast<std::uint64_t>(d);
   }
   if (!j->is_number_unsigned() || j->get<std::uint64_t>() > kMaxSeed) {
     error(key, "must be " + range + " (got " + j->dump() + ")", "range");
@@ -212,6 +265,54 @@ long long read_point_count(ObjectReader& r, std::string_view key, long long fall
   return n.value_or(fallback);
 }
 
+namespace {
+
+// The library's own message without its "[json.exception.parse_error.101] " prefix: the client is
+// told what is wrong where, not the library's internal code.
+std::string library_message(const Json::exception& e) {
+  std::string what = e.what();
+  if (what.rfind("[json.exception.", 0) == 0) {
+    const std::size_t end = what.find("] ");
+    if (end != std::string::npos) what.erase(0, end + 2);
+  }
+  return what.substr(0, 200);
+}
+
+// A copy of `body` with every number token too large for a double (1e999) written as +-DBL_MAX, so
+// that the document parses and the field holding it is refused (kOverflowed). Strings are skipped.
+std::string clamp_overflowing_numbers(std::string_view body) {
+  std::string out;
+  out.reserve(body.size());
+  std::size_t i = 0;
+  while (i < body.size()) {
+    const char c = body[i];
+    if (c == '"') {
+      const std::size_t start = i++;
+      while (i < body.size() && body[i] != '"') i += body[i] == '\\' ? 2 : 1;
+      i = std::min(i + 1, body.size());
+      out.append(body.substr(start, i - start));
+      continue;
+    }
+    if (c == '-' || (c >= '0' && c <= '9')) {
+      const std::size_t start = i;
+      while (i < body.size() && std::string_view("0123456789+-.eE").find(body[i]) != std::string_view::npos) ++i;
+      const std::string token(body.substr(start, i - start));
+      const double v = std::strtod(token.c_str(), nullptr);
+      if (std::isinf(v)) {
+        out += v < 0 ? "-1.7976931348623157e308" : "1.7976931348623157e308";
+      } else {
+        out += token;
+      }
+      continue;
+    }
+    out += c;
+    ++i;
+  }
+  return out;
+}
+
+}  // namespace
+
 Parsed parse_request(std::string_view body) {
   Parsed out;
   bool too_deep = false;
@@ -220,13 +321,19 @@ Parsed parse_request(std::string_view body) {
     return !too_deep;
   };
   try {
-    out.doc = Json::parse(body.begin(), body.end(), limit_depth, true, false);
+    try {
+      out.doc = Json::parse(body.begin(), body.end(), limit_depth, true, false);
+    } catch (const Json::out_of_range& e) {
+      if (e.id != 406) throw;  // 406: a number too large for a double; read again with it clamped
+      too_deep = false;
+      const std::string clamped = clamp_overflowing_numbers(body);
+      out.doc = Json::parse(clamped.begin(), clamped.end(), limit_depth, true, false);
+    }
   } catch (const Json::parse_error& e) {
-    out.problem = Problem::malformed_json("invalid JSON at byte " + std::to_string(e.byte) + ": " +
-                                          std::string(e.what()).substr(0, 200));
+    out.problem = Problem::malformed_json("invalid JSON at byte " + std::to_string(e.byte) + ": " + library_message(e));
     return out;
   } catch (const Json::exception& e) {
-    out.problem = Problem::malformed_json(std::string("invalid JSON: ") + std::string(e.what()).substr(0, 200));
+    out.problem = Problem::malformed_json("invalid JSON: " + library_message(e));
     return out;
   }
   if (too_deep) {

@@ -196,10 +196,53 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(PlanHandler, MalformedJsonIsA400WithTheByteOffset) {
-  for (const char* body : {"", "{", "{\"vehicle\":}", "[1,2", "nul", "{\"a\":1}}", "{\"x\": NaN}", "{\"x\": 1e999}"}) {
+  for (const char* body : {"", "{", "{\"vehicle\":}", "[1,2", "nul", "{\"a\":1}}", "{\"x\": NaN}", "{\"x\": 1e999 1}"}) {
     const json p = test::expect_problem(handle_plan(body), 400);
     EXPECT_EQ(p["type"], "urn:heave:problem:malformed-json") << body;
+    // The library's internal error codes stay inside: "[json.exception.parse_error.101] ..."
+    EXPECT_EQ(p["detail"].get<std::string>().find("json.exception"), std::string::npos) << p["detail"];
   }
+}
+
+// A number too large for a double is the field's error (422 at its pointer), not an unreadable
+// document; inside a string it is just text.
+TEST(PlanHandler, ANumberBeyondADoubleIsRefusedAtItsField) {
+  for (const char* number : {"1e999", "-1e999", "1E+400", "123456789e999"}) {
+    json req = test::remus_request(10.0);
+    std::string body = req.dump();
+    const std::string key = "\"target_depth_m\":";
+    const std::size_t at = body.find(key) + key.size();
+    body.replace(at, body.find_first_of(",}", at) - at, number);
+    const json p = test::expect_problem(handle_plan(body), 422);
+    ASSERT_EQ(test::fields(p), std::vector<std::string>{"/target_depth_m"}) << number;
+    EXPECT_EQ(p["errors"][0]["code"], "range");
+    EXPECT_NE(p["errors"][0]["message"].get<std::string>().find("too large"), std::string::npos) << p;
+    EXPECT_EQ(p.dump().find("json.exception"), std::string::npos);
+  }
+  json req = test::remus_request(10.0);
+  std::string body = req.dump();
+  body.insert(1, "\"1e999\":1e999,\"samples\":5e400,");  // an unknown key named 1e999 (a string) holding it, and samples
+  const json p = test::expect_problem(handle_plan(body), 422);
+  const auto f = test::fields(p);
+  EXPECT_NE(std::find(f.begin(), f.end(), "/samples"), f.end()) << p;
+  EXPECT_NE(std::find(f.begin(), f.end(), "/1e999"), f.end()) << p;
+}
+
+// JSON Schema's integer is a number with an integral value: 3.0 is 3, 3.5 is refused.
+TEST(PlanHandler, AnIntegerFieldAcceptsAnIntegralNumberWrittenWithAFraction) {
+  json req = test::remus_request(10.0);
+  req["samples"] = 3;
+  const json as_int = json::parse(handle_plan(req.dump()).body);
+  std::string body = req.dump();
+  const std::size_t at = body.find("\"samples\":3") + std::string("\"samples\":3").size();
+  body.insert(at, ".0");
+  const api::Response r = handle_plan(body);
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(json::parse(r.body), as_int);
+  body.replace(at, 2, ".5");
+  const json p = test::expect_problem(handle_plan(body), 422);
+  EXPECT_EQ(test::fields(p), std::vector<std::string>{"/samples"});
+  EXPECT_EQ(p["errors"][0]["code"], "type");
 }
 
 // Regression for the fuzz finding pinned in fuzz/corpus/plan/regression-invalid-utf8-echoed-in-parse-error.

@@ -65,7 +65,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"random_seed_negative", j(R"({"disturbance": {"random": {"seed": -1}}})"), "/disturbance/random/seed", "range"},
         BadField{"random_seed_beyond_2_53", j(R"({"disturbance": {"random": {"seed": 9007199254740992}}})"),
                  "/disturbance/random/seed", "range", "2^53 - 1"},
-        BadField{"sensor_seed_beyond_2_64", j(R"({"sensor": {"seed": 18446744073709551616}})"), "/sensor/seed", "type"},
+        BadField{"sensor_seed_beyond_2_64", j(R"({"sensor": {"seed": 18446744073709551616}})"), "/sensor/seed", "range"},  // an integer (JSON Schema), too large
         BadField{"random_seed_fraction", j(R"({"disturbance": {"random": {"seed": 1.5}}})"), "/disturbance/random/seed", "type"},
         BadField{"ramp_backwards", j(R"({"disturbance": {"buoyancy_loss_n": 1, "ramp_start_s": 5, "ramp_end_s": 2}})"),
                  "/disturbance/ramp_end_s", "disturbance_out_of_range", "ramp_start_s"},

@@ -10,8 +10,10 @@ add_executable(heave_server_tests
   errors_test.cpp
   headers_test.cpp
   log_test.cpp
+  front_test.cpp
   observability_test.cpp
   openapi_contract_test.cpp
+  request_head_test.cpp
   shutdown_test.cpp
   signal_test.cpp
   static_files_test.cpp

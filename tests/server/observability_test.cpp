@@ -135,7 +135,7 @@ TEST(AccessLog, JsonLinesAreJsonWithEscapedClientText) {
   EXPECT_EQ(entry["level"], "info");
   EXPECT_EQ(entry["method"], "GET");
   EXPECT_EQ(entry["path"], "/a\"b\nc");
-  EXPECT_EQ(entry["status"], 404);
+  EXPECT_EQ(entry["status"], 400);  // a control byte in the path
   EXPECT_TRUE(entry["duration_ms"].is_number());
   EXPECT_TRUE(entry["bytes"].is_number());
   EXPECT_EQ(entry["request_id"].get<std::string>().size(), 32u);

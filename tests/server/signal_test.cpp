@@ -103,9 +103,9 @@ TEST(Signals, SigtermFinishesTheRequestInFlightAndExitsZero) {
   RawConnection slow(heave.port());
   ASSERT_TRUE(slow.send("POST /api/v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: " +
                         std::to_string(body.size()) + "\r\n\r\n" + body.substr(0, body.size() / 2)));
-  // In flight means counted as started: the scrape sees it (and itself).
+  // The connection front holds it (the scrape sees two connections, its own included).
   ASSERT_TRUE(eventually([&] {
-    return HttpClient(heave.port()).get("/metrics", {{"Connection", "close"}}).body.find("heave_http_requests_in_flight 2\n") !=
+    return HttpClient(heave.port()).get("/metrics", {{"Connection", "close"}}).body.find("heave_http_connections_open 2\n") !=
            std::string::npos;
   }));
 

@@ -70,6 +70,34 @@ TEST_F(StaticFiles, MissingFilesAndEscapesAre404Problems) {
   }
 }
 
+// A symbolic link inside the web root that leads out of it is not followed; one that stays inside is.
+TEST_F(StaticFiles, SymbolicLinksOutOfTheWebRootAre404) {
+  const fs::path outside = fs::temp_directory_path() / ("heave_static_outside_" + std::to_string(::getpid()));
+  fs::create_directories(outside);
+  std::ofstream(outside / "secret.txt") << "not for clients";
+  fs::create_symlink(outside / "secret.txt", root / "secret.txt");
+  fs::create_directory_symlink(outside, root / "out");
+  fs::create_symlink(root / "index.html", root / "home.html");
+  for (const char* path : {"/secret.txt", "/out/secret.txt", "/out/"}) {
+    const HttpResult r = client.get(path);
+    EXPECT_EQ(r.status, 404) << path;
+    EXPECT_EQ(r.body.find("not for clients"), std::string::npos) << path;
+  }
+  EXPECT_EQ(client.get("/home.html").status, 200);
+  fs::remove_all(outside);
+}
+
+// %00 decodes to a NUL that httplib would cut the file name at (serving index.html as a script);
+// any control byte in the decoded path is a 400.
+TEST_F(StaticFiles, AControlByteInThePathIsA400) {
+  for (const char* path : {"/index.html%00.js", "/index.html%00", "/%01", "/assets/app.js%0a", "/api/v1/plan%7f"}) {
+    const HttpResult r = client.get(path);
+    EXPECT_EQ(r.status, 400) << path;
+    EXPECT_EQ(r.header("Content-Type"), "application/problem+json") << path;
+  }
+  EXPECT_EQ(client.get("/index.html").status, 200);  // the connection still serves
+}
+
 TEST_F(StaticFiles, TheApiIsStillServedNextToTheFiles) {
   EXPECT_EQ(client.get("/api/v1/vehicles").status, 200);
   EXPECT_EQ(client.post("/api/v1/plan", plan_request().dump()).status, 200);

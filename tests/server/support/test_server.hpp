@@ -41,6 +41,8 @@ struct TestServerOptions {
   std::string web_root;
   LogFormat log_format = LogFormat::Text;
   int threads = 16;
+  double request_timeout_s = 10;
+  int max_connections = 2048;
 };
 
 class TestServer {
@@ -50,6 +52,8 @@ class TestServer {
     config.host = "127.0.0.1";
     config.port = 0;
     config.threads = options.threads;
+    config.request_timeout_s = options.request_timeout_s;
+    config.max_connections = options.max_connections;
     config.web_root = options.web_root;
     config.version = "test";
     server_ = std::make_unique<HttpServer>(config, std::move(options.routes),

@@ -1,0 +1,595 @@
+#include "connection_front.hpp"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <sys/epoll.h>
+#include <sys/eventfd.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <unordered_map>
+#include <vector>
+
+namespace heave::server {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// After a response that ends a connection, the front stops writing and reads (and drops) what the
+// client still sends, for this long at most: closing with unread bytes would reset the connection
+// and could destroy the response before the client reads it.
+constexpr std::chrono::milliseconds kLingerTime{2000};
+constexpr std::size_t kLingerBytes = 1 << 20;
+constexpr std::size_t kReadChunk = 64 * 1024;
+constexpr std::chrono::milliseconds kTick{50};  // how often deadlines are checked
+
+void address_of(const sockaddr_storage& a, std::string& ip, int& port) {
+  char text[INET6_ADDRSTRLEN] = "";
+  if (a.ss_family == AF_INET) {
+    const auto& in = reinterpret_cast<const sockaddr_in&>(a);
+    ::inet_ntop(AF_INET, &in.sin_addr, text, sizeof text);
+    port = ntohs(in.sin_port);
+  } else if (a.ss_family == AF_INET6) {
+    const auto& in6 = reinterpret_cast<const sockaddr_in6&>(a);
+    ::inet_ntop(AF_INET6, &in6.sin6_addr, text, sizeof text);
+    port = ntohs(in6.sin6_port);
+  }
+  ip = text;
+}
+
+enum class Phase {
+  Reading,    // a request is awaited or being read
+  Queued,     // a whole request waits for a worker or a worker answers it: the front keeps off
+  Writing,    // the response is being sent
+  Lingering,  // the response is sent, the connection ends: reading what the client still sends
+};
+
+struct Connection {
+  int fd = -1;
+  Phase phase = Phase::Reading;
+  std::string in;  // received, not yet consumed
+  bool in_request = false;  // a byte of the next request has arrived
+  Clock::time_point deadline;  // of the phase: the request's, the idle one, the write's or the linger's
+  std::optional<RequestHead> head;
+  std::optional<ChunkedDecoder> chunked;
+  std::size_t body_pos = 0;  // chunked: how far `in` is decoded
+  std::string body;          // chunked: the decoded body
+  std::string out;
+  std::size_t out_pos = 0;
+  bool close_after = false;
+  bool refused = false;
+  bool registered = false;
+  bool peer_closed = false;  // the client has shut down its side: answer what is whole, then close
+  std::size_t lingered = 0;
+  std::size_t accounted = 0;  // in.size() + body.size(), as counted in Impl::buffered
+  int served = 0;
+  std::string remote_ip, local_ip;
+  int remote_port = 0, local_port = 0;
+};
+
+struct Job {
+  Connection* connection;
+  FrontRequest request;
+  Clock::time_point queued;
+};
+struct Completion {
+  Connection* connection;
+  FrontResponse response;
+};
+
+}  // namespace
+
+struct ConnectionFront::Impl {
+  FrontConfig config;
+  Process process;
+  Render render;
+  int epoll_fd = -1, wake_fd = -1;
+  std::thread front;
+  std::vector<std::thread> workers;
+
+  std::unordered_map<int, std::unique_ptr<Connection>> connections;  // the front thread's only
+  std::atomic<std::size_t> open{0};
+  std::size_t buffered = 0;  // bytes of requests being read, all connections (front thread)
+  std::atomic<bool> draining{false}, stopping{false}, started{false}, joined{false};
+  std::optional<Clock::time_point> hard_stop;  // front thread: when stopping, everything ends by then
+
+  std::mutex adopted_mutex;
+  std::vector<int> adopted;
+
+  std::mutex jobs_mutex;
+  std::condition_variable jobs_ready;
+  std::deque<Job> jobs;
+  bool workers_stop = false;
+
+  std::mutex done_mutex;
+  std::vector<Completion> done;
+
+  Impl(FrontConfig c, Process p, Render r) : config(std::move(c)), process(std::move(p)), render(std::move(r)) {
+    epoll_fd = ::epoll_create1(EPOLL_CLOEXEC);
+    wake_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+    epoll_event ev{};
+    ev.events = EPOLLIN;
+    ev.data.fd = wake_fd;
+    ::epoll_ctl(epoll_fd, EPOLL_CTL_ADD, wake_fd, &ev);
+  }
+  ~Impl() {
+    ::close(wake_fd);
+    ::close(epoll_fd);
+  }
+
+  void wake() {
+    const std::uint64_t one = 1;
+    [[maybe_unused]] const ssize_t n = ::write(wake_fd, &one, sizeof one);
+  }
+
+  void run_front();
+  void run_worker();
+  void take_adopted(Clock::time_point now);
+  void take_completions(Clock::time_point now);
+  void on_event(Connection& c, std::uint32_t events, Clock::time_point now);
+  void read_from(Connection& c, Clock::time_point now);
+  void advance(Connection& c, Clock::time_point now);
+  bool try_complete(Connection& c, Clock::time_point now);  // false: the request is not whole yet
+  void dispatch(Connection& c, FrontRequest request, Clock::time_point now);
+  void refuse(Connection& c, FrontRefusal r, Clock::time_point now);
+  void write_to(Connection& c, Clock::time_point now);
+  void check_deadlines(Clock::time_point now);
+  void watch(Connection& c, std::uint32_t events);
+  void unwatch(Connection& c);
+  void close(Connection& c);
+  void reset_request(Connection& c);
+  void account(Connection& c) {
+    buffered += c.in.size() + c.body.size();
+    buffered -= c.accounted;
+    c.accounted = c.in.size() + c.body.size();
+  }
+};
+
+ConnectionFront::ConnectionFront(FrontConfig config, Process process, Render render)
+    : impl_(std::make_unique<Impl>(std::move(config), std::move(process), std::move(render))) {}
+
+ConnectionFront::~ConnectionFront() { shutdown(); }
+
+void ConnectionFront::start() {
+  Impl& m = *impl_;
+  if (m.started.exchange(true)) return;
+  for (int i = 0; i < std::max(m.config.workers, 1); ++i) m.workers.emplace_back([&m] { m.run_worker(); });
+  m.front = std::thread([&m] { m.run_front(); });
+}
+
+void ConnectionFront::adopt(int socket) {
+  Impl& m = *impl_;
+  {
+    std::lock_guard lock(m.adopted_mutex);
+    m.adopted.push_back(socket);
+  }
+  m.wake();
+}
+
+void ConnectionFront::begin_drain() { impl_->draining = true; }
+
+void ConnectionFront::shutdown() {
+  Impl& m = *impl_;
+  m.draining = true;
+  m.stopping = true;
+  if (!m.started || m.joined.exchange(true)) return;
+  m.wake();
+  m.front.join();  // returns once every connection is closed
+  {
+    std::lock_guard lock(m.jobs_mutex);
+    m.workers_stop = true;
+  }
+  m.jobs_ready.notify_all();
+  for (std::thread& t : m.workers) t.join();
+}
+
+std::size_t ConnectionFront::open_connections() const { return impl_->open.load(); }
+
+void ConnectionFront::Impl::watch(Connection& c, std::uint32_t events) {
+  epoll_event ev{};
+  ev.events = events;
+  ev.data.fd = c.fd;
+  ::epoll_ctl(epoll_fd, c.registered ? EPOLL_CTL_MOD : EPOLL_CTL_ADD, c.fd, &ev);
+  c.registered = true;
+}
+
+// While a worker has the request the connection is out of epoll: a hang-up is reported whatever the
+// interest set, and would spin the loop.
+void ConnectionFront::Impl::unwatch(Connection& c) {
+  if (c.registered) ::epoll_ctl(epoll_fd, EPOLL_CTL_DEL, c.fd, nullptr);
+  c.registered = false;
+}
+
+void ConnectionFront::Impl::close(Connection& c) {
+  buffered -= c.accounted;
+  unwatch(c);
+  ::close(c.fd);
+  open.fetch_sub(1);
+  connections.erase(c.fd);  // c is gone
+}
+
+void ConnectionFront::Impl::reset_request(Connection& c) {
+  c.head.reset();
+  c.chunked.reset();
+  c.body_pos = 0;
+  std::string().swap(c.body);
+  c.in_request = false;
+}
+
+void ConnectionFront::Impl::run_worker() {
+  for (;;) {
+    Job job{};
+    {
+      std::unique_lock lock(jobs_mutex);
+      jobs_ready.wait(lock, [this] { return workers_stop || !jobs.empty(); });
+      if (jobs.empty()) return;
+      job = std::move(jobs.front());
+      jobs.pop_front();
+    }
+    FrontResponse response;
+    try {
+      response = process(job.request);
+    } catch (...) {
+      response.bytes = "HTTP/1.1 500 Internal Server Error\r\nContent-Length: 0\r\nConnection: close\r\n\r\n";
+      response.close = true;
+    }
+    response.close = response.close || job.request.close;
+    {
+      std::lock_guard lock(done_mutex);
+      done.push_back({job.connection, std::move(response)});
+    }
+    wake();
+  }
+}
+
+void ConnectionFront::Impl::run_front() {
+  std::vector<epoll_event> events(256);
+  Clock::time_point last_check = Clock::now();
+  for (;;) {
+    const int n = ::epoll_wait(epoll_fd, events.data(), static_cast<int>(events.size()), static_cast<int>(kTick.count()));
+    const Clock::time_point now = Clock::now();
+    for (int i = 0; i < n; ++i) {
+      const int fd = events[static_cast<std::size_t>(i)].data.fd;
+      if (fd == wake_fd) {
+        std::uint64_t v = 0;
+        [[maybe_unused]] const ssize_t r = ::read(wake_fd, &v, sizeof v);
+        continue;
+      }
+      const auto it = connections.find(fd);
+      if (it != connections.end()) on_event(*it->second, events[static_cast<std::size_t>(i)].events, now);
+    }
+    take_adopted(now);
+    take_completions(now);
+    if (now - last_check >= kTick || stopping) {
+      check_deadlines(now);
+      last_check = now;
+    }
+    if (stopping) {
+      if (!hard_stop) {
+        hard_stop = now + config.request_timeout;
+        // Bytes that arrived before the stop count: an idle-looking connection may have a request.
+        std::vector<Connection*> reading;
+        for (auto& [fd, c] : connections) {
+          if (c->phase == Phase::Reading && !c->in_request) reading.push_back(c.get());
+        }
+        for (Connection* c : reading) read_from(*c, now);
+      }
+      // Idle connections end now; the others once their request is answered or its deadline passed.
+      std::vector<Connection*> idle;
+      for (auto& [fd, c] : connections) {
+        const bool over = now >= *hard_stop && c->phase != Phase::Queued;  // (a worker holds a queued one)
+        if (over || (c->phase == Phase::Reading && !c->in_request)) idle.push_back(c.get());
+      }
+      for (Connection* c : idle) close(*c);
+      if (connections.empty()) {
+        std::lock_guard lock(adopted_mutex);
+        if (adopted.empty()) return;
+      }
+    }
+  }
+}
+
+void ConnectionFront::Impl::take_adopted(Clock::time_point now) {
+  std::vector<int> fresh;
+  {
+    std::lock_guard lock(adopted_mutex);
+    fresh.swap(adopted);
+  }
+  for (const int fd : fresh) {
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
+    int yes = 1;
+    ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
+    auto c = std::make_unique<Connection>();
+    c->fd = fd;
+    sockaddr_storage a{};
+    socklen_t len = sizeof a;
+    if (::getpeername(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0) address_of(a, c->remote_ip, c->remote_port);
+    len = sizeof a;
+    if (::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0) address_of(a, c->local_ip, c->local_port);
+    c->deadline = now + config.keep_alive_timeout;
+    Connection& ref = *c;
+    connections.emplace(fd, std::move(c));
+    open.fetch_add(1);
+    if (connections.size() > config.max_connections) {
+      refuse(ref, {503, "the server has " + std::to_string(config.max_connections) + " connections open, its limit", "", "",
+                   ref.remote_ip, 1},
+             now);
+      continue;
+    }
+    watch(ref, EPOLLIN | EPOLLRDHUP);
+    // (the first bytes may be there already)
+    read_from(ref, now);
+  }
+}
+
+void ConnectionFront::Impl::take_completions(Clock::time_point now) {
+  std::vector<Completion> finished;
+  {
+    std::lock_guard lock(done_mutex);
+    finished.swap(done);
+  }
+  for (Completion& f : finished) {
+    Connection& c = *f.connection;
+    c.out = std::move(f.response.bytes);
+    c.out_pos = 0;
+    c.close_after = f.response.close;
+    c.phase = Phase::Writing;
+    c.deadline = now + config.write_timeout;
+    ++c.served;
+    write_to(c, now);
+  }
+}
+
+void ConnectionFront::Impl::on_event(Connection& c, std::uint32_t events, Clock::time_point now) {
+  if (c.phase == Phase::Writing) {
+    if (events & (EPOLLERR | EPOLLHUP)) return close(c);
+    if (events & EPOLLOUT) write_to(c, now);
+    return;
+  }
+  if (c.phase == Phase::Reading || c.phase == Phase::Lingering) {
+    if (events & (EPOLLIN | EPOLLRDHUP | EPOLLHUP | EPOLLERR)) read_from(c, now);
+  }
+}
+
+void ConnectionFront::Impl::read_from(Connection& c, Clock::time_point now) {
+  char buffer[kReadChunk];
+  for (;;) {
+    // A request in the making takes no more than its limits: a head up to one byte past its limit
+    // (to see it is over), a body up to its declared length (chunked: the limit and a chunk's
+    // framing). What a client pipelines beyond waits in the socket until its turn.
+    std::size_t want = sizeof buffer;
+    if (c.phase == Phase::Reading) {
+      const std::size_t cap = !c.head ? config.head.max_head_bytes + 1
+                              : c.head->framing == BodyFraming::Length ? c.head->head_bytes + static_cast<std::size_t>(c.head->content_length)
+                                                                       : c.head->head_bytes + kReadChunk;
+      if (c.in.size() >= cap) break;
+      want = std::min(want, cap - c.in.size());
+    }
+    const ssize_t n = ::recv(c.fd, buffer, want, 0);
+    if (n > 0) {
+      if (c.phase == Phase::Lingering) {
+        c.lingered += static_cast<std::size_t>(n);
+        if (c.lingered > kLingerBytes) return close(c);
+        continue;
+      }
+      if (!c.in_request) {
+        c.in_request = true;
+        c.deadline = now + config.request_timeout;
+      }
+      c.in.append(buffer, static_cast<std::size_t>(n));
+      account(c);
+      if (buffered > config.max_buffered_bytes) {
+        refuse(c, {503, "the server holds " + std::to_string(config.max_buffered_bytes) + " bytes of requests being read, its limit; retry later",
+                   "", "", c.remote_ip, 1},
+               now);
+        return;
+      }
+      if (static_cast<std::size_t>(n) < want) break;
+      continue;
+    }
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) break;
+    if (n < 0 && errno == EINTR) continue;
+    if (n == 0 && c.phase == Phase::Reading) {
+      c.peer_closed = true;  // a whole request already here is still answered
+      break;
+    }
+    return close(c);  // the client reset the connection, or ended it while lingering
+  }
+  if (c.phase != Phase::Reading) return;
+  if (!c.peer_closed) return advance(c, now);
+  unwatch(c);  // (the end of the stream would be reported again and again)
+  advance(c, now);
+  // c may be gone here; if it is still reading, its request can never complete.
+}
+
+// Parses what has arrived; a whole request goes to the workers. A connection whose client has shut
+// down its side and whose request is not whole is closed.
+void ConnectionFront::Impl::advance(Connection& c, Clock::time_point now) {
+  if (!try_complete(c, now) && c.peer_closed) close(c);
+}
+
+bool ConnectionFront::Impl::try_complete(Connection& c, Clock::time_point now) {
+  if (c.in.empty()) return false;
+  if (!c.head) {
+    HeadParse p = parse_request_head(c.in, config.head);
+    if (p.state == HeadParse::State::Incomplete) return false;
+    if (p.state == HeadParse::State::Refused) {
+      refuse(c, {p.status, std::move(p.detail), p.head.method, p.head.target, c.remote_ip, 0}, now);
+      return true;
+    }
+    RequestHead& h = p.head;
+    if (h.framing == BodyFraming::Length && h.content_length > config.max_body_bytes) {
+      refuse(c, {413, "the request body has " + std::to_string(h.content_length) + " bytes; the limit is " +
+                                 std::to_string(config.max_body_bytes) + " bytes",
+                        h.method, h.target, c.remote_ip, 0},
+                    now);
+      return true;
+    }
+    if (h.framing == BodyFraming::Chunked) {
+      c.chunked.emplace(config.max_body_bytes, config.head.max_request_line_bytes);
+      c.body_pos = h.head_bytes;
+    }
+    const bool body_pending = (h.framing == BodyFraming::Length && c.in.size() < h.head_bytes + h.content_length) ||
+                              (h.framing == BodyFraming::Chunked && c.in.size() == h.head_bytes);
+    if (h.expect_continue && body_pending) {
+      static constexpr std::string_view kContinue = "HTTP/1.1 100 Continue\r\n\r\n";
+      [[maybe_unused]] const ssize_t sent = ::send(c.fd, kContinue.data(), kContinue.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+    }
+    c.head = std::move(h);
+  }
+  const RequestHead& h = *c.head;
+  std::size_t consumed = 0;
+  std::string body;
+  if (h.framing == BodyFraming::Chunked) {
+    const ChunkedDecoder::Status status = c.chunked->feed(c.in, c.body_pos, c.body);
+    // What is decoded leaves `in`: the head and the undecoded rest stay.
+    c.in.erase(h.head_bytes, c.body_pos - h.head_bytes);
+    c.body_pos = h.head_bytes;
+    account(c);
+    switch (status) {
+      case ChunkedDecoder::Status::NeedMore: return false;
+      case ChunkedDecoder::Status::Malformed:
+        refuse(c, {400, "the chunked request body is malformed", h.method, h.target, c.remote_ip, 0}, now);
+        return true;
+      case ChunkedDecoder::Status::TooLarge:
+        refuse(c, {413, "the request body is longer than the limit of " + std::to_string(config.max_body_bytes) + " bytes",
+                          h.method, h.target, c.remote_ip, 0},
+                      now);
+        return true;
+      case ChunkedDecoder::Status::Done: break;
+    }
+    consumed = c.body_pos;
+    body = std::move(c.body);
+  } else {
+    const std::size_t length = h.framing == BodyFraming::Length ? static_cast<std::size_t>(h.content_length) : 0;
+    if (c.in.size() < h.head_bytes + length) return false;
+    consumed = h.head_bytes + length;
+    body = c.in.substr(h.head_bytes, length);
+  }
+  FrontRequest request;
+  request.bytes = canonical_head(h, body.size());
+  request.bytes += body;
+  request.close = h.close || c.peer_closed;
+  request.remote_ip = c.remote_ip;
+  request.remote_port = c.remote_port;
+  request.local_ip = c.local_ip;
+  request.local_port = c.local_port;
+  c.in.erase(0, consumed);
+  if (c.in.empty()) std::string().swap(c.in);  // an idle connection keeps no buffer
+  account(c);
+  reset_request(c);
+  dispatch(c, std::move(request), now);
+  return true;
+}
+
+void ConnectionFront::Impl::dispatch(Connection& c, FrontRequest request, Clock::time_point now) {
+  request.close = request.close || draining || c.served + 1 >= config.keep_alive_max_requests;
+  {
+    std::lock_guard lock(jobs_mutex);
+    if (jobs.size() < config.max_queued_requests) {
+      c.phase = Phase::Queued;
+      unwatch(c);
+      jobs.push_back({&c, std::move(request), now});
+      jobs_ready.notify_one();
+      return;
+    }
+  }
+  refuse(c, {503, "every worker is busy and " + std::to_string(config.max_queued_requests) + " requests wait; retry later",
+             "", "", c.remote_ip, 1},
+         now);
+}
+
+void ConnectionFront::Impl::refuse(Connection& c, FrontRefusal r, Clock::time_point now) {
+  c.out = render(r);
+  c.out_pos = 0;
+  c.close_after = true;
+  c.refused = true;
+  c.phase = Phase::Writing;
+  c.deadline = now + config.write_timeout;
+  reset_request(c);
+  write_to(c, now);
+}
+
+void ConnectionFront::Impl::write_to(Connection& c, Clock::time_point now) {
+  while (c.out_pos < c.out.size()) {
+    const ssize_t n = ::send(c.fd, c.out.data() + c.out_pos, c.out.size() - c.out_pos, MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (n > 0) {
+      c.out_pos += static_cast<std::size_t>(n);
+      continue;
+    }
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+      watch(c, EPOLLOUT);
+      return;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    return close(c);
+  }
+  std::string().swap(c.out);
+  c.out_pos = 0;
+  if (c.close_after) {
+    // Lingering close: no more writes, read what is still coming, close on its end or the deadline.
+    ::shutdown(c.fd, SHUT_WR);
+    c.phase = Phase::Lingering;
+    c.deadline = now + std::min(kLingerTime, config.request_timeout);
+    std::string().swap(c.in);
+    account(c);
+    watch(c, EPOLLIN | EPOLLRDHUP);
+    return read_from(c, now);
+  }
+  c.phase = Phase::Reading;
+  c.deadline = now + config.keep_alive_timeout;
+  watch(c, EPOLLIN | EPOLLRDHUP);
+  if (!c.in.empty()) {
+    // A pipelined request already here: its deadline runs from now.
+    c.in_request = true;
+    c.deadline = now + config.request_timeout;
+    advance(c, now);
+  } else {
+    read_from(c, now);
+  }
+}
+
+void ConnectionFront::Impl::check_deadlines(Clock::time_point now) {
+  // Whole requests that waited too long for a worker are refused (503), oldest first.
+  std::vector<Connection*> late;
+  {
+    std::lock_guard lock(jobs_mutex);
+    while (!jobs.empty() && now - jobs.front().queued > config.queue_timeout) {
+      late.push_back(jobs.front().connection);
+      jobs.pop_front();
+    }
+  }
+  for (Connection* c : late) {
+    refuse(*c, {503, "no worker was free within " + std::to_string(config.queue_timeout.count()) + " ms; retry later", "", "",
+                c->remote_ip, 1},
+           now);
+  }
+  std::vector<Connection*> expired;
+  for (auto& [fd, c] : connections) {
+    if ((c->phase == Phase::Reading || c->phase == Phase::Writing || c->phase == Phase::Lingering) && now >= c->deadline) {
+      expired.push_back(c.get());
+    }
+  }
+  for (Connection* c : expired) {
+    if (c->phase == Phase::Reading && c->in_request) {
+      const std::string method = c->head ? c->head->method : "", target = c->head ? c->head->target : "";
+      refuse(*c, {408, "the request did not arrive within " + std::to_string(config.request_timeout.count()) + " ms", method,
+                  target, c->remote_ip, 0},
+             now);
+    } else {
+      close(*c);  // idle past the keep-alive timeout, a response not taken, or the linger over
+    }
+  }
+}
+
+}  // namespace heave::server

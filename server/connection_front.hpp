@@ -1,0 +1,85 @@
+#pragma once
+// heave's own front for cpp-httplib 0.11, which would give every open connection a worker thread
+// for as long as it stays open, read a request head without any overall deadline, keep any number of
+// header lines and drop pipelined requests. The front owns every connection from accept on: one
+// thread reads requests with epoll, each within a deadline, checks their heads and framing
+// (request_head.hpp), and hands only whole requests (head and body, in a canonical form) to the
+// worker pool; workers run httplib's request processing on those bytes in memory and never touch a
+// socket; the front writes the answers. So a slow, idle or hostile client holds a few kilobytes and
+// no thread, and pipelined requests are answered in order, one at a time.
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "request_head.hpp"
+
+namespace heave::server {
+
+struct FrontConfig {
+  int workers = 64;
+  // A whole request, head and body, from its first byte: 408 and the connection closed beyond.
+  std::chrono::milliseconds request_timeout{10000};
+  std::chrono::milliseconds keep_alive_timeout{5000};  // an idle connection between requests
+  std::chrono::milliseconds write_timeout{10000};      // one response to a client that does not read it
+  // A whole request waiting for a free worker: 503 with Retry-After beyond, so a client is answered
+  // or refused in about this time when every worker is busy.
+  std::chrono::milliseconds queue_timeout{1000};
+  HeadLimits head;
+  std::size_t max_body_bytes = 1 << 20;     // a declared or chunked body: 413 beyond, before reading it
+  std::size_t max_connections = 4096;       // open connections: 503 at once beyond
+  std::size_t max_queued_requests = 1024;   // whole requests waiting for a worker: 503 at once beyond
+  // Bytes of all requests being read (heads and bodies not yet whole): 503 for the connection that
+  // would go beyond. With the head and body limits, this bounds what slow or flooding clients cost.
+  std::size_t max_buffered_bytes = 64u << 20;
+  int keep_alive_max_requests = 1000;       // requests on one connection; the last one says close
+};
+
+// One whole request for a worker, and where it came from.
+struct FrontRequest {
+  std::string bytes;   // canonical head and body (canonical_head)
+  bool close = false;  // the response must end the connection (draining, or the keep-alive maximum)
+  std::string remote_ip, local_ip;
+  int remote_port = 0, local_port = 0;
+};
+struct FrontResponse {
+  std::string bytes;   // the whole HTTP response
+  bool close = false;  // the connection ends after it
+};
+
+// What the front answers itself, before a worker is involved.
+struct FrontRefusal {
+  int status = 0;      // 400, 408, 413, 414, 431, 501, 503 or 505
+  std::string detail;  // why, for the problem document
+  std::string method, target;  // when the request line was read
+  std::string remote_ip;
+  int retry_after_s = 0;  // 503: the Retry-After header
+};
+
+class ConnectionFront {
+ public:
+  using Process = std::function<FrontResponse(FrontRequest&)>;         // on a worker thread
+  using Render = std::function<std::string(const FrontRefusal&)>;      // the whole response; front thread
+  ConnectionFront(FrontConfig config, Process process, Render render);
+  ~ConnectionFront();  // shutdown()
+  ConnectionFront(const ConnectionFront&) = delete;
+  ConnectionFront& operator=(const ConnectionFront&) = delete;
+
+  void start();           // the front thread and the workers
+  void adopt(int socket);  // any thread: a connection just accepted; the front closes it
+  // From now on every response says Connection: close and ends its connection.
+  void begin_drain();
+  // Closes idle connections at once, lets requests being read run to their deadline and answers
+  // every request already read, then stops the threads. Returns within about request_timeout +
+  // write_timeout whatever clients do. Idempotent.
+  void shutdown();
+
+  std::size_t open_connections() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace heave::server
