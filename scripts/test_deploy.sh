@@ -176,6 +176,12 @@ test_nginx() {
   grep -q '"status":413,' "$d/big-answer" || fail "a 3 MB body through nginx: $(head -c 200 "$d/big-answer")"
   pass "a body over nginx's limit gets a 413 problem document"
 
+  # 3d. The hostile-client suite through nginx (docker/nginx.conf: client_header_timeout 10 s).
+  python3 "$HEAVE_ROOT/tools/hostile/hostile.py" --url "$base" --slow-deadline 10 >"$d/hostile.log" 2>&1 \
+    || { cat "$d/hostile.log" >&2; fail "hostile clients through nginx"; }
+  grep '^ok' "$d/hostile.log" | sed 's/^/deploy:   /'
+  pass "hostile clients through nginx: $(tail -n 1 "$d/hostile.log")"
+
   # 4. Fail-over: a client loop (batches of 100 plans, 4 connections) runs while replica A gets
   # SIGTERM; it goes on for 300 more requests after A has exited. No request may fail.
   args=()

@@ -32,6 +32,7 @@ constexpr std::chrono::milliseconds kLingerTime{2000};
 constexpr std::size_t kLingerBytes = 1 << 20;
 constexpr std::size_t kReadChunk = 64 * 1024;
 constexpr std::chrono::milliseconds kTick{50};  // how often deadlines are checked
+constexpr std::chrono::milliseconds kFreshGrace{1000};  // when stopping, for a connection's first request
 
 void address_of(const sockaddr_storage& a, std::string& ip, int& port) {
   char text[INET6_ADDRSTRLEN] = "";
@@ -102,6 +103,7 @@ struct ConnectionFront::Impl {
   std::size_t buffered = 0;  // bytes of requests being read, all connections (front thread)
   std::atomic<bool> draining{false}, stopping{false}, started{false}, joined{false};
   std::optional<Clock::time_point> hard_stop;  // front thread: when stopping, everything ends by then
+  std::optional<Clock::time_point> fresh_until;
 
   std::mutex adopted_mutex;
   std::vector<int> adopted;
@@ -277,6 +279,7 @@ void ConnectionFront::Impl::run_front() {
     if (stopping) {
       if (!hard_stop) {
         hard_stop = now + config.request_timeout;
+        fresh_until = now + std::min(kFreshGrace, config.request_timeout);
         // Bytes that arrived before the stop count: an idle-looking connection may have a request.
         std::vector<Connection*> reading;
         for (auto& [fd, c] : connections) {
@@ -288,7 +291,10 @@ void ConnectionFront::Impl::run_front() {
       std::vector<Connection*> idle;
       for (auto& [fd, c] : connections) {
         const bool over = now >= *hard_stop && c->phase != Phase::Queued;  // (a worker holds a queued one)
-        if (over || (c->phase == Phase::Reading && !c->in_request)) idle.push_back(c.get());
+        // A connection that has not sent its first request yet was just accepted: its client is
+        // about to send it (after a Connection: close it reconnected), so it gets a moment.
+        const bool fresh = c->served == 0 && now < *fresh_until;
+        if (over || (c->phase == Phase::Reading && !c->in_request && !fresh)) idle.push_back(c.get());
       }
       for (Connection* c : idle) close(*c);
       if (connections.empty()) {
@@ -536,6 +542,7 @@ void ConnectionFront::Impl::write_to(Connection& c, Clock::time_point now) {
   }
   std::string().swap(c.out);
   c.out_pos = 0;
+  if (c.close_after && stopping) return close(c);  // (no lingering: the process is on its way out)
   if (c.close_after) {
     // Lingering close: no more writes, read what is still coming, close on its end or the deadline.
     ::shutdown(c.fd, SHUT_WR);
