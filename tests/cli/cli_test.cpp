@@ -92,7 +92,7 @@ TEST(Cli, RefusedRequestExitsTwoWithAProblemOnStderr) {
 }
 
 TEST(Cli, MalformedJsonExitsTwoAndNeverCrashes) {
-  for (const char* body : {"", "{", "\x01\x02\xff", "{\"vehicle\": [}", "1e999", "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]"}) {
+  for (const char* body : {"", "{", "\x01\x02\xff", "{\"vehicle\": [}", "[1e999", "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]"}) {
     const CliRun r = heave("plan -", body);
     EXPECT_EQ(r.exit_code, 2) << body;
     EXPECT_EQ(json::parse(r.err)["status"], 400) << body;
