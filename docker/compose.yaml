@@ -17,14 +17,15 @@ services:
           cpus: "1"
           memory: 256M
     environment:
-      # More than the connections nginx keeps open to one replica (docker/nginx.conf: 2 x 8).
+      # Requests computed at once per replica (connections hold no thread: README, Service).
       HEAVE_THREADS: "32"
     read_only: true
     cap_drop: [ALL]
     security_opt: ["no-new-privileges:true"]
     restart: unless-stopped
-    # heave exits on SIGTERM after its requests in flight, within its 5 s keep-alive timeout.
-    stop_grace_period: 10s
+    # heave exits on SIGTERM after its requests in flight: at once, or within its 10 s
+    # --request-timeout while a client is still sending one.
+    stop_grace_period: 15s
     expose: ["8080"]
 
   nginx:

@@ -69,8 +69,11 @@ heave_serve() {
   "$HEAVE_BUILD/server/heave" serve --host 127.0.0.1 --port "${HEAVE_SERVE_FIXED_PORT:-0}" "$@" 2>"$log" &
   HEAVE_SERVE_PID=$!
   HEAVE_SERVE_URL=""
+  # (port 0: the port is the one the startup line reports, an info line; a fixed port is known)
+  [ "${HEAVE_SERVE_FIXED_PORT:-0}" = 0 ] || HEAVE_SERVE_URL="http://127.0.0.1:$HEAVE_SERVE_FIXED_PORT"
   local i
   for i in $(seq 200); do
+    [ -n "$HEAVE_SERVE_URL" ] && break
     HEAVE_SERVE_URL="$(grep -o 'http://127\.0\.0\.1:[0-9]*' "$log" | head -n 1 || true)"
     [ -n "$HEAVE_SERVE_URL" ] && break
     kill -0 "$HEAVE_SERVE_PID" 2>/dev/null || break

@@ -24,8 +24,8 @@ spec:
         app.kubernetes.io/component: api
     spec:
       automountServiceAccountToken: false
-      # preStop (5 s, while the endpoints drop the pod) + heave's drain (at most its 5 s keep-alive
-      # timeout) + margin.
+      # preStop (5 s, while the endpoints drop the pod) + heave's drain (at most its 10 s
+      # --request-timeout, while a client is still sending a request) + margin.
       terminationGracePeriodSeconds: 20
       securityContext:
         runAsNonRoot: true
@@ -48,8 +48,8 @@ spec:
           image: localhost/heave:latest
           imagePullPolicy: IfNotPresent
           env:
-            # cpp-httplib holds a worker thread per open connection, idle keep-alive ones too:
-            # more threads than the connections proxies keep open to one pod.
+            # Requests computed at once; open connections wait in heave's connection front and hold
+            # no thread (README, Service).
             - name: HEAVE_THREADS
               value: "32"
           ports:

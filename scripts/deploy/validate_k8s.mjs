@@ -22,7 +22,7 @@ const models = {
   "policy/v1/PodDisruptionBudget": PodDisruptionBudget,
 };
 const IMAGE_UID = 10001; // USER in docker/Dockerfile
-const HTTPLIB_KEEPALIVE_S = 5; // heave's drain bound on SIGTERM (cpp-httplib's keep-alive timeout)
+const HEAVE_DRAIN_BOUND_S = 10; // heave's exit bound after SIGTERM: its --request-timeout (default 10 s)
 
 const dir = process.argv[2];
 if (!dir) {
@@ -126,8 +126,8 @@ if (dep) {
     const sleep = c.lifecycle?.preStop?.exec?.command;
     const preStop = Array.isArray(sleep) && sleep[0] === "sleep" ? Number(sleep[1]) : 0;
     const grace = pod.terminationGracePeriodSeconds ?? 30;
-    if (!(grace > preStop + HTTPLIB_KEEPALIVE_S)) {
-      problem(where, `terminationGracePeriodSeconds ${grace} does not cover preStop ${preStop} s + drain ${HTTPLIB_KEEPALIVE_S} s`);
+    if (!(grace > preStop + HEAVE_DRAIN_BOUND_S)) {
+      problem(where, `terminationGracePeriodSeconds ${grace} does not cover preStop ${preStop} s + drain ${HEAVE_DRAIN_BOUND_S} s`);
     }
   }
 }
