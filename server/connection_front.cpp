@@ -246,11 +246,13 @@ void ConnectionFront::Impl::run_worker() {
       response.close = true;
     }
     response.close = response.close || job.request.close;
+    bool first = false;
     {
       std::lock_guard lock(done_mutex);
+      first = done.empty();
       done.push_back({job.connection, std::move(response)});
     }
-    wake();
+    if (first) wake();  // (otherwise a wake-up is on its way and the front takes them all)
   }
 }
 
@@ -561,9 +563,8 @@ void ConnectionFront::Impl::write_to(Connection& c, Clock::time_point now) {
     c.in_request = true;
     c.deadline = now + config.request_timeout;
     advance(c, now);
-  } else {
-    read_from(c, now);
   }
+  // (otherwise epoll reports the next request: reading now would mostly find nothing)
 }
 
 void ConnectionFront::Impl::check_deadlines(Clock::time_point now) {
