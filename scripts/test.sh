@@ -9,5 +9,6 @@ heave_configure_and_build
 "$HEAVE_ROOT/scripts/test_robustness.sh"
 "$HEAVE_ROOT/scripts/test_deploy.sh"
 "$HEAVE_ROOT/scripts/test_openapi.sh"
+"$HEAVE_ROOT/scripts/test_client.sh"
 "$HEAVE_ROOT/scripts/test_service.sh"
 echo "heave: all tests passed"
