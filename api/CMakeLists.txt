@@ -20,9 +20,15 @@ add_library(heave_api
   src/simulation_writer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
 )
-target_include_directories(heave_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(heave::api ALIAS heave_api)
+set_target_properties(heave_api PROPERTIES EXPORT_NAME api OUTPUT_NAME heave_api
+  POSITION_INDEPENDENT_CODE ${HEAVE_PIC})
+target_include_directories(heave_api PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(fmt REQUIRED)
-target_link_libraries(heave_api PUBLIC heave_core nlohmann_json::nlohmann_json PRIVATE fmt::fmt heave_warnings)
+target_link_libraries(heave_api PUBLIC heave_core nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt $<BUILD_INTERFACE:heave_warnings>)
 # The document is one raw string literal of ~290 KB, which GCC and Clang both take; Clang's
 # -Wpedantic notes that the standard only guarantees 65536 characters.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp PROPERTIES

@@ -11,6 +11,10 @@ add_executable(heave_simulation_figures simulation_figures.cpp)
 target_link_libraries(heave_simulation_figures PRIVATE heave_core heave_warnings)
 target_include_directories(heave_simulation_figures PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
+if(NOT HEAVE_BUILD_SERVICE)
+  return()
+endif()
+
 # Cost of a request against its size, through the api handlers (docs/performance.md).
 add_executable(heave_bench_cost_scaling bench_cost_scaling.cpp)
 target_link_libraries(heave_bench_cost_scaling PRIVATE heave_api heave_warnings benchmark::benchmark_main)

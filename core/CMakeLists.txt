@@ -23,8 +23,15 @@ add_library(heave_core
   src/sliding_mode.cpp
   src/tracking_comparison.cpp
 )
+# heave::core inside this build, the same name as the installed package's (cmake/install.cmake).
+add_library(heave::core ALIAS heave_core)
+# HEAVE_PIC: position-independent code for linking into a shared object (the Python module).
+set_target_properties(heave_core PROPERTIES EXPORT_NAME core OUTPUT_NAME heave_core
+  POSITION_INDEPENDENT_CODE ${HEAVE_PIC})
 find_package(Threads REQUIRED)
 target_link_libraries(heave_core PUBLIC Threads::Threads)
-target_include_directories(heave_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(heave_core PRIVATE heave_warnings)
+target_include_directories(heave_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(heave_core PRIVATE $<BUILD_INTERFACE:heave_warnings>)
 target_compile_features(heave_core PUBLIC cxx_std_20)

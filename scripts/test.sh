@@ -10,4 +10,5 @@ heave_configure_and_build
 "$HEAVE_ROOT/scripts/test_deploy.sh"
 "$HEAVE_ROOT/scripts/test_openapi.sh"
 "$HEAVE_ROOT/scripts/test_service.sh"
+"$HEAVE_ROOT/scripts/test_package.sh"
 echo "heave: all tests passed"

@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# The core tests read their data files with nlohmann-json, also when the service is not built.
+find_package(nlohmann_json 3.10 REQUIRED)
 
 add_library(heave_test_support INTERFACE)
 target_include_directories(heave_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
@@ -27,6 +29,10 @@ add_executable(heave_core_tests
 target_link_libraries(heave_core_tests PRIVATE heave_core heave_test_support heave_warnings
   nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(heave_core_tests DISCOVERY_TIMEOUT 60)
+
+if(NOT HEAVE_BUILD_SERVICE)
+  return()
+endif()
 
 add_executable(heave_api_tests
   api/json_writer_test.cpp
