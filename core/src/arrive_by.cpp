@@ -11,11 +11,11 @@ namespace heave {
 PlanResult TimeOptimalPlanner::plan_arrive_by(const State& start, double target_depth, double deadline) const {
   PlanResult fastest = plan(start, target_depth);
   if (!fastest.ok()) return fastest;
-  if (!std::isfinite(deadline)) return {ReturnCode::NonFiniteInput, {}};
-  if (!(deadline >= 0 && deadline <= kValidRange.duration)) return {ReturnCode::DeadlineOutOfRange, {}};
+  if (!std::isfinite(deadline)) return failure<PlanResult>(ReturnCode::NonFiniteInput);
+  if (!(deadline >= 0 && deadline <= kValidRange.duration)) return failure<PlanResult>(ReturnCode::DeadlineOutOfRange);
   const double t_min = fastest.plan.duration();
   // Relative slack of 1e-12: a deadline copied from a printed minimum time must be accepted.
-  if (deadline < t_min * (1.0 - 1e-12)) return {ReturnCode::DeadlineTooShort, {}};
+  if (deadline < t_min * (1.0 - 1e-12)) return failure<PlanResult>(ReturnCode::DeadlineTooShort);
   if (deadline <= t_min || fastest.plan.kind() == PlanKind::AtTarget) return fastest;
 
   const auto excess = [&](double v) { return plan_with_limit(start, target_depth, v).plan.duration() - deadline; };

@@ -6,6 +6,7 @@
 
 #include "direction.hpp"
 #include "heave/plan.hpp"
+#include "plan_access.hpp"
 
 namespace heave::detail {
 
@@ -65,7 +66,7 @@ class PlanBuilder {
     p.start = state_;
     p.end = end;
     p.arc = arc;
-    plan_.append(p);
+    PlanAccess::append(plan_, p);
     time_ = p.end_time;
     state_ = end;
   }

@@ -8,6 +8,7 @@
 #include "approach.hpp"
 #include "direction.hpp"
 #include "heave/arc.hpp"
+#include "plan_access.hpp"
 #include "plan_builder.hpp"
 
 namespace heave {
@@ -55,16 +56,17 @@ ReturnCode TimeOptimalPlanner::check_request(const State& start, double target_d
 }
 
 PlanResult TimeOptimalPlanner::plan(const State& start, double target_depth) const {
-  if (const ReturnCode c = check_request(start, target_depth); c != ReturnCode::Ok) return {c, {}};
+  if (const ReturnCode c = check_request(start, target_depth); c != ReturnCode::Ok) return failure<PlanResult>(c);
   return plan_with_limit(start, target_depth, constraints_.max_speed);
 }
 
 PlanResult TimeOptimalPlanner::plan_with_limit(const State& start, double target, double max_speed) const {
-  PlanResult result{ReturnCode::Ok, Plan(model_, start, target, max_speed)};
+  PlanResult result;
+  result.plan = detail::PlanAccess::make(model_, start, target, max_speed);
   Plan& plan = result.plan;
   const double z0 = start.depth, v0 = start.velocity;
   if (z0 == target && v0 == 0.0) {
-    plan.finish(PlanKind::AtTarget);
+    detail::PlanAccess::finish(plan, PlanKind::AtTarget);
     return result;
   }
   const ThrustLimits& thrust = constraints_.thrust;
@@ -92,7 +94,7 @@ PlanResult TimeOptimalPlanner::plan_with_limit(const State& start, double target
       kind = detail::approach(builder, model_, d, distance, w0, target, max_speed);
     }
   }
-  plan.finish(kind);
+  detail::PlanAccess::finish(plan, kind);
   if (!(plan.duration() <= kValidRange.duration)) result.code = ReturnCode::DurationTooLong;
   return result;
 }

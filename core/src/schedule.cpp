@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plan_access.hpp"
+
 namespace heave {
 
 Energy ScheduledLeg::energy() const {
@@ -113,7 +115,7 @@ ScheduleResult plan_schedule(const TimeOptimalPlanner& planner, const State& sta
       return fail(ReturnCode::DurationTooLong, in_dwell ? LegField::Dwell : LegField::TargetDepth);
     }
     state = State{leg.target_depth, 0.0};
-    result.schedule.append(std::move(scheduled));
+    detail::ScheduleAccess::append(result.schedule, std::move(scheduled));
   }
   return result;
 }

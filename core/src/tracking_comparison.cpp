@@ -28,7 +28,7 @@ TrackingComparison compare_tracking(const ThrustLimits& designed, double start_d
 TrackingComparison track_references(const Reference& time_optimal, const Reference& quintic,
                                     const Reference& filtered_step, const SimulationConfig& config) {
   TrackingComparison out;
-  out.durations = {ReturnCode::Ok, time_optimal.duration(), quintic.duration(), filtered_step.duration()};
+  out.durations = {{}, time_optimal.duration(), quintic.duration(), filtered_step.duration()};
   out.time_optimal = simulate(time_optimal, config);
   out.quintic = simulate(quintic, config);
   out.filtered_step = simulate(filtered_step, config);

@@ -101,9 +101,8 @@ struct MonteCarloBands {
   std::size_t size() const { return time.size(); }
 };
 
-struct MonteCarloResult {
-  ReturnCode code = ReturnCode::Ok;
-  std::string_view field;  // as in ConfigCheck, with "runs", "seed", "spread.inertia", ... for the own fields
+// field: as in ConfigCheck, with "runs", "seed", "spread.inertia", ... for the own fields.
+struct MonteCarloResult : Status {
   std::vector<MonteCarloRun> runs;                     // in index order
   std::array<MetricSummary, kMetricCount> summary{};   // in Metric order
   std::int64_t arrived = 0;            // runs that arrived within the tolerance
@@ -119,7 +118,6 @@ struct MonteCarloResult {
   } worst;
   MonteCarloBands bands;  // empty unless config.band_points > 0
   int threads = 0;  // used
-  bool ok() const { return code == ReturnCode::Ok; }
 };
 
 ConfigCheck validate(const Reference& reference, const MonteCarloConfig& config);

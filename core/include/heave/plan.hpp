@@ -10,6 +10,9 @@
 #include "heave/state.hpp"
 
 namespace heave {
+namespace detail {
+struct PlanAccess;  // the planner's assembly of a plan (core/src/plan_access.hpp)
+}
 
 enum class PhaseKind : unsigned char {
   Stop,        // thrust against a motion away from the target, or an unavoidable overshoot, to rest
@@ -59,14 +62,17 @@ class Plan {
   // u = N; t < 0 gives the start state with the first phase's thrust.
   Sample at(double t) const;
 
-  // Internal: used by the planner to assemble a plan.
+  // An empty plan (duration 0, at(t) answers the start state, here 0 m at rest); plans come from
+  // TimeOptimalPlanner.
+  Plan() = default;
+
+ private:
+  friend struct detail::PlanAccess;
   Plan(const HeaveModel& model, const State& start, double target, double speed_limit)
       : model_(model), start_(start), target_(target), speed_limit_(speed_limit) {}
-  Plan() = default;
   void append(const Phase& phase);
   void finish(PlanKind kind);
 
- private:
   HeaveModel model_;
   State start_;
   double target_ = 0;

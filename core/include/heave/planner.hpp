@@ -23,10 +23,8 @@ struct Constraints {
   double max_speed = kInfinity;   // |z'| limit [m/s]; kInfinity for none
 };
 
-struct PlanResult {
-  ReturnCode code = ReturnCode::Ok;
+struct PlanResult : Status {
   Plan plan;
-  bool ok() const { return code == ReturnCode::Ok; }
 };
 
 // What a vehicle can do in one direction of travel under its designed thrust.

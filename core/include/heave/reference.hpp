@@ -137,16 +137,12 @@ class Reference {
   std::variant<std::monostate, StepReference, QuinticReference, FilteredStepReference, Plan, Schedule> value_;
 };
 
-struct QuinticDesign {
-  ReturnCode code = ReturnCode::Ok;
+struct QuinticDesign : Status {
   QuinticReference reference;
-  bool ok() const { return code == ReturnCode::Ok; }
 };
 
-struct FilteredStepDesign {
-  ReturnCode code = ReturnCode::Ok;
+struct FilteredStepDesign : Status {
   FilteredStepReference reference;
-  bool ok() const { return code == ReturnCode::Ok; }
 };
 
 // The shortest quintic from rest at start_depth to rest at target_depth [m] whose feedforward stays in
@@ -162,14 +158,12 @@ FilteredStepDesign fastest_filtered_step(const HeaveModel& model, const ThrustLi
 // The durations of the three references of one rest-to-rest depth change under the same thrust bounds
 // (heave-model.md section 7). The time-optimal plan and the quintic arrive at rest exactly; the filtered
 // step "arrives" when it enters and stays within `tolerance` [m] of the target.
-struct BaselineComparison {
-  ReturnCode code = ReturnCode::Ok;
+struct BaselineComparison : Status {
   double time_optimal = 0;   // [s]
   double quintic = 0;        // [s]
   double filtered_step = 0;  // [s]
   double quintic_excess() const { return quintic / time_optimal - 1.0; }              // fraction longer
   double filtered_step_excess() const { return filtered_step / time_optimal - 1.0; }  // fraction longer
-  bool ok() const { return code == ReturnCode::Ok; }
 };
 
 BaselineComparison compare_baselines(const HeaveModel& model, const ThrustLimits& thrust, double start_depth,

@@ -52,6 +52,26 @@ enum class ReturnCode {
 // The last code: tests iterate over [Ok, kLastReturnCode].
 inline constexpr ReturnCode kLastReturnCode = ReturnCode::BandsOutOfRange;
 
+// The one status shape of every result: each core answer (PlanResult, ScheduleResult, SimulationResult,
+// MonteCarloResult, ...) is a Status with its value beside it, so a caller checks ok() and reads code and
+// field the same way everywhere.
+struct Status {
+  ReturnCode code = ReturnCode::Ok;
+  // The input at fault when the code alone does not say it: a dotted path of the configuration's members
+  // ("actuator.time_constant", "spread.inertia", "reference"); "" when Ok or when the code says it all.
+  std::string_view field;
+  bool ok() const { return code == ReturnCode::Ok; }
+};
+
+// A result of type R (a Status with a value) refused with `code`; its value is default-constructed.
+template <class R>
+R failure(ReturnCode code, std::string_view field = {}) {
+  R r;
+  r.code = code;
+  r.field = field;
+  return r;
+}
+
 // A sentence for a user, quoting the limits of kValidRange; no trailing period.
 std::string message(ReturnCode code);
 

@@ -9,6 +9,9 @@
 #include "heave/planner.hpp"
 
 namespace heave {
+namespace detail {
+struct ScheduleAccess;  // plan_schedule's assembly of a schedule (core/src/plan_access.hpp)
+}
 
 struct Leg {
   double target_depth = 0;  // [m]
@@ -39,17 +42,17 @@ class Schedule {
   // The planned state at time t [s] since the start of the schedule (hover after the last dwell).
   Sample at(double t) const;
 
+ private:
+  friend struct detail::ScheduleAccess;
   void append(ScheduledLeg leg) { legs_.push_back(std::move(leg)); }
 
- private:
   std::vector<ScheduledLeg> legs_;
 };
 
 // The field of a leg a failed schedule's code refers to.
 enum class LegField { TargetDepth, Dwell, MaxSpeed, ArriveBy };
 
-struct ScheduleResult {
-  ReturnCode code = ReturnCode::Ok;
+struct ScheduleResult : Status {
   std::size_t failed_leg = 0;  // index of the leg `code` refers to, when not Ok
   // Which of that leg's fields: Dwell also for DurationTooLong reached in the dwell rather than the
   // move; MaxSpeed for the leg's own limit out of range.
@@ -58,7 +61,6 @@ struct ScheduleResult {
   // arrival of the failed leg [s] since the start (its start time plus its minimum time).
   double failed_at = 0;
   Schedule schedule;  // the legs planned before the failed one
-  bool ok() const { return code == ReturnCode::Ok; }
 };
 
 ScheduleResult plan_schedule(const TimeOptimalPlanner& planner, const State& start,

@@ -72,11 +72,7 @@ struct SimulationConfig {
 
 // A refused configuration: the code and the field it is about, as a dotted path of SimulationConfig's
 // members ("actuator.time_constant", "sliding_mode.uncertainty.eta", "reference"), "" when Ok.
-struct ConfigCheck {
-  ReturnCode code = ReturnCode::Ok;
-  std::string_view field;
-  bool ok() const { return code == ReturnCode::Ok; }
-};
+using ConfigCheck = Status;
 
 ConfigCheck validate(const Reference& reference, const SimulationConfig& config);
 
@@ -96,9 +92,7 @@ SimulationGrid grid(const Reference& reference, const SimulationConfig& config);
 // floor(j N / (P - 1)) and the end, min(P - 1, controller_ticks) + 1 for P = series_points >= 2; P below 2.
 std::int64_t series_size(const SimulationGrid& grid, std::int64_t series_points);
 
-struct SimulationResult {
-  ReturnCode code = ReturnCode::Ok;
-  std::string_view field;  // see ConfigCheck
+struct SimulationResult : Status {  // field: see ConfigCheck
   Metrics metrics;
   SlidingModeReport sliding_mode;  // valid only for the sliding-mode controller
   TimeSeries series;
@@ -106,7 +100,6 @@ struct SimulationResult {
   std::int64_t plant_steps = 0;       // taken, including those of split holds
   std::int64_t controller_ticks = 0;  // taken, including the reference-synchronised ones
   double disturbance_bound = 0;       // [N] sure bound of |d(t)| (DisturbanceModel::bound)
-  bool ok() const { return code == ReturnCode::Ok; }
 };
 
 // Runs one simulation. Deterministic: the same reference and config give the same numbers, bit for bit.
@@ -117,12 +110,10 @@ SimulationResult simulate(const Reference& reference, const SimulationConfig& co
 // the same `designed` thrust bounds, flown by the same closed loop `config`. The filtered step's design
 // tolerance is config.metrics.arrival_tolerance, so all three arrive by the same definition. With
 // config.horizon = 0 each run lasts its own reference's duration plus config.settle_time.
-struct TrackingComparison {
-  ReturnCode code = ReturnCode::Ok;
-  std::string_view field;  // as in ConfigCheck; "designed" for the thrust bounds, "reference" for the depths
+// field: as in ConfigCheck; "designed" for the thrust bounds, "reference" for the depths.
+struct TrackingComparison : Status {
   BaselineComparison durations;
   SimulationResult time_optimal, quintic, filtered_step;
-  bool ok() const { return code == ReturnCode::Ok; }
 };
 TrackingComparison compare_tracking(const ThrustLimits& designed, double start_depth, double target_depth,
                                     const SimulationConfig& config);
