@@ -3,6 +3,10 @@ find_package(benchmark REQUIRED)
 add_executable(heave_bench_planner bench_planner.cpp)
 target_link_libraries(heave_bench_planner PRIVATE heave_core heave_warnings benchmark::benchmark_main)
 
+# update() of the online planner: median and worst over a million random updates (docs/performance.md).
+add_executable(heave_bench_online_planner bench_online_planner.cpp)
+target_link_libraries(heave_bench_online_planner PRIVATE heave_core heave_warnings benchmark::benchmark_main)
+
 add_executable(heave_bench_simulation bench_simulation.cpp)
 target_link_libraries(heave_bench_simulation PRIVATE heave_core heave_warnings benchmark::benchmark_main)
 

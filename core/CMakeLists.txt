@@ -10,6 +10,7 @@ add_library(heave_core
   src/model.cpp
   src/monte_carlo.cpp
   src/monte_carlo_batch.cpp
+  src/online_planner.cpp
   src/pid.cpp
   src/plan.cpp
   src/presets.cpp

@@ -16,6 +16,7 @@ consumer() {  # consumer PREFIX NAME: builds tests/package against PREFIX and ru
     -DCMAKE_PREFIX_PATH="$1" -DHEAVE_EXAMPLES_DIR="$HEAVE_ROOT/examples" >/dev/null
   cmake --build "$work/$2" -j "$(nproc)" >/dev/null
   "$work/$2/consumer_plan" >/dev/null
+  "$work/$2/consumer_online" >/dev/null
   if [ -x "$work/$2/consumer_api" ]; then "$work/$2/consumer_api" >/dev/null; fi
 }
 

@@ -30,6 +30,11 @@ target_link_libraries(heave_core_tests PRIVATE heave_core heave_test_support hea
   nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(heave_core_tests DISCOVERY_TIMEOUT 60)
 
+# The online planner's tests replace operator new (to count allocations): their own executable.
+add_executable(heave_online_planner_tests core/online_planner_test.cpp support/allocation_counter.cpp)
+target_link_libraries(heave_online_planner_tests PRIVATE heave_core heave_test_support heave_warnings GTest::gtest_main)
+gtest_discover_tests(heave_online_planner_tests DISCOVERY_TIMEOUT 60)
+
 if(NOT HEAVE_BUILD_SERVICE)
   return()
 endif()
