@@ -44,7 +44,7 @@ struct LegPlan {
 LegPlan plan_leg(const TimeOptimalPlanner& planner, const State& state, double time, const Leg& leg) {
   LegPlan out;
   const auto fail = [&](ReturnCode code, LegField field) {
-    out.planned = {code, {}};
+    out.planned = failure<PlanResult>(code);
     out.field = field;
     return out;
   };
