@@ -8,7 +8,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { REQUEST_FIELDS, ACTIONS, parseNumber, applies } from '../src/js/fields.js';
 import { buildRequest } from '../src/js/request.js';
-import { DEFAULTS, defaultState } from '../src/js/state.js';
+import { DEFAULTS, defaultState, PAGE_SETTINGS } from '../src/js/state.js';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const html = readFileSync(join(ROOT, 'web', 'src', 'index.html'), 'utf8');
@@ -101,7 +101,8 @@ test('every named input of index.html is in the table (none is read but never se
   const keys = new Set(REQUEST_FIELDS.map((r) => r.key));
   for (const name of byName.keys()) assert.ok(keys.has(name), `input ${name} of index.html is not in REQUEST_FIELDS`);
   // ...and the state (localStorage, the link) holds exactly these fields, the vehicle and thrust forms and the legs.
-  const stateKeys = Object.keys(DEFAULTS).filter((k) => !['vehicleMode', 'thrustMode', 'legs'].includes(k)).sort();
+  // (The page settings, units and the mission's start, are no request field.)
+  const stateKeys = Object.keys(DEFAULTS).filter((k) => !['vehicleMode', 'thrustMode', 'legs', ...PAGE_SETTINGS].includes(k)).sort();
   assert.deepEqual(stateKeys, [...new Set([...keys].filter((k) => !k.startsWith('legs.')))].sort());
 });
 

@@ -6,9 +6,15 @@ import { restoreState, stateToHash, hashToState, defaultState } from './state.js
 import { api, ApiProblem, showBanner } from './api.js';
 import { samplesToCsv, download, SERIES_COLUMNS, compareToCsv, bandsToCsv } from './export.js';
 import { $, form, banner, app } from './page.js';
-import { writeForm, populatePresets, applyPreset, persist, onEdit, editLegs } from './form.js';
+import { writeForm, populatePresets, applyPreset, persist, onEdit } from './form.js';
+import {
+  editor, initHistory, addLeg, legAction, recordTyped, undo, redo, fillYoyo, barAction, placeHandles, changeUnits, checkMissionStart,
+} from './editor.js';
 import { updateNotes } from './notes.js';
-import { PANELS, plots, groups, run, post, activate, showTabs } from './panels.js';
+import { listSaved, saveShown, useSelected, deleteSelected } from './garage.js';
+import { keepVariant, clearVariant } from './variant.js';
+import { buildBrief, printBrief } from './brief.js';
+import { PANELS, plots, groups, run, post, activate, showTabs, afterPlanRender } from './panels.js';
 
 // ---- wiring -----------------------------------------------------------------------------------
 
@@ -50,17 +56,50 @@ $('replay-worst').addEventListener('click', () => {
 for (const b of document.querySelectorAll('button[data-action]:not([type="submit"])')) {
   b.addEventListener('click', () => run(b.dataset.action));
 }
-$('add-leg').addEventListener('click', () => editLegs((legs) => {
-  const last = legs[legs.length - 1];
-  const depth = Number(last?.depth);
-  legs.push({ depth: Number.isFinite(depth) ? String(depth + 5) : '', dwell: last?.dwell || '0' });
-}, Infinity));
+// The profile editor (editor.js): the legs table's buttons, undo and redo, the yo-yo generator, the
+// handles on the depth plot and the bar of the selected leg, the display units.
+$('add-leg').addEventListener('click', addLeg);
 $('legs-body').addEventListener('click', (e) => {
-  const btn = e.target.closest('.remove-leg');
-  if (!btn) return;
-  const i = Number(btn.dataset.leg);
-  editLegs((legs) => legs.splice(i, 1), i);
+  const btn = e.target.closest('button[data-act]');
+  if (btn) legAction(btn.dataset.act, Number(btn.dataset.leg));
 });
+$('legs-body').addEventListener('change', recordTyped);
+$('undo').addEventListener('click', undo);
+$('redo').addEventListener('click', redo);
+$('yoyo-fill').addEventListener('click', fillYoyo);
+$('edit-bar').addEventListener('click', (e) => {
+  const btn = e.target.closest('button[data-edit]');
+  if (btn) barAction(btn.dataset.edit);
+});
+// On input, before the form's own listener reads the new unit into the state: the values are in the old one.
+for (const id of ['depthUnit', 'timeUnit']) $(id).addEventListener('input', changeUnits);
+$('missionStart').addEventListener('change', checkMissionStart);
+// Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo the legs, except in a text field (its own undo).
+document.addEventListener('keydown', (e) => {
+  if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+  const t = e.target;
+  if (t instanceof HTMLInputElement && t.type === 'text') return;
+  const key = e.key.toLowerCase();
+  if (key === 'z' && !e.shiftKey) { e.preventDefault(); undo(); }
+  else if ((key === 'z' && e.shiftKey) || key === 'y') { e.preventDefault(); redo(); }
+});
+afterPlanRender.hooks.push(placeHandles);
+// Saved vehicles (garage.js).
+$('save-vehicle').addEventListener('click', saveShown);
+$('use-vehicle').addEventListener('click', useSelected);
+$('delete-vehicle').addEventListener('click', deleteSelected);
+$('vehicleName').addEventListener('keydown', (e) => {
+  if (e.key !== 'Enter') return;
+  e.preventDefault();
+  e.stopPropagation();
+  saveShown();
+});
+listSaved();
+// A second plan overlaid, and the printable brief (variant.js, brief.js).
+$('keep-variant').addEventListener('click', keepVariant);
+$('clear-variant').addEventListener('click', clearVariant);
+$('print-brief').addEventListener('click', printBrief);
+window.addEventListener('beforeprint', () => buildBrief());
 $('reset-inputs').addEventListener('click', () => {
   app.state = defaultState();
   applyPreset(app.state.preset, { thrust: false });
@@ -113,6 +152,7 @@ window.addEventListener('hashchange', () => {
   // A link in coefficient or physical form carries its own numbers: only a preset link takes the preset's.
   if (s.vehicleMode === 'preset') applyPreset(s.preset, { thrust: false });
   writeForm(s);
+  initHistory(s.legs);
   run('plan', { focus: false });
 });
 
@@ -135,10 +175,11 @@ async function loadVehicles() {
 const restored = restoreState(location, localStorage);
 app.state = restored.state;
 writeForm(app.state);
+initHistory(app.state.legs);
 showTabs();
 persist();
 run('plan', { focus: false });
 loadVehicles();
 
 // For the browser tests and the console: the state, the results and the plots.
-window.heave = { app, plots, groups, restoredFrom: restored.source };
+window.heave = { app, plots, groups, editor, buildBrief, restoredFrom: restored.source };

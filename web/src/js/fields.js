@@ -22,6 +22,8 @@
 //   input    the data-pointer of the input, when it differs from the request's pointer
 //   unsent   action -> why that action does not send the field although the form shows it; the
 //            panel says so (e.g. Compare flies every reference at its fastest: no arrive-by)
+//   unit     'depth' | 'speed' | 'time': typed in the page's display unit (metres or feet, m/s or
+//            ft/s, seconds or mm:ss; units.js) and sent in SI
 
 export const ACTIONS = Object.freeze(['plan', 'simulate', 'compare', 'montecarlo']);
 const ALL = ACTIONS;
@@ -51,17 +53,23 @@ export const REQUEST_FIELDS = Object.freeze([
   n('margin', '/thrust/margin_n', ALL, { when: ['thrustMode=actuator'] }),
   n('uMin', '/thrust/min_n', ALL, { when: ['thrustMode=designed'] }),
   n('uMax', '/thrust/max_n', ALL, { when: ['thrustMode=designed'] }),
-  n('z0', '/start/depth_m', ALL),
-  n('v0', '/start/velocity_m_s', ALL),
+  n('z0', '/start/depth_m', ALL, { unit: 'depth' }),
+  n('v0', '/start/velocity_m_s', ALL, { unit: 'speed' }),
   // One leg: its target at the top level; several: the legs (Compare takes one depth change only).
-  n('legs.0.depth', '/target_depth_m', ALL, { legs: 'one', input: '/legs/0/target_depth_m' }),
-  n('legs.*.depth', '/legs/*/target_depth_m', MISSION_FLIGHTS, { legs: 'many' }),
-  n('legs.*.dwell', '/legs/*/dwell_s', MISSION_FLIGHTS, { legs: 'many' }),
+  n('legs.0.depth', '/target_depth_m', ALL, { legs: 'one', input: '/legs/0/target_depth_m', unit: 'depth' }),
+  n('legs.*.depth', '/legs/*/target_depth_m', MISSION_FLIGHTS, { legs: 'many', unit: 'depth' }),
+  n('legs.*.dwell', '/legs/*/dwell_s', MISSION_FLIGHTS, { legs: 'many', unit: 'time' }),
+  // A leg's own speed limit and arrive-by time (since the start of the schedule): schedules only;
+  // one leg has the request's speed limit and arrive-by below.
+  n('legs.*.vmax', '/legs/*/max_speed_m_s', MISSION_FLIGHTS, { legs: 'many', unit: 'speed' }),
+  n('legs.*.by', '/legs/*/arrive_by_s', MISSION_FLIGHTS, { legs: 'many', unit: 'time' }),
   n('maxSpeed', '/max_speed_m_s', MISSION_FLIGHTS, {
+    unit: 'speed',
     unsent: { compare: 'Compare flies each reference at its fastest: the speed limit is not applied' },
   }),
   n('arriveBy', '/arrive_by_s', MISSION_FLIGHTS, {
     legs: 'one',
+    unit: 'time',
     unsent: { compare: 'Compare flies each reference at its fastest: the arrive-by deadline is not applied' },
   }),
   n('samples', '/samples', ['plan']),

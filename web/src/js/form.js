@@ -1,7 +1,8 @@
 // The form <-> the state: writing the state into the inputs, reading it back (exactly as typed),
 // the legs table, which inputs apply under the choices made (the others are hidden and disabled),
 // the presets, and saving the state (localStorage and the URL hash) on every edit.
-import { saveState, stateToHash, isSchedule, MAX_LEGS } from './state.js';
+import { saveState, stateToHash, isSchedule, MAX_LEGS, LEG_KEYS, PAGE_SETTINGS } from './state.js';
+import { unitsOf, DEPTH_UNITS, TIME_UNITS } from './units.js';
 import { REQUEST_FIELDS, holds as holdsFor } from './fields.js';
 import { fmt } from './format.js';
 import { $, form, app } from './page.js';
@@ -23,61 +24,92 @@ export function writeForm(s) {
   }
   form.elements.vehicleMode.value = s.vehicleMode;
   form.elements.thrustMode.value = s.thrustMode;
-  renderLegRows(s.legs);
+  for (const k of PAGE_SETTINGS) $(k).value = s[k];
+  renderLegRows(s.legs, s);
   updateForm(s);
 }
+
+// The named inputs are static (index.html): looked up once, as a form's named lookup walks every
+// control after each change of the form's DOM (the legs table).
+const named = new Map();
+const input = (k) => {
+  if (!named.has(k)) named.set(k, form.elements[k]);
+  return named.get(k);
+};
 
 // The state the form shows, as typed (the inputs are text: request.js parses them).
 export function readForm() {
   const s = { legs: [] };
   for (const k of SIMPLE_FIELDS) {
-    const e = form.elements[k];
+    const e = input(k);
     s[k] = isCheckbox(e) ? (e.checked ? '1' : '0') : e.value;
   }
   s.vehicleMode = form.elements.vehicleMode.value || 'preset';
   s.thrustMode = form.elements.thrustMode.value || 'actuator';
+  for (const k of PAGE_SETTINGS) s[k] = $(k).value;
   for (const row of $('legs-body').rows) {
-    const depth = row.querySelector('[data-field="depth"]');
-    const dwell = row.querySelector('[data-field="dwell"]');
-    s.legs.push({ depth: depth.value, dwell: dwell.value });
+    s.legs.push(Object.fromEntries(LEG_KEYS.map((k) => [k, row.querySelector(`[data-field="${k}"]`).value])));
   }
   return { state: s };
 }
 
-export function renderLegRows(legs) {
+export function renderLegRows(legs, s = app.state) {
   const body = $('legs-body');
-  body.replaceChildren(...legs.map((l, i) => legRow(l, i, legs.length)));
+  const units = unitsOf(s);
+  body.replaceChildren(...legs.map((l, i) => legRow(l, i, legs.length, units)));
   $('add-leg').disabled = legs.length >= MAX_LEGS;
 }
 
-function legRow(leg, i, n) {
+// A row of the legs table: its four inputs (in the display units) and its actions: insert a leg after
+// it, move it up or down, remove it (legActions in app.js reads data-act and data-leg).
+const LEG_COLUMNS = [
+  ['depth', 'target_depth_m', 'target depth', 'depth'],
+  ['dwell', 'dwell_s', 'dwell', 'time'],
+  ['vmax', 'max_speed_m_s', 'speed limit', 'speed'],
+  ['by', 'arrive_by_s', 'arrive by', 'time'],
+];
+function legRow(leg, i, n, units) {
   const tr = document.createElement('tr');
-  const cell = (field, pointer, label, value) => {
+  const cell = (field, key, label, kind) => {
     const td = document.createElement('td');
     const id = `leg-${i}-${field}`;
     td.innerHTML = `<label class="sr-only" for="${id}"></label><input id="${id}" type="text" inputmode="decimal" autocomplete="off" spellcheck="false"
-      data-field="${field}" data-pointer="${pointer}" aria-describedby="${id}-err"><p class="err" id="${id}-err" hidden></p>`;
-    td.querySelector('label').textContent = `Leg ${i + 1} ${label}`;
+      data-field="${field}" data-pointer="/legs/${i}/${key}" aria-describedby="${id}-err"><p class="err" id="${id}-err" hidden></p>`;
+    td.querySelector('label').textContent = `Leg ${i + 1} ${label} (${unitLabel(kind, units)})`;
     const input = td.querySelector('input');
-    input.value = value;
+    input.value = leg[field] ?? '';
+    if (field === 'vmax') input.placeholder = 'as below';
     return td;
   };
   const th = document.createElement('th');
   th.scope = 'row';
   th.textContent = String(i + 1);
-  const rm = document.createElement('td');
-  const btn = document.createElement('button');
-  btn.type = 'button';
-  btn.className = 'tiny remove-leg';
-  btn.textContent = '×';
-  btn.setAttribute('aria-label', `Remove leg ${i + 1}`);
-  btn.title = `Remove leg ${i + 1}`;
-  btn.disabled = n === 1;
-  btn.dataset.leg = String(i);
-  rm.append(btn);
-  tr.append(th, cell('depth', `/legs/${i}/target_depth_m`, 'target depth (m)', leg.depth),
-    cell('dwell', `/legs/${i}/dwell_s`, 'dwell (s)', leg.dwell), rm);
+  const actions = document.createElement('td');
+  actions.className = 'leg-actions';
+  const button = (act, text, label, disabled) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = `tiny ${act === 'remove' ? 'remove-leg' : `leg-${act}`}`;
+    b.textContent = text;
+    b.setAttribute('aria-label', label);
+    b.title = label;
+    b.disabled = disabled;
+    b.dataset.act = act;
+    b.dataset.leg = String(i);
+    return b;
+  };
+  actions.append(button('up', '↑', `Move leg ${i + 1} up`, i === 0), button('down', '↓', `Move leg ${i + 1} down`, i === n - 1),
+    button('insert', '+', `Insert a leg after leg ${i + 1}`, n >= MAX_LEGS), button('remove', '×', `Remove leg ${i + 1}`, n === 1));
+  tr.append(th, ...LEG_COLUMNS.map((c) => cell(...c)), actions);
   return tr;
+}
+
+const unitLabel = (kind, u) => (kind === 'time' ? TIME_UNITS[u.time].label : kind === 'speed' ? DEPTH_UNITS[u.depth].speed : DEPTH_UNITS[u.depth].label);
+
+// The unit labels of the inputs (data-unit="depth|speed|time") in the display units.
+export function showUnits(s) {
+  const u = unitsOf(s);
+  for (const e of document.querySelectorAll('[data-unit]')) e.textContent = unitLabel(e.dataset.unit, u);
 }
 
 // Shows the inputs of the chosen vehicle and thrust forms (the others are hidden and disabled, so
@@ -95,10 +127,11 @@ export function updateForm(s) {
   $('arriveBy-note').textContent = schedule
     ? 'Arrive-by applies to a single leg only: it is not sent for a schedule.'
     : 'Arrive-by: the plan with the lowest speed limit that still arrives by then.';
-  for (const input of $('legs-body').querySelectorAll('[data-field="dwell"]')) {
+  for (const input of $('legs-body').querySelectorAll('[data-field="dwell"], [data-field="vmax"], [data-field="by"]')) {
     input.disabled = !schedule;
-    input.title = schedule ? '' : 'A dwell applies to schedules (two legs or more)';
+    input.title = schedule ? '' : 'A dwell, and a leg\'s own speed limit and arrive-by, apply to schedules (two legs or more); one leg takes the speed limit and arrive-by below';
   }
+  showUnits(s);
   // Simulation inputs that apply only with some choices: groups (data-show) are hidden, single
   // fields (data-enable) greyed out; both are disabled, so neither is sent nor given errors.
   const holds = (cond) => holdsFor(s, cond);
@@ -158,6 +191,7 @@ export function applyPreset(id, { thrust }) {
 }
 
 export function persist() {
+  if (app.deferTables) return; // a drag: saved once, when it ends (editor.js)
   saveState(app.state, localStorage);
   const hash = stateToHash(app.state);
   if (location.hash !== hash) history.replaceState(null, '', hash);
@@ -177,16 +211,4 @@ export function onEdit(e) {
   }
   persist();
   updateStale();
-}
-
-export function editLegs(fn, focusIndex) {
-  const { state: s } = readForm();
-  fn(s.legs);
-  app.state = s;
-  renderLegRows(s.legs);
-  updateForm(s);
-  persist();
-  updateStale();
-  const i = Math.min(focusIndex, s.legs.length - 1);
-  $(`leg-${i}-depth`)?.focus();
 }

@@ -14,6 +14,10 @@ export const app = {
   seq: 0,
   timing: {}, // panel id -> { requestMs, renderMs } of its last answer
   runs: 0, // completed runs, also in <html data-runs data-outcome> for the browser tests
+  editing: false, // a plan asked for by an edit of the profile (editor.js): the plots are updated in place
+  deferTables: false, // a handle is being dragged: the plan's tables wait for the end of the drag
+  tablesPending: null, // the result whose tables wait
+  variant: null, // the plan kept as variant B, overlaid on the plots (variant.js)
 };
 
 // One run finished: the browser tests wait on <html data-runs> and read <html data-outcome>.

@@ -6,6 +6,8 @@ import { buildRequest } from './request.js';
 import { api, ApiProblem, clearProblems, showProblem, hideBanner } from './api.js';
 import { createPlotGroup, trajectoryCharts, trackingCharts, comparisonCharts, monteCarloCharts } from './plots.js';
 import { normalize, renderSummary, renderLegs, renderFeasibility } from './results.js';
+import { legColumns } from './times.js';
+import { withVariant, showVariantNote } from './variant.js';
 import {
   renderSimulationSummary, renderGuarantee, renderSimulationMetrics, renderCompareSummary, renderCompareTable,
   renderMonteCarloSummary, renderMonteCarloTable, renderWorst,
@@ -120,9 +122,12 @@ function renderPlanPanel(res) {
   res.result = r;
   $('plan-endpoint').textContent = `POST ${res.endpoint}`;
   renderSummary($('summary'), r);
-  const specs = trajectoryCharts(r, { actuator: actuatorLimits(res.state) });
+  const specs = withVariant(trajectoryCharts(r, { actuator: actuatorLimits(res.state) }));
+  showVariantNote(res);
   if (specs.length > 0) {
-    plots.render(specs);
+    // The same plots with new data while the profile is edited (cheap); otherwise new plots.
+    if (app.editing) plots.update(specs);
+    else plots.render(specs);
   } else {
     plots.destroy();
     const p = document.createElement('p');
@@ -132,11 +137,28 @@ function renderPlanPanel(res) {
   }
   $('export-csv').disabled = specs.length === 0;
   $('reset-zoom').disabled = specs.length === 0;
+  // While a handle is dragged, the tables wait for the drag's end (renderPlanTables): a 100-leg table
+  // per pointer move would block the page.
+  if (app.deferTables) app.tablesPending = res;
+  else renderPlanTables(res);
+  for (const hook of afterPlanRender.hooks) hook(res);
+  const once = afterPlanRender.once;
+  afterPlanRender.once = null;
+  once?.(res);
+}
+
+export function renderPlanTables(res) {
+  const r = res.result;
+  app.tablesPending = null;
   $('legs-section').hidden = r.kind !== 'schedule';
-  if (r.kind === 'schedule') renderLegs($('legs-table'), r, (leg) => plots.zoomX(leg.start, leg.end));
+  if (r.kind === 'schedule') renderLegs($('legs-table'), r, (leg) => plots.zoomX(leg.start, leg.end), legColumns(res.state));
   renderFeasibility($('feas-table'), r);
   $('request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
 }
+
+// What else draws on a rendered plan (the editor's handles, the brief, the overlaid variant):
+// `hooks` after every render, `once` after the next one.
+export const afterPlanRender = { hooks: [], once: null };
 
 // Shows the active tab: its panel when it has a result, else the empty area (its failure's list of
 // invalid inputs, or a prompt).

@@ -36,6 +36,7 @@ const FONT = '11px system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
 // `height`: canvas height in CSS pixels, or a function giving it (evaluated at each render/resize).
 export function createPlotGroup(container, { syncKey = 'heave-time', height: heightOpt = 200 } = {}) {
   const charts = [];
+  const holders = new WeakMap(); // chart -> { spec }
   let height = 200;
   let syncing = false;
   let observer = null;
@@ -83,7 +84,9 @@ export function createPlotGroup(container, { syncKey = 'heave-time', height: hei
     });
     // Widths are known once the figures are laid out.
     for (const { fig, box, spec } of figures) {
-      const u = new uPlot(options(spec, box.clientWidth || 400, height, linkX, fig, syncKey), data(spec), box);
+      const holder = { spec };
+      const u = new uPlot(options(holder, box.clientWidth || 400, height, linkX, fig, syncKey), data(spec), box);
+      holders.set(u, holder);
       charts.push(u);
     }
     observer = new ResizeObserver(() => {
@@ -95,9 +98,28 @@ export function createPlotGroup(container, { syncKey = 'heave-time', height: hei
     for (const { box } of figures) observer.observe(box);
   }
 
+  // New data and decorations for the same plots (same keys and series, as while a profile is being
+  // edited): the plots are kept and redrawn, which is much cheaper than making them again.
+  function update(specs) {
+    const same = charts.length === specs.length && specs.every((sp, i) => {
+      const old = holders.get(charts[i])?.spec;
+      return old && old.key === sp.key && old.series.length === sp.series.length && old.unit === sp.unit && old.invert === sp.invert
+        && Boolean(old.strips?.length) === Boolean(sp.strips?.length);
+    });
+    if (!same) return render(specs);
+    specs.forEach((sp, i) => {
+      holders.get(charts[i]).spec = sp;
+      charts[i].setData(data(sp));
+      const n = sp.x.length;
+      charts[i].root.parentElement?.setAttribute('aria-label', `${sp.title} (${sp.unit}) against time, ${fmt(sp.x[0])} to ${fmt(sp.x[n - 1])} s`);
+    });
+    return undefined;
+  }
+
   return {
     charts,
     render,
+    update,
     destroy,
     zoomX(min, max) {
       if (charts.length > 0) charts[0].setScale('x', { min, max });
@@ -115,8 +137,10 @@ function data(spec) {
   return [spec.x, ...spec.series.map((s) => s.values)];
 }
 
-function options(spec, width, height, linkX, fig, syncKey) {
-  const include = (spec.include ?? []).filter(Number.isFinite);
+// `holder.spec` is the plot's current spec: update() swaps it (with the data) without a new plot.
+function options(holder, width, height, linkX, fig, syncKey) {
+  const spec = holder.spec;
+  const include = () => (holder.spec.include ?? []).filter(Number.isFinite);
   const axis = {
     font: FONT, labelFont: FONT, stroke: '#4b5563', labelSize: 16,
     grid: { stroke: 'rgba(0,0,0,0.07)', width: 1 },
@@ -130,7 +154,7 @@ function options(spec, width, height, linkX, fig, syncKey) {
       y: {
         dir: spec.invert ? -1 : 1,
         range: (u, dmin, dmax) => {
-          let lo = Math.min(dmin, ...include), hi = Math.max(dmax, ...include);
+          let lo = Math.min(dmin, ...include()), hi = Math.max(dmax, ...include());
           if (!Number.isFinite(lo) || !Number.isFinite(hi)) return [0, 1];
           const span = hi - lo;
           const pad = span > 0 ? span * 0.06 : Math.max(Math.abs(hi) * 0.05, 1e-3);
@@ -145,7 +169,7 @@ function options(spec, width, height, linkX, fig, syncKey) {
     series: [
       { label: 't (s)', value: (u, v) => (v == null ? '—' : fmt(v, 5)) },
       ...spec.series.map((s) => ({
-        label: s.label, stroke: s.color, width: s.width ?? 1.75, dash: s.dash, points: { show: false }, spanGaps: false,
+        label: s.label, stroke: s.color, width: s.width ?? 1.75, dash: s.dash, points: { show: false }, spanGaps: s.spanGaps ?? false,
         value: (u, v) => (v == null ? '—' : `${fmt(v, 4)} ${spec.unit}`),
       })),
     ],
@@ -158,10 +182,10 @@ function options(spec, width, height, linkX, fig, syncKey) {
     // The live legend (values under the cursor) sits in the caption, right of the title.
     legend: { live: true, mount: (u, el) => fig.querySelector('figcaption').append(el) },
     hooks: {
-      drawAxes: [(u) => drawUnder(u, spec)],
+      drawAxes: [(u) => drawUnder(u, holder.spec)],
       draw: [
         (u) => {
-          drawOver(u, spec);
+          drawOver(u, holder.spec);
           if (!fig.dataset.drawn) {
             fig.dataset.drawn = '1';
             if (performance.getEntriesByName('heave:first-plot').length === 0) performance.mark('heave:first-plot');

@@ -8,6 +8,7 @@
 //   toInput  maps a pointer of the request (an API error's field) to the data-pointer of its input
 import { REQUEST_FIELDS, applies, parseNumber, stateText, expandLegs } from './fields.js';
 import { nominalVehicle, truthFromErrors } from './state.js';
+import { unitsOf, readQuantity } from './units.js';
 
 const ENDPOINTS = { simulate: '/api/v1/simulate', compare: '/api/v1/compare', montecarlo: '/api/v1/montecarlo' };
 
@@ -45,6 +46,7 @@ export function buildRequest(action, s, ctx = {}) {
   const errors = [];
   const unsent = [];
   const inputOf = new Map(); // request pointer -> input pointer, where they differ
+  const units = unitsOf(s);
   if (many && ['plan', 'simulate', 'montecarlo'].includes(action)) body.legs = s.legs.map(() => ({}));
   if (many && action === 'compare') {
     errors.push({ field: '/legs', message: 'Compare takes one depth change: keep a single leg', code: 'client_not_applicable' });
@@ -63,7 +65,7 @@ export function buildRequest(action, s, ctx = {}) {
       else if (row.type === 'bool') setAt(body, row.pointer, text === '1');
       else if (row.type === 'flag') { if (text === '1') setAt(body, row.pointer, true); }
       else if (row.type === 'number') {
-        const r = parseNumber(text);
+        const r = row.unit ? readQuantity(text, row.unit, units) : parseNumber(text);
         if (r.message) errors.push({ field: row.pointer, message: r.message, code: r.code });
         else if (!r.empty) setAt(body, row.pointer, row.scale ? r.value * row.scale : r.value);
       }

@@ -20,7 +20,7 @@ export function normalize(endpoint, response) {
   }
   const s = response.schedule;
   const legs = s.legs.map((l, i) => ({
-    index: i, start: l.start_s, arrival: l.arrival_s, end: l.end_s, dwell: l.dwell_s, target: l.target_depth_m,
+    index: i, start: l.start_s, arrival: l.arrival_s, end: l.end_s, dwell: l.dwell_s, target: l.target_depth_m, by: l.arrive_by_s ?? null,
     energy: { impulse: l.energy_thrust_impulse_n_s, squared: l.energy_thrust_squared_n2_s }, plan: l.plan,
   }));
   return {
@@ -78,17 +78,20 @@ export function renderSummary(container, r) {
   container.replaceChildren(...cards);
 }
 
-// Per-leg table of a schedule; `onZoom(leg)` zooms the plots to a leg.
-export function renderLegs(table, r, onZoom) {
+// Per-leg table of a schedule; `onZoom(leg)` zooms the plots to a leg; `extra`: more columns
+// [{ head, cell(leg) -> td }] before the zoom button (the arrive-by and clock times: times.js).
+export function renderLegs(table, r, onZoom, extra = []) {
   const head = el('thead', {}, el('tr', {},
     ...['#', 'Target (m)', 'Start (s)', 'Arrival (s)', 'Travel (s)', 'Dwell (s)', 'End (s)', 'Kind', 'Switches (s)', 'Peak (m/s)', '∫|u| dt (N·s)', '∫u² dt (N²·s)', '']
       .map((h) => el('th', { scope: 'col', class: h === 'Kind' || h === 'Switches (s)' ? 'text' : undefined }, h))));
+  if (extra.length > 0) head.firstChild.lastChild.before(...extra.map((c) => el('th', { scope: 'col', class: 'text' }, c.head)));
   const rows = r.legs.map((l) => el('tr', { 'data-leg': String(l.index) },
     el('th', { scope: 'row' }, String(l.index + 1)),
     num(l.target), num(l.start), num(l.arrival, 'arrival'), num(l.plan.duration_s), num(l.dwell), num(l.end),
     el('td', { class: 'text', 'data-col': 'kind', 'data-value': JSON.stringify(l.plan.kind) }, planKind(l.plan.kind)),
     el('td', { class: 'text', 'data-col': 'switches', 'data-value': JSON.stringify(l.plan.switch_times_s.map((t) => l.start + t)) }, l.plan.switch_times_s.length ? l.plan.switch_times_s.map((t) => fmt(l.start + t)).join(', ') : '—'),
     num(l.plan.peak_speed_m_s), num(l.energy.impulse), num(l.energy.squared),
+    ...extra.map((c) => c.cell(l)),
     el('td', {}, el('button', { type: 'button', class: 'tiny', title: `Zoom the plots to leg ${l.index + 1}`, onclick: () => onZoom(l) }, 'zoom'))));
   table.replaceChildren(head, el('tbody', {}, rows));
 }

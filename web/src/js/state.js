@@ -56,14 +56,20 @@ export const DEFAULTS = Object.freeze({
   actMin: '-40', actMax: '40', margin: '10',
   uMin: '-30', uMax: '30',
   z0: '0', v0: '0',
-  legs: Object.freeze([Object.freeze({ depth: '10', dwell: '0' })]),
+  legs: Object.freeze([Object.freeze({ depth: '10', dwell: '0', vmax: '', by: '' })]),
   maxSpeed: '', arriveBy: '',
   samples: '400',
+  // Page settings, not request fields: the display units and the mission's start time (units.js).
+  depthUnit: 'm', timeUnit: 's', missionStart: '',
   ...Object.fromEntries(Object.entries(SIM_FIELDS).map(([k, f]) => [k, f.def])),
 });
 
+// The state keys that are page settings (no request field holds them).
+export const PAGE_SETTINGS = Object.freeze(['depthUnit', 'timeUnit', 'missionStart']);
+
 const ENUMS = {
   vehicleMode: ['preset', 'coefficients', 'physical'], thrustMode: ['actuator', 'designed'],
+  depthUnit: ['m', 'ft'], timeUnit: ['s', 'mmss'],
   ...Object.fromEntries(Object.entries(SIM_FIELDS).filter(([, f]) => f.choices).map(([k, f]) => [k, f.choices])),
 };
 export const MAX_LEGS = 1000;
@@ -74,6 +80,7 @@ const HASH_KEYS = {
   mass: 'm', addedMass: 'ma', dragPhys: 'bp', weight: 'w', buoyancy: 'buoy',
   thrustMode: 'thr', actMin: 'amin', actMax: 'amax', margin: 'margin', uMin: 'u1', uMax: 'u2',
   z0: 'z0', v0: 'v0', maxSpeed: 'vmax', arriveBy: 'by', samples: 'samples',
+  depthUnit: 'du', timeUnit: 'tu', missionStart: 't0',
   ...Object.fromEntries(Object.entries(SIM_FIELDS).map(([k, f]) => [k, f.hash])),
 };
 const VEHICLE_FIELDS = {
@@ -83,6 +90,9 @@ const VEHICLE_FIELDS = {
 };
 const THRUST_FIELDS = { actuator: ['actMin', 'actMax', 'margin'], designed: ['uMin', 'uMax'] };
 const COMMON_FIELDS = ['z0', 'v0', 'maxSpeed', 'arriveBy', 'samples'];
+// A leg's fields, in the order of the link's "depth:dwell:vmax:by" (trailing empty ones left out).
+export const LEG_KEYS = Object.freeze(['depth', 'dwell', 'vmax', 'by']);
+const legOf = (l) => Object.fromEntries(LEG_KEYS.map((k) => [k, typeof l?.[k] === 'string' ? l[k].slice(0, 64) : '']));
 
 export function cloneState(s) {
   return { ...s, legs: s.legs.map((l) => ({ ...l })) };
@@ -102,10 +112,7 @@ export function sanitize(raw) {
     s[k] = raw[k].slice(0, 64);
   }
   if (Array.isArray(raw.legs) && raw.legs.length > 0) {
-    s.legs = raw.legs.slice(0, MAX_LEGS).map((l) => ({
-      depth: typeof l?.depth === 'string' ? l.depth.slice(0, 64) : '',
-      dwell: typeof l?.dwell === 'string' ? l.dwell.slice(0, 64) : '',
-    }));
+    s.legs = raw.legs.slice(0, MAX_LEGS).map(legOf);
   }
   return s;
 }
@@ -119,7 +126,14 @@ export function stateToHash(s) {
   ];
   const enc = (v) => encodeURIComponent(v).replace(/%3A/gi, ':').replace(/%2C/gi, ',');
   const parts = keys.map((k) => `${HASH_KEYS[k]}=${enc(s[k])}`);
-  parts.push(`legs=${s.legs.map((l) => `${enc(l.depth)}:${enc(l.dwell)}`).join(',')}`);
+  // A leg's fields are fully escaped (a time typed as mm:ss holds a ':'), the separators are not.
+  const leg = (l) => {
+    const f = LEG_KEYS.map((k) => encodeURIComponent(l[k] ?? ''));
+    while (f.length > 2 && f[f.length - 1] === '') f.pop();
+    return f.join(':');
+  };
+  parts.push(`legs=${s.legs.map(leg).join(',')}`);
+  for (const k of PAGE_SETTINGS) if (s[k] !== DEFAULTS[k]) parts.push(`${HASH_KEYS[k]}=${enc(s[k])}`);
   for (const [k, f] of Object.entries(SIM_FIELDS)) if (s[k] !== f.def) parts.push(`${f.hash}=${enc(s[k])}`);
   return `#${parts.join('&')}`;
 }
@@ -134,10 +148,19 @@ export function hashToState(hash) {
   for (const [k, short] of Object.entries(HASH_KEYS)) {
     if (params.has(short)) raw[k] = params.get(short);
   }
-  if (params.has('legs')) {
-    raw.legs = params.get('legs').split(',').map((pair) => {
-      const [depth = '', dwell = ''] = pair.split(':');
-      return { depth, dwell };
+  // The legs from the raw text: their separators are the unescaped ',' and ':'.
+  const legsText = text.split('&').find((p) => p.startsWith('legs='));
+  if (legsText !== undefined) {
+    const dec = (t) => {
+      try {
+        return decodeURIComponent(t.replace(/\+/g, ' '));
+      } catch {
+        return '';
+      }
+    };
+    raw.legs = legsText.slice(5).split(',').map((pair) => {
+      const f = pair.split(':');
+      return Object.fromEntries(LEG_KEYS.map((k, i) => [k, dec(f[i] ?? '')]));
     });
   }
   return sanitize(raw);

@@ -1,0 +1,150 @@
+// Display units of the page. The API is SI (metres, seconds, m/s); the page shows and reads depths
+// in metres or feet, speeds in m/s or ft/s, and times in seconds or mm:ss, and converts at the
+// boundary: the request builder turns what is typed into SI, the result views turn SI into the
+// display unit. A foot is exactly 0.3048 m (the international foot). No DOM here.
+import { parseNumber } from './fields.js';
+
+export const FOOT_M = 0.3048;
+
+export const DEPTH_UNITS = Object.freeze({
+  m: Object.freeze({ id: 'm', label: 'm', speed: 'm/s', toSI: 1 }),
+  ft: Object.freeze({ id: 'ft', label: 'ft', speed: 'ft/s', toSI: FOOT_M }),
+});
+export const TIME_UNITS = Object.freeze({
+  s: Object.freeze({ id: 's', label: 's' }),
+  mmss: Object.freeze({ id: 'mmss', label: 'mm:ss' }),
+});
+
+export const DEFAULT_UNITS = Object.freeze({ depth: 'm', time: 's', start: '' });
+
+// The units of a state (its `depthUnit`, `timeUnit` and `missionStart` strings), with defaults.
+export function unitsOf(s) {
+  return {
+    depth: DEPTH_UNITS[s?.depthUnit] ? s.depthUnit : 'm',
+    time: TIME_UNITS[s?.timeUnit] ? s.timeUnit : 's',
+    start: typeof s?.missionStart === 'string' ? s.missionStart : '',
+  };
+}
+
+// ---- reading what is typed ----------------------------------------------------------------------
+// Readers return parseNumber's shape (fields.js): { value } in SI, { empty: true }, or { message, code }
+// for the field. Numbers are read as the other inputs are (a decimal comma refused, 1e3 is 1000).
+
+// A typed quantity of kind 'depth' | 'speed' | 'time' in the units `u` (unitsOf) -> SI.
+export function readQuantity(text, kind, u = DEFAULT_UNITS) {
+  if (kind === 'time') return readTime(text, u.time);
+  const r = parseNumber(text);
+  return r.value === undefined ? r : { value: r.value * DEPTH_UNITS[u.depth].toSI };
+}
+
+// A duration or a time since the mission start: seconds ("75", "75.5") or, in either unit, "1:15",
+// "1:15.5" (m:ss) or "1:02:03" (h:mm:ss). After the first part, minutes and seconds are below 60 and
+// only the seconds may have decimals.
+export function readTime(text, unit = 's') {
+  const t = String(text ?? '').trim();
+  if (!t.includes(':')) {
+    const r = parseNumber(t);
+    if (r.code === 'client_type' && unit === 'mmss') return { message: 'is not a time: give mm:ss (e.g. 2:30) or seconds', code: 'client_type' };
+    return r;
+  }
+  const bad = { message: 'is not a time: give mm:ss (e.g. 2:30), h:mm:ss or seconds', code: 'client_type' };
+  const parts = t.split(':');
+  if (parts.length > 3) return bad;
+  const nums = parts.map((p) => parseNumber(p));
+  if (nums.some((n) => n.value === undefined || n.value < 0 || /e/i.test(String(n.value)))) return bad;
+  const v = nums.map((n) => n.value);
+  if (v.slice(1).some((x) => x >= 60)) return { message: 'minutes and seconds after the first part must be below 60', code: 'client_range' };
+  if (v.slice(0, -1).some((x) => !Number.isInteger(x))) return { message: 'only the seconds of mm:ss may have decimals', code: 'client_type' };
+  return { value: v.reduce((acc, x) => acc * 60 + x, 0) };
+}
+
+// ---- showing SI values ----------------------------------------------------------------------------
+
+// The text of an SI value in a display unit, for an input (a unit switch rewrites the typed values
+// with it): 10 significant digits, so that converting back and forth (m -> ft -> m) gives the text it
+// started from; the value moves by less than 5e-10 of itself.
+export function depthText(metres, unit = 'm') {
+  if (!Number.isFinite(metres)) return '';
+  return String(Number((metres / DEPTH_UNITS[unit].toSI).toPrecision(10)));
+}
+export const speedText = depthText;
+
+export function timeText(seconds, unit = 's') {
+  if (!Number.isFinite(seconds)) return '';
+  if (unit !== 'mmss') return String(Number(seconds.toPrecision(12)));
+  return mmss(seconds, 6);
+}
+
+// m:ss(.fff) with `decimals` digits of the seconds, trailing zeros dropped; h:mm:ss beyond an hour.
+export function mmss(seconds, decimals = 1) {
+  if (!Number.isFinite(seconds)) return '—';
+  const sign = seconds < 0 ? '-' : '';
+  const scale = 10 ** decimals;
+  let total = Math.round(Math.abs(seconds) * scale) / scale;
+  const h = Math.floor(total / 3600);
+  total -= h * 3600;
+  const m = Math.floor(total / 60);
+  const sec = total - m * 60;
+  let ss = sec.toFixed(decimals).replace(/\.?0+$/, '');
+  if (sec < 10) ss = `0${ss}`;
+  return h > 0 ? `${sign}${h}:${String(m).padStart(2, '0')}:${ss}` : `${sign}${m}:${ss}`;
+}
+
+// A depth for display with its unit ("32.81 ft"), `digits` significant.
+export function showDepth(metres, unit = 'm', digits = 4) {
+  if (!Number.isFinite(metres)) return '—';
+  return `${round(metres / DEPTH_UNITS[unit].toSI, digits)} ${DEPTH_UNITS[unit].label}`;
+}
+export function showSpeed(mps, unit = 'm', digits = 3) {
+  if (!Number.isFinite(mps)) return '—';
+  return `${round(mps / DEPTH_UNITS[unit].toSI, digits)} ${DEPTH_UNITS[unit].speed}`;
+}
+export function showTime(seconds, unit = 's', digits = 4) {
+  if (!Number.isFinite(seconds)) return '—';
+  return unit === 'mmss' ? mmss(seconds, 1) : `${round(seconds, digits)} s`;
+}
+
+function round(v, digits) {
+  if (v === 0) return '0';
+  const a = Math.abs(v);
+  // Fixed notation for everyday magnitudes, with at least the integer digits.
+  if (a >= 1e-3 && a < 1e9) {
+    const decimals = Math.max(0, digits - 1 - Math.floor(Math.log10(a)));
+    return String(Number(v.toFixed(Math.min(decimals, 12))));
+  }
+  return v.toPrecision(digits);
+}
+
+// ---- clock times ------------------------------------------------------------------------------
+
+// The mission start: "HH:MM" or "HH:MM:SS" (a time of day, shown as typed: no time zone is
+// assumed), or "" for none. Returns { value: seconds after midnight } or { error }.
+export function readClock(text) {
+  const t = String(text ?? '').trim();
+  if (t === '') return { empty: true };
+  const m = /^(\d{1,2}):(\d{2})(?::(\d{2}(?:\.\d+)?))?$/.exec(t);
+  const bad = { message: 'is not a time of day: give HH:MM or HH:MM:SS (24 h)', code: 'client_type' };
+  if (!m) return bad;
+  const [h, min, sec] = [Number(m[1]), Number(m[2]), Number(m[3] ?? 0)];
+  if (h > 23 || min > 59 || sec >= 60) return bad;
+  return { value: h * 3600 + min * 60 + sec };
+}
+
+// The clock time `seconds` after a start of `startOfDay` seconds after midnight: "HH:MM:SS", with
+// "+1d" (and so on) once past midnight. Seconds are rounded to the nearest whole second.
+export function clockText(startOfDay, seconds) {
+  if (!Number.isFinite(startOfDay) || !Number.isFinite(seconds)) return '—';
+  const total = Math.round(startOfDay + seconds);
+  const days = Math.floor(total / 86400);
+  const rest = total - days * 86400;
+  const hh = String(Math.floor(rest / 3600)).padStart(2, '0');
+  const mm = String(Math.floor((rest % 3600) / 60)).padStart(2, '0');
+  const ss = String(rest % 60).padStart(2, '0');
+  return `${hh}:${mm}:${ss}${days > 0 ? ` +${days}d` : ''}`;
+}
+
+// The units line that exports and the brief carry.
+export function unitsNote(u) {
+  const d = DEPTH_UNITS[u.depth], t = TIME_UNITS[u.time];
+  return `depths in ${d.label}, speeds in ${d.speed}, times in ${t.label}${u.start ? `, clock from ${u.start}` : ''}`;
+}
