@@ -85,6 +85,37 @@ TEST(Front, AmbiguousFramingIsRefusedOnceAndTheConnectionClosed) {
   EXPECT_EQ(statuses(raw), (std::vector<int>{200, 200}));
 }
 
+// A client that waits for 100 Continue before its body gets it from the front, then the answer.
+TEST(Front, ExpectContinueIsAnsweredBeforeTheBody) {
+  TestServer server;
+  const std::string body = plan_request().dump();
+  RawConnection c(server.port());
+  ASSERT_TRUE(c.send("POST /api/v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nExpect: 100-continue\r\n"
+                     "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n"));
+  const std::string interim = c.receive(3000, [](const std::string& r) { return r.find("\r\n\r\n") != std::string::npos; });
+  EXPECT_EQ(interim, "HTTP/1.1 100 Continue\r\n\r\n");
+  ASSERT_TRUE(c.send(body));
+  const std::string raw = c.receive(3000, [](const std::string& r) { return statuses(r).size() == 1 && r.ends_with("}}"); });
+  EXPECT_EQ(statuses(raw), std::vector<int>{200});
+  EXPECT_EQ(raw.find("100 Continue"), std::string::npos);  // httplib did not send a second one
+}
+
+// A client that shuts down its sending side after a whole request still gets the answer; after a
+// part of one, the connection just ends.
+TEST(Front, AHalfClosedClientIsAnsweredWhatItSentWhole) {
+  TestServer server;
+  RawConnection whole(server.port());
+  ASSERT_TRUE(whole.send("GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n"));
+  whole.shutdown_sending();
+  EXPECT_EQ(statuses(whole.receive(3000)), std::vector<int>{200});
+  RawConnection part(server.port());
+  ASSERT_TRUE(part.send("GET /healthz HTTP/1.1\r\nHost: x\r\n"));
+  part.shutdown_sending();
+  const auto t0 = Clock::now();
+  EXPECT_EQ(part.receive(3000), "");
+  EXPECT_LT(ms_since(t0), 2000);
+}
+
 TEST(Front, TooManyHeaderFieldsAre431) {
   TestServer server;
   std::string request = "GET /healthz HTTP/1.1\r\nHost: x\r\n";

@@ -99,6 +99,10 @@ bool RawConnection::send(std::string_view bytes) {
   return fd_ >= 0;
 }
 
+void RawConnection::shutdown_sending() {
+  if (fd_ >= 0) ::shutdown(fd_, SHUT_WR);
+}
+
 std::string RawConnection::receive(int timeout_ms, bool (*done)(const std::string&)) {
   std::string received;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);

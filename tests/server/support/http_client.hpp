@@ -50,6 +50,7 @@ class RawConnection {
   RawConnection& operator=(const RawConnection&) = delete;
   bool connected() const { return fd_ >= 0; }
   bool send(std::string_view bytes);
+  void shutdown_sending();  // half-close: the server sees the end of the request stream
   // Reads until `done(received)` holds, the server closes, or `timeout_ms` passes.
   std::string receive(int timeout_ms, bool (*done)(const std::string&) = nullptr);
 
