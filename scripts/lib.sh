@@ -8,6 +8,9 @@ HEAVE_BUILD_PACKAGES=(build-essential cmake ninja-build pkg-config git
   libcpp-httplib-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libeigen3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev coinor-libipopt-dev liblapack-dev libblas-dev)
 
+# The style checks (scripts/test_style.sh).
+HEAVE_STYLE_PACKAGES=(clang-format clang-tidy)
+
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
 }
