@@ -16,6 +16,13 @@ namespace heave::server {
 enum class Method { Get, Post };  // GET routes answer HEAD too
 
 struct Route {
+  // A constructor, not an aggregate: routes written as {method, path, handler[, max_body_bytes]}
+  // stay valid (and warning-free) as members are added below.
+  Route() = default;
+  Route(Method m, std::string p, std::function<api::Response(std::string_view body)> h,
+        std::size_t max_body = api::kMaxBodyBytes)
+      : method(m), path(std::move(p)), handler(std::move(h)), max_body_bytes(max_body) {}
+
   Method method = Method::Get;
   std::string path;  // matched exactly; also the `route` label of the metrics
   std::function<api::Response(std::string_view body)> handler;
@@ -42,20 +49,13 @@ inline Route post_with_query(std::string path, api::Response (*handler)(std::str
 // POST with a JSON body: the handler signature of every api endpoint.
 inline Route post(std::string path, api::Response (*handler)(std::string_view),
                   std::size_t max_body_bytes = api::kMaxBodyBytes) {
-  Route r;
-  r.method = Method::Post;
-  r.path = std::move(path);
-  r.handler = handler;
-  r.max_body_bytes = max_body_bytes;
-  return r;
+  return {Method::Post, std::move(path), handler, max_body_bytes};
 }
 
 // GET without a body.
 inline Route get(std::string path, std::function<api::Response()> handler) {
-  Route r;
-  r.path = std::move(path);
-  r.handler = [h = std::move(handler)](std::string_view) { return h(); };
-  return r;
+  return {Method::Get, std::move(path), [h = std::move(handler)](std::string_view) { return h(); },
+          api::kMaxBodyBytes};
 }
 
 }  // namespace heave::server

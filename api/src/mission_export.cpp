@@ -124,11 +124,11 @@ void add_times(PlannedMission& m, double start, const Plan& plan) {
 }  // namespace
 
 Response handle_export(std::string_view body, const QueryParams& query) {
+  Parsed parsed = parse_request(body);  // first: a body that is no JSON is a 400 whatever the query
+  if (parsed.problem) return problem_response(*parsed.problem);
   auto opts = read_options(query);
   if (auto* p = std::get_if<Problem>(&opts)) return problem_response(*p);
   const ExportOptions& o = std::get<ExportOptions>(opts);
-  Parsed parsed = parse_request(body);
-  if (parsed.problem) return problem_response(*parsed.problem);
   std::vector<FieldError> errors;
   const auto horizontal = take_horizontal(parsed.doc, errors);
   if (!errors.empty()) return problem_response(Problem::invalid(std::move(errors)));

@@ -39,11 +39,7 @@ std::optional<double> plan_number(const Json& v) {
 
 ImportResult read_qgc_plan(std::string_view text) {
   Parsed parsed = parse_request(text);
-  if (parsed.problem) {
-    std::vector<FieldError> errors = parsed.problem->errors;
-    if (errors.empty()) errors.push_back({"", parsed.problem->detail, "malformed_json"});
-    return invalid_mission(std::move(errors));
-  }
+  if (parsed.problem) return *parsed.problem;  // 400 malformed-json, or 422 a top level that is no object
   const Json& doc = parsed.doc;
   const Place root{0, 0, "/fileType"};
   if (!doc.contains("fileType") || doc["fileType"] != "Plan") {

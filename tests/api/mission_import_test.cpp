@@ -218,7 +218,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"empty", "  \n", "", "required"},
         BadFile{"binary", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10), "", "not_text"},
         BadFile{"unknown", "hello world\n", "", "unknown_format"},
-        BadFile{"truncated_plan", R"({"fileType": "Plan", "mission": {"items": [{"type": "Simple)", "", "malformed_json"},
         BadFile{"plan_not_plan", R"({"fileType": "Survey"})", "/fileType", "choice"},
         BadFile{"plan_without_items", R"({"fileType": "Plan", "mission": {"items": []}})", "/mission/items", "no_depth_change"},
         BadFile{"plan_items_not_array", R"({"fileType": "Plan", "mission": {"items": 3}})", "/mission/items", "required"},
@@ -248,6 +247,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"moos_no_gotodepth", "Behavior = BHV_Waypoint\n{\n points = 0,0\n}\n", "", "no_depth_change"},
         BadFile{"moos_absurd_number", "Behavior = BHV_GoToDepth\n{\n depth = 1e308,5\n}\n", "line 3", "range"}),
     [](const ::testing::TestParamInfo<BadFile>& p) { return std::string(p.param.name); });
+
+// A .plan is JSON: one that does not parse is refused as every JSON body is (400 malformed-json).
+TEST(MissionImport, TruncatedPlanIs400) {
+  const json p = test::expect_problem(handle_import(R"({"fileType": "Plan", "mission": {"items": [{"type": "Simple)"), 400);
+  EXPECT_EQ(p["type"], "urn:heave:problem:malformed-json");
+  EXPECT_NE(p["detail"].get<std::string>().find("byte"), std::string::npos);
+}
 
 TEST(MissionImport, OversizeFileIs413) {
   const json p = test::expect_problem(handle_import(std::string(kMaxMissionFileBytes + 1, ' ')), 413);

@@ -9,6 +9,7 @@ import { $, form, banner, app } from './page.js';
 import { writeForm, populatePresets, applyPreset, persist, onEdit, editLegs } from './form.js';
 import { updateNotes } from './notes.js';
 import { PANELS, plots, groups, run, post, activate, showTabs } from './panels.js';
+import { wireMissions } from './missions.js';
 
 // ---- wiring -----------------------------------------------------------------------------------
 
@@ -78,6 +79,7 @@ $('copy-link').addEventListener('click', async () => {
     status.textContent = `Link: ${location.href}`;
   }
 });
+wireMissions();
 $('reset-zoom').addEventListener('click', () => plots.resetZoom());
 for (const id of ['simulate', 'compare', 'montecarlo']) {
   $(`${id}-reset-zoom`).addEventListener('click', () => groups[id].resetZoom());
