@@ -4,6 +4,7 @@
 
 #include <csignal>
 #include <iostream>
+#include <optional>
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -11,6 +12,7 @@
 #include "cli_commands.hpp"
 #include "heave/api/handlers.hpp"
 #include "heave/api/limits.hpp"
+#include "heave/api/reader.hpp"
 #include "heave/limits.hpp"
 #include "http_server.hpp"
 #include "log.hpp"
@@ -102,6 +104,17 @@ int main(int argc, char** argv) {
   document("simulate", "Simulate a controller flying a reference (POST /api/v1/simulate)", heave::api::handle_simulate);
   document("compare", "Fly the time-optimal plan and the two baselines (POST /api/v1/compare)", heave::api::handle_compare);
   document("montecarlo", "Monte-Carlo runs over the unknown truth (POST /api/v1/montecarlo)", heave::api::handle_montecarlo);
+
+  std::optional<double> stream_rate;
+  bool stream_no_wait = false;
+  CLI::App* stream_cmd = app.add_subcommand(
+      "stream", "Print the set-points of a plan or schedule request, one JSON line each, in real time");
+  stream_cmd->add_option("request", input, "Plan or schedule document (JSON file, or - for standard input)")->required();
+  stream_cmd->add_option("--rate", stream_rate, "Set-points per second [Hz] (default: the document's rate_hz, else " +
+                                                    heave::api::format_number(heave::api::kDefaultStreamRateHz) + ")")
+      ->check(CLI::PositiveNumber & CLI::Range(0.0, heave::api::kMaxStreamRateHz));
+  stream_cmd->add_flag("--no-wait", stream_no_wait, "Print as fast as possible instead of in real time");
+  stream_cmd->callback([&] { std::exit(heave::cli::run_stream_command(input, stream_rate, stream_no_wait)); });
 
   ServeOptions serve_options;
   heave::server::ServerConfig& config = serve_options.server;

@@ -2,7 +2,10 @@
 // stdout, problem documents on stderr, exit codes 0 / 1 (unreadable input) / 2 (refused request).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
+#include <vector>
 #include <cstdio>
 #include <cstdlib>
 #include <sys/wait.h>
@@ -235,6 +238,51 @@ TEST(Cli, PathologicalRequestsGiveTheIndependentMinimumTimeOrTheNamedField) {
       EXPECT_EQ(res["plan"]["kind"], expect["kind"]);
     }
   }
+}
+
+// heave stream: one JSON line per set-point, at i / rate and then at the arrival; real time unless
+// --no-wait; --rate replaces the document's rate_hz.
+TEST(Cli, StreamPrintsOneLinePerSetpoint) {
+  const std::string plan = R"({"vehicle": {"preset": "remus-like"}, "thrust": {"min_n": -30, "max_n": 30}, "target_depth_m": 2})";
+  const CliRun r = heave("stream - --rate 10 --no-wait", plan);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::vector<json> points;
+  for (std::string line; std::getline(lines, line);) points.push_back(json::parse(line));
+  // The README's example plan lasts 5.948291187992135 s: t = 0, 0.1, ..., 5.9 and the arrival.
+  ASSERT_EQ(points.size(), 61u);
+  EXPECT_EQ(points[13]["time_s"], 1.3);
+  EXPECT_EQ(points.back()["time_s"], 5.948291187992135);
+  EXPECT_EQ(points.back()["depth_m"], 2);
+  EXPECT_EQ(points.back()["velocity_m_s"], 0);
+  EXPECT_EQ(points.front().size(), 5u);
+  // The set-points are the plan's samples at the same times.
+  const CliRun sampled = heave("plan -", R"({"vehicle": {"preset": "remus-like"}, "thrust": {"min_n": -30, "max_n": 30},
+                                            "target_depth_m": 2, "samples": 2})");
+  const json samples = json::parse(sampled.out)["samples"];
+  EXPECT_EQ(points.front()["acceleration_m_s2"], samples["acceleration_m_s2"][0]);
+  EXPECT_EQ(points.back()["thrust_n"], samples["thrust_n"][1]);
+  // Real time: a 5.9 s plan at 2 Hz takes about its duration, not an instant.
+  const auto start = std::chrono::steady_clock::now();
+  const CliRun paced = heave("stream - --rate 2", plan);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(paced.exit_code, 0);
+  EXPECT_GE(took, 5.9);
+  EXPECT_EQ(std::count(paced.out.begin(), paced.out.end(), '\n'), 13);
+}
+
+TEST(Cli, StreamRefusalsNameTheField) {
+  const CliRun samples = heave("stream - --no-wait", R"({"vehicle": {"preset": "remus-like"}, "thrust": {"min_n": -30, "max_n": 30},
+                                                        "target_depth_m": 2, "samples": 5})");
+  EXPECT_EQ(samples.exit_code, 2);
+  EXPECT_EQ(json::parse(samples.err)["errors"][0]["field"], "/samples");
+  const CliRun bad = heave("stream - --no-wait", R"({"vehicle": {"preset": "remus-like"}, "thrust": {"min_n": 8, "max_n": 30},
+                                                    "target_depth_m": 2})");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(json::parse(bad.err)["errors"][0]["code"], "hover_impossible");
+  EXPECT_NE(heave("stream - --rate 0", "{}").exit_code, 0);     // refused by the option itself
+  EXPECT_NE(heave("stream - --rate 5000", "{}").exit_code, 0);
+  EXPECT_EQ(heave("stream /nonexistent/file --no-wait").exit_code, 1);
 }
 
 }  // namespace

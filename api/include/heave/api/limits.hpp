@@ -51,4 +51,9 @@ inline constexpr std::int64_t kMaxBandPoints = 2'000;
 inline constexpr std::int64_t kMaxBandSamples = 2'000'000;
 inline constexpr std::int64_t kDefaultBandPoints = 100;
 
+// Set-point streams (`heave stream`, stream_codec.hpp).
+inline constexpr double kDefaultStreamRateHz = 10.0;
+inline constexpr double kMaxStreamRateHz = 1000.0;
+inline constexpr std::int64_t kMaxStreamSetpoints = 4'000'000;  // one hour at 1 kHz
+
 }  // namespace heave::api
