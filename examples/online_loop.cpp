@@ -52,8 +52,8 @@ int main() {
       return 1;
     }
     const heave::Sample& ref = out.current;  // the plan at this tick
-    const double u = std::clamp(ref.thrust + kp * (ref.depth - vehicle.depth) + kd * (ref.velocity - vehicle.velocity),
-                                -40.0, 40.0);
+    const double u =
+        std::clamp(ref.thrust + kp * (ref.depth - vehicle.depth) + kd * (ref.velocity - vehicle.velocity), -40.0, 40.0);
     if (k % 1000 == 0 || out.replanned) {
       std::printf("%7.3f %8.2f %9.4f %9.4f %9.3f %s\n", t, target, vehicle.depth, ref.depth, u,
                   out.replanned ? "re-planned" : "");

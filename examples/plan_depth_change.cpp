@@ -15,8 +15,8 @@ int main() {
   const heave::HeaveModel model = remus.model();  // a = 65.979 kg, b = 131 kg/m, N = 7 N
   heave::Constraints constraints;
   constraints.thrust = heave::ThrustLimits::inside_actuator(remus.actuator_min, remus.actuator_max,
-                                                             remus.design_margin);  // -30..30 N
-  constraints.max_speed = 0.35;                                                       // [m/s]
+                                                            remus.design_margin);  // -30..30 N
+  constraints.max_speed = 0.35;                                                    // [m/s]
 
   const heave::TimeOptimalPlanner planner(model, constraints);
   const heave::PlanResult result = planner.plan(heave::State{5.0, 0.0}, 25.0);
@@ -27,8 +27,8 @@ int main() {
   const heave::Plan& plan = result.plan;
   std::printf("%s in %.3f s\n", std::string(heave::name(plan.kind())).c_str(), plan.duration());
   for (const heave::Phase& p : plan.phases()) {
-    std::printf("  %-10s %8.3f .. %8.3f s  thrust %7.3f N\n", std::string(heave::name(p.kind)).c_str(),
-                p.start_time, p.end_time, p.thrust);
+    std::printf("  %-10s %8.3f .. %8.3f s  thrust %7.3f N\n", std::string(heave::name(p.kind)).c_str(), p.start_time,
+                p.end_time, p.thrust);
   }
   std::printf("%8s %9s %9s %9s %9s\n", "time_s", "depth_m", "vel_m_s", "acc_m_s2", "thrust_n");
   for (double t = 0; t < plan.duration() + 5.0; t += 5.0) {

@@ -242,6 +242,7 @@ struct HttpServer::Impl {
   std::optional<api::Response> refuse_post(const httplib::Request& req, const Route& route) const;
   httplib::Server::HandlerResponse refuse(const httplib::Request& req, httplib::Response& res, api::Response r);
   void send(const httplib::Request& req, httplib::Response& res, api::Response r);
+  void send_stream(const httplib::Request& req, httplib::Response& res, api::Response r);
   void send_and_close(const httplib::Request& req, httplib::Response& res, api::Response r);
   void access_log(const httplib::Request& req, int status, std::uint64_t bytes, std::int64_t duration_ns) const;
 };
@@ -550,11 +551,32 @@ void ignore_ranges(const httplib::Request& req) { const_cast<httplib::Request&>(
 void HttpServer::Impl::send(const httplib::Request& req, httplib::Response& res, api::Response r) {
   ignore_ranges(req);
   t_request.answered = true;
+  if (r.stream) {
+    send_stream(req, res, std::move(r));
+    return;
+  }
   skip_compression_if_small(req, r.body.size());
   res.status = r.status;
   res.headers.erase("Content-Type");
   res.set_header("Content-Type", r.content_type);
   res.body = std::move(r.body);  // no copy of large trajectories
+}
+
+// A streamed body (server-sent events): chunked, never compressed (a compressor would hold events
+// back until its buffer fills), each chunk written as the route's producer gives it. The producer is
+// told when the server stops, so that a long stream does not hold up the shutdown.
+void HttpServer::Impl::send_stream(const httplib::Request& req, httplib::Response& res, api::Response r) {
+  mutable_request(req).headers.erase("Accept-Encoding");
+  res.status = r.status;
+  res.set_header("Cache-Control", "no-store");
+  res.set_header("X-Accel-Buffering", "no");  // nginx: pass the events on as they come
+  auto producer = std::make_shared<decltype(r.stream)>(std::move(r.stream));
+  res.set_chunked_content_provider(r.content_type, [this, producer](std::size_t, httplib::DataSink& sink) {
+    (*producer)([&sink](std::string_view chunk) { return sink.is_writable() && sink.write(chunk.data(), chunk.size()); },
+                stop_requested);
+    sink.done();
+    return true;
+  });
 }
 
 // For a response given before the request body was read: the unread body is still on the

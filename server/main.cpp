@@ -4,6 +4,8 @@
 
 #include <csignal>
 #include <iostream>
+#include <algorithm>
+#include <optional>
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -11,6 +13,7 @@
 #include "cli_commands.hpp"
 #include "heave/api/handlers.hpp"
 #include "heave/api/limits.hpp"
+#include "heave/api/reader.hpp"
 #include "heave/limits.hpp"
 #include "http_server.hpp"
 #include "log.hpp"
@@ -27,6 +30,7 @@ struct ServeOptions {
   std::string log_level = "info";
   std::string log_format = "text";
   double drain_delay_s = 0;  // /readyz answers 503 this long before the listener closes
+  int max_streams = heave::api::kMaxConcurrentStreams;
 };
 
 // Serves until SIGTERM or SIGINT, which a dedicated thread receives with sigwait: the shutdown then
@@ -49,7 +53,8 @@ int serve(ServeOptions options) {
   const LogFormat format = parse_log_format(options.log_format).value_or(LogFormat::Text);
   const ServiceLog log{make_logger(format, parse_log_level(options.log_level).value_or(spdlog::level::info)), format};
   options.server.version = HEAVE_VERSION;
-  HttpServer server(options.server, api_routes(), log);
+  // Streams hold a worker each: at least one worker is always left to other requests.
+  HttpServer server(options.server, api_routes(std::min(options.max_streams, options.server.threads - 1)), log);
   if (!server.bind()) {
     log.logger->error(LogLine(format, "bind_failed")
                           .field("address", options.server.host + ":" + std::to_string(options.server.port))
@@ -103,6 +108,18 @@ int main(int argc, char** argv) {
   document("compare", "Fly the time-optimal plan and the two baselines (POST /api/v1/compare)", heave::api::handle_compare);
   document("montecarlo", "Monte-Carlo runs over the unknown truth (POST /api/v1/montecarlo)", heave::api::handle_montecarlo);
 
+  std::optional<double> stream_rate;
+  bool stream_no_wait = false;
+  CLI::App* stream_cmd = app.add_subcommand(
+      "stream", "Print the set-points of a plan or schedule request, one JSON line each, in real time "
+                "(POST /api/v1/stream)");
+  stream_cmd->add_option("request", input, "Plan or schedule document (JSON file, or - for standard input)")->required();
+  stream_cmd->add_option("--rate", stream_rate, "Set-points per second [Hz] (default: the document's rate_hz, else " +
+                                                    heave::api::format_number(heave::api::kDefaultStreamRateHz) + ")")
+      ->check(CLI::PositiveNumber & CLI::Range(0.0, heave::api::kMaxStreamRateHz));
+  stream_cmd->add_flag("--no-wait", stream_no_wait, "Print as fast as possible instead of in real time");
+  stream_cmd->callback([&] { std::exit(heave::cli::run_stream_command(input, stream_rate, stream_no_wait)); });
+
   ServeOptions serve_options;
   heave::server::ServerConfig& config = serve_options.server;
   CLI::App* serve_cmd = app.add_subcommand("serve", "Serve the REST API and the web page");
@@ -132,6 +149,9 @@ int main(int argc, char** argv) {
   serve_cmd->add_option("--drain-delay", serve_options.drain_delay_s,
                         "Seconds between SIGTERM and closing the listener, while /readyz answers 503")
       ->envname("HEAVE_DRAIN_DELAY")->check(CLI::Range(0.0, 300.0))->capture_default_str();
+  serve_cmd->add_option("--max-streams", serve_options.max_streams,
+                        "Concurrent POST /api/v1/stream responses (each holds a worker thread); fewer than --threads")
+      ->envname("HEAVE_MAX_STREAMS")->check(CLI::Range(0, 1023))->capture_default_str();
   serve_cmd->footer("Every option can also be given by the environment variable shown (Env:...). "
                     "Limits: request body " + std::to_string(heave::api::kMaxBodyBytes) + " bytes, JSON nesting " +
                     std::to_string(heave::api::kMaxJsonDepth) + ", " + std::to_string(heave::api::kMaxSamples) +

@@ -1,16 +1,19 @@
 #include "routes.hpp"
 
+#include "stream_route.hpp"
+
 namespace heave::server {
 
 // Adding an endpoint is one line here (and its operation in api/openapi.json, which the tests
 // enforce): limits, metrics, the access log and problem documents apply to it automatically.
-std::vector<Route> api_routes() {
+std::vector<Route> api_routes(int max_streams) {
   return {
       post("/api/v1/plan", api::handle_plan),
       post("/api/v1/schedule", api::handle_schedule),
       post("/api/v1/simulate", api::handle_simulate),
       post("/api/v1/compare", api::handle_compare),
       post("/api/v1/montecarlo", api::handle_montecarlo),
+      stream_route(max_streams),
       get("/api/v1/vehicles", api::handle_vehicles),
       get("/api/v1/openapi.json", api::handle_openapi),
   };

@@ -68,8 +68,8 @@ struct Loop {
       }
       Tick tick{t, x, planner.update(x, target), target};
       const Sample& c = tick.out.current;
-      const double u = std::clamp(c.thrust + kp * (c.depth - x.depth) + kd * (c.velocity - x.velocity),
-                                  -actuator, actuator);
+      const double u =
+          std::clamp(c.thrust + kp * (c.depth - x.depth) + kd * (c.velocity - x.velocity), -actuator, actuator);
       for (int i = 0; i < substeps; ++i) x = test::rk4_step(model, x, u, T / substeps);
       ticks.push_back(tick);
     }
@@ -97,8 +97,8 @@ double band_entry(const std::vector<Loop::Tick>& ticks, double from, double unti
 TEST(OnlinePlanner, ClosedLoopWithTargetJumpsArrivesWhenTheClosedFormSays) {
   const Loop loop{remus().model(), remus_constraints(), {1e-3, OnlinePlanner::ReplanFrom::Measured}};
   // Jumps every few seconds, down and up, some before the previous move has arrived.
-  const std::vector<std::pair<double, double>> targets = {
-      {0.0, 4.0}, {3.0, 9.0}, {9.5, 6.0}, {12.0, 12.0}, {16.5, 11.0}, {20.0, 2.0}};
+  const std::vector<std::pair<double, double>> targets = {{0.0, 4.0},   {3.0, 9.0},   {9.5, 6.0},
+                                                          {12.0, 12.0}, {16.5, 11.0}, {20.0, 2.0}};
   const std::vector<Loop::Tick> ticks = loop.run({0.0, 0.0}, targets, 40.0);
 
   const TimeOptimalPlanner closed_form(loop.model, loop.constraints);
@@ -128,8 +128,8 @@ TEST(OnlinePlanner, ClosedLoopWithTargetJumpsArrivesWhenTheClosedFormSays) {
       // The plant enters and stays in a 1 mm band around the target within 5 ms of the time the
       // closed form does (the thrust switch is held up to one tick, which the feedback then corrects).
       const double band = 1e-3;
-      const double plant_entry = band_entry(ticks, tick.time, next_jump, tick.target, band,
-                                            [](const Loop::Tick& t) { return t.plant.depth; });
+      const double plant_entry =
+          band_entry(ticks, tick.time, next_jump, tick.target, band, [](const Loop::Tick& t) { return t.plant.depth; });
       const double plan_entry = band_entry(ticks, tick.time, next_jump, tick.target, band, [&](const Loop::Tick& t) {
         return expected.plan.at(t.time - tick.time).depth;
       });
@@ -214,8 +214,8 @@ TEST(OnlinePlanner, RandomVehiclesAndTargetsStayWithinTheDesign) {
       ASSERT_TRUE(out.ok()) << c << " " << i;
       const Sample& s = out.setpoint;
       ASSERT_TRUE(std::isfinite(s.depth) && std::isfinite(s.velocity) && std::isfinite(s.acceleration));
-      const double scale = std::max({std::abs(k.constraints.thrust.min), std::abs(k.constraints.thrust.max),
-                                     std::abs(k.model.net_buoyancy)});
+      const double scale = std::max(
+          {std::abs(k.constraints.thrust.min), std::abs(k.constraints.thrust.max), std::abs(k.model.net_buoyancy)});
       EXPECT_GE(s.thrust, k.constraints.thrust.min - 1e-9 * scale);
       EXPECT_LE(s.thrust, k.constraints.thrust.max + 1e-9 * scale);
       const Sample again = planner.plan().at(s.time - planner.plan_start());
@@ -278,8 +278,10 @@ TEST(OnlinePlanner, RefusalsKeepTheLoopGoing) {
   EXPECT_EQ(held.setpoint.depth, 3.0);
   EXPECT_EQ(held.setpoint.thrust, remus().model().net_buoyancy);
   // A period the simulator would refuse as a controller rate, and a bad model.
-  EXPECT_EQ(OnlinePlanner(remus().model(), remus_constraints(), {1e-6, OnlinePlanner::ReplanFrom::Measured}).status(), ReturnCode::ControllerRateOutOfRange);
-  EXPECT_EQ(OnlinePlanner(remus().model(), remus_constraints(), {0.0, OnlinePlanner::ReplanFrom::Measured}).status(), ReturnCode::ControllerRateOutOfRange);
+  EXPECT_EQ(OnlinePlanner(remus().model(), remus_constraints(), {1e-6, OnlinePlanner::ReplanFrom::Measured}).status(),
+            ReturnCode::ControllerRateOutOfRange);
+  EXPECT_EQ(OnlinePlanner(remus().model(), remus_constraints(), {0.0, OnlinePlanner::ReplanFrom::Measured}).status(),
+            ReturnCode::ControllerRateOutOfRange);
   OnlinePlanner broken(HeaveModel{-1, 1, 0}, remus_constraints());
   EXPECT_EQ(broken.status(), ReturnCode::InertiaOutOfRange);
   EXPECT_EQ(broken.update({0, 0}, 1.0).code, ReturnCode::InertiaOutOfRange);

@@ -16,6 +16,7 @@ add_executable(heave_server_tests
   request_head_test.cpp
   shutdown_test.cpp
   signal_test.cpp
+  stream_test.cpp
   static_files_test.cpp
 )
 target_link_libraries(heave_server_tests PRIVATE heave_http heave_test_http_client heave_test_support heave_warnings

@@ -52,10 +52,10 @@ class OnlinePlanner {
   };
 
   struct Output : Status {
-    Sample setpoint;          // the plan at t_{k+1}; setpoint.time is t_{k+1} [s] since the first update()
-    Sample current;           // the plan at t_k (after any re-plan): thrust to hold until t_{k+1}
-    bool replanned = false;   // this call made a new plan
-    double time_to_go = 0;    // [s] from t_{k+1} until the plan arrives at rest at its target (0 once there)
+    Sample setpoint;         // the plan at t_{k+1}; setpoint.time is t_{k+1} [s] since the first update()
+    Sample current;          // the plan at t_k (after any re-plan): thrust to hold until t_{k+1}
+    bool replanned = false;  // this call made a new plan
+    double time_to_go = 0;   // [s] from t_{k+1} until the plan arrives at rest at its target (0 once there)
   };
 
   // status() says whether the model, constraints and period can be planned with.
@@ -75,9 +75,9 @@ class OnlinePlanner {
   // Forgets the plan and the clock: the next update() starts over at t = 0 from its measured state.
   void reset() noexcept;
 
-  const Plan& plan() const noexcept { return plan_; }  // the plan being followed (empty before the first)
+  const Plan& plan() const noexcept { return plan_; }         // the plan being followed (empty before the first)
   double plan_start() const noexcept { return plan_start_; }  // t [s] at which plan() starts
-  std::int64_t tick() const noexcept { return tick_; }       // updates since the start (or reset)
+  std::int64_t tick() const noexcept { return tick_; }        // updates since the start (or reset)
   const Constraints& constraints() const noexcept { return planner_.constraints(); }
   const Config& config() const noexcept { return config_; }
 

@@ -1,6 +1,8 @@
 #pragma once
 // One pure function per endpoint: request body in, {status, content type, body} out. The CLI and the
 // HTTP server both call these, so a test can exercise every endpoint with a string.
+#include <atomic>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -10,6 +12,11 @@ struct Response {
   int status = 200;
   std::string content_type = "application/json";
   std::string body;
+  // A body written while it is sent (text/event-stream) instead of `body`: the transport calls it once
+  // with a writer (which answers false once the client is gone: stop then) and a flag it raises when
+  // the server shuts down (end the stream soon).
+  using Writer = std::function<bool(std::string_view chunk)>;
+  std::function<void(const Writer& write, const std::atomic<bool>& stopping)> stream = {};
 };
 
 Response problem_response(const struct Problem& p);

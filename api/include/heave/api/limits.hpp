@@ -51,4 +51,13 @@ inline constexpr std::int64_t kMaxBandPoints = 2'000;
 inline constexpr std::int64_t kMaxBandSamples = 2'000'000;
 inline constexpr std::int64_t kDefaultBandPoints = 100;
 
+// Set-point streams (stream_codec.hpp). A stream over HTTP holds a worker thread for as long as it
+// lasts, so its duration is bounded and at most kMaxConcurrentStreams run at once (the server's
+// --max-streams; a stream beyond it is answered 429).
+inline constexpr double kDefaultStreamRateHz = 10.0;
+inline constexpr double kMaxStreamRateHz = 1000.0;
+inline constexpr std::int64_t kMaxStreamSetpoints = 4'000'000;  // one hour at 1 kHz
+inline constexpr double kMaxStreamDurationS = 3600.0;           // over HTTP
+inline constexpr int kMaxConcurrentStreams = 4;                 // default of --max-streams
+
 }  // namespace heave::api
