@@ -5,6 +5,7 @@ add_library(heave_core
   src/baselines.cpp
   src/disturbance.cpp
   src/feasibility.cpp
+  src/guarantee_advice.cpp
   src/guarantee_report.cpp
   src/metrics.cpp
   src/model.cpp
