@@ -9,6 +9,7 @@ add_library(heave_api
   src/json_writer.cpp
   src/mission_codec.cpp
   src/monte_carlo_codec.cpp
+  src/monte_carlo_shards.cpp
   src/plan_codec.cpp
   src/problem.cpp
   src/reader.cpp
