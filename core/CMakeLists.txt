@@ -4,6 +4,8 @@ add_library(heave_core
   src/arrive_by.cpp
   src/baselines.cpp
   src/disturbance.cpp
+  src/envelope.cpp
+  src/envelope_statistics.cpp
   src/feasibility.cpp
   src/guarantee_report.cpp
   src/metrics.cpp

@@ -25,6 +25,7 @@ add_executable(heave_core_tests
   core/controllers_test.cpp
   core/monte_carlo_test.cpp
   core/monte_carlo_bands_test.cpp
+  core/envelope_test.cpp
 )
 target_link_libraries(heave_core_tests PRIVATE heave_core heave_test_support heave_warnings
   nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -47,6 +48,7 @@ add_executable(heave_api_tests
   api/simulation_validation_test.cpp
   api/compare_handler_test.cpp
   api/montecarlo_handler_test.cpp
+  api/envelope_handler_test.cpp
 )
 target_link_libraries(heave_api_tests PRIVATE heave_api heave_test_support heave_warnings GTest::gtest_main)
 # The validation test reads the core's sources for every field name its checks can return.

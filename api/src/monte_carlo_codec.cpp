@@ -177,6 +177,10 @@ std::string monte_carlo_response(const MonteCarloRequest& req, const Reference& 
     write_band(w, r.bands.thrust_applied);
     w.end_object();
   }
+  if (const auto& env = req.simulation.mission.envelope) {
+    w.key("envelope");
+    write_monte_carlo_envelope(w, *env, envelope_statistics(env->envelope, r.runs, env->max_breach_probability));
+  }
   w.key("settings").begin_object();
   write_settings_fields(w, req.config.base, req.simulation.form, false);
   w.key("monte_carlo");

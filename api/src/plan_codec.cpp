@@ -69,6 +69,7 @@ std::variant<PlanRequest, Problem> read_plan_request(const Json& doc) {
   const auto target = root.number("target_depth_m", Need::Required, {-R.depth}, {R.depth}, "m");
   req.arrive_by = root.number("arrive_by_s", Need::Optional, {0}, {R.duration}, "s");
   req.samples = read_samples(root);
+  req.envelope = read_envelope(root, false);
   root.no_other_fields();
   if (errors.empty()) check_mission(mission, errors);
   if (!errors.empty()) return Problem::invalid(std::move(errors));
@@ -85,6 +86,7 @@ std::variant<ScheduleRequest, Problem> read_schedule_request(const Json& doc) {
   req.start = read_start(root);
   req.legs = read_legs(root);
   req.samples = read_samples(root);
+  req.envelope = read_envelope(root, false);
   root.no_other_fields();
   if (errors.empty()) check_mission(mission, errors);
   if (!errors.empty()) return Problem::invalid(std::move(errors));
@@ -114,6 +116,9 @@ std::variant<Plan, FieldError> make_plan(const PlanRequest& r) {
   const TimeOptimalPlanner planner(r.model, r.constraints);
   PlanResult res = r.arrive_by ? planner.plan_arrive_by(r.start, r.target_depth, *r.arrive_by)
                                : planner.plan(r.start, r.target_depth);
+  if (res.ok() && r.envelope) {
+    if (auto e = envelope_error(r.envelope->envelope, res.plan, "/target_depth_m")) return *e;
+  }
   if (res.ok()) return std::move(res.plan);
   FieldError e = field_error(res.code, r.vehicle_form, r.thrust_form, r.model, r.constraints, "/target_depth_m");
   if (res.code == ReturnCode::DeadlineTooShort) {
@@ -138,6 +143,9 @@ std::variant<Plan, FieldError> make_plan(const PlanRequest& r) {
 std::variant<Schedule, FieldError> make_schedule(const ScheduleRequest& r) {
   const TimeOptimalPlanner planner(r.model, r.constraints);
   ScheduleResult res = plan_schedule(planner, r.start, r.legs);
+  if (res.ok() && r.envelope) {
+    if (auto e = envelope_error(r.envelope->envelope, res.schedule)) return *e;
+  }
   if (res.ok()) return std::move(res.schedule);
   const std::string leg = json_pointer("/legs", res.failed_leg);
   const auto leg_field = [&](LegField f) {
@@ -240,6 +248,10 @@ std::string plan_response(const PlanRequest& req, const Plan& plan) {
   const Constraints used{req.constraints.thrust, plan.speed_limit()};
   w.key("feasibility");
   write_feasibility(w, TimeOptimalPlanner(req.model, used).feasibility(), used, req.thrust_form);
+  if (req.envelope) {
+    w.key("envelope");
+    write_planned_envelope(w, *req.envelope, depth_extremes(plan));
+  }
   if (req.samples > 0) {
     w.key("samples");
     write_samples(w, 0.0, plan.duration(), req.samples, [&](double t) { return plan.at(t); });
@@ -255,6 +267,10 @@ std::string schedule_response(const ScheduleRequest& req, const Schedule& s) {
   write_schedule(w, s);
   w.key("feasibility");
   write_feasibility(w, TimeOptimalPlanner(req.model, req.constraints).feasibility(), req.constraints, req.thrust_form);
+  if (req.envelope) {
+    w.key("envelope");
+    write_planned_envelope(w, *req.envelope, depth_extremes(s));
+  }
   if (req.samples > 0) {
     w.key("samples");
     write_samples(w, 0.0, s.duration(), req.samples, [&](double t) { return s.at(t); });

@@ -12,6 +12,9 @@ std::string Problem::to_json() const {
   for (const FieldError& e : errors) {
     w.begin_object().field("field", e.field).field("message", e.message);
     if (!e.code.empty()) w.field("code", e.code);
+    if (e.leg) w.field("leg", *e.leg);
+    if (e.depth_m) w.field("depth_m", *e.depth_m);
+    if (e.limit_m) w.field("limit_m", *e.limit_m);
     w.end_object();
   }
   w.end_array();

@@ -49,7 +49,8 @@ std::string type_name(const Json& j) {
 }
 
 std::string range_text(Bound lo, Bound hi, std::string_view unit) {
-  const std::string u = unit.empty() ? "" : " " + std::string(unit);
+  std::string u;  // appended, not " " + ...: GCC 12 warns falsely (-Wrestrict) on that once inlined
+  if (!unit.empty()) (u += ' ') += unit;
   const bool has_lo = std::isfinite(lo.value), has_hi = std::isfinite(hi.value);
   if (has_lo && has_hi && lo.inclusive && hi.inclusive) {
     return "between " + format_number(lo.value) + " and " + format_number(hi.value) + u;

@@ -51,6 +51,7 @@ Response handle_simulate(std::string_view body) {
   w.key("reference");
   write_reference(w, req.mission.reference, ref, req);
   write_run_fields(w, r);
+  write_run_envelope(w, req.mission.envelope, r.metrics);
   settings_field(w, req);
   w.end_object();
   return {200, "application/json", w.take()};
@@ -94,6 +95,7 @@ Response handle_compare(std::string_view body) {
     w.key("reference");
     write_reference(w, refs[i].first, refs[i].second, req);
     write_run_fields(w, *runs[i]);
+    write_run_envelope(w, req.mission.envelope, runs[i]->metrics);
     w.end_object();
   }
   w.end_object();

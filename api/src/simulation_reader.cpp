@@ -62,6 +62,7 @@ void read_mission_part(ObjectReader& root, Endpoint endpoint, SimulationRequest&
                                  " starts at rest: must be 0 (got " + format_number(m.start.velocity) + " m/s)",
                              "range"});
   }
+  m.envelope = read_envelope(root, endpoint == Endpoint::MonteCarlo);
   if (root.errors().empty()) check_mission(mission, root.errors());
   if (mission.model) m.model = *mission.model;
   if (mission.constraints) m.constraints = *mission.constraints;

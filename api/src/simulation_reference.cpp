@@ -22,13 +22,15 @@ std::variant<Reference, FieldError> make_reference(SimulationRequest& req) {
     case ReferenceChoice::TimeOptimal:
       if (!m.legs.empty()) {
         ScheduleRequest s{.model = m.model, .constraints = m.constraints, .start = m.start, .legs = m.legs,
-                          .samples = 0, .vehicle_form = m.vehicle_form, .thrust_form = m.thrust_form};
+                          .samples = 0, .vehicle_form = m.vehicle_form, .thrust_form = m.thrust_form,
+                          .envelope = m.envelope};
         auto schedule = make_schedule(s);
         if (auto* e = std::get_if<FieldError>(&schedule)) return *e;
         ref = Reference(std::get<Schedule>(schedule));
       } else {
         PlanRequest p{.model = m.model, .constraints = m.constraints, .start = m.start, .target_depth = *m.target_depth,
-                      .arrive_by = m.arrive_by, .samples = 0, .vehicle_form = m.vehicle_form, .thrust_form = m.thrust_form};
+                      .arrive_by = m.arrive_by, .samples = 0, .vehicle_form = m.vehicle_form, .thrust_form = m.thrust_form,
+                      .envelope = m.envelope};
         auto plan = make_plan(p);
         if (auto* e = std::get_if<FieldError>(&plan)) return *e;
         ref = Reference(std::get<Plan>(plan));
@@ -48,6 +50,10 @@ std::variant<Reference, FieldError> make_reference(SimulationRequest& req) {
       break;
     }
     case ReferenceChoice::Step: ref = Reference(StepReference{m.start.depth, *m.target_depth}); break;
+  }
+  if (m.envelope && m.reference != ReferenceChoice::TimeOptimal) {
+    // The baselines run from rest monotonically from the start to the target.
+    if (auto e = envelope_error(m.envelope->envelope, m.start.depth, *m.target_depth)) return *e;
   }
   resolve_initial(req, *ref);
   return std::move(*ref);

@@ -30,6 +30,7 @@ void write_metrics(JsonWriter& w, const Metrics& m) {
   w.field("time_saturated_s", m.time_saturated).field("chattering_n_per_s", m.chattering);
   w.field("thrust_impulse_n_s", m.thrust_impulse).field("thrust_squared_n2_s", m.thrust_squared);
   w.field("max_velocity_estimate_error_m_s", m.max_velocity_estimate_error);
+  w.field("shallowest_depth_m", m.shallowest_depth).field("deepest_depth_m", m.deepest_depth);
   w.end_object();
 }
 
@@ -131,6 +132,7 @@ void write_mission_fields(JsonWriter& w, const MissionRequest& m, bool with_refe
   if (std::isfinite(m.constraints.max_speed)) w.field("max_speed_m_s", m.constraints.max_speed);
   if (m.arrive_by) w.field("arrive_by_s", *m.arrive_by);
   if (with_reference) w.field("reference", name(m.reference));
+  if (m.envelope) write_envelope_fields(w, *m.envelope);
 }
 
 void write_settings_fields(JsonWriter& w, const SimulationConfig& c, const SettingsForm& form, bool with_truth) {

@@ -35,6 +35,8 @@ class MetricsAccumulator {
     steady_from_ = grid.horizon - config.metrics.steady_window;
     tolerance_ = config.metrics.arrival_tolerance;
     inside_since_.fill(-1.0);
+    shallowest_.fill(kInfinity);
+    deepest_.fill(-kInfinity);
   }
 
   // The sample at time t, the end of a plant step of length h (0 at the start), true depths z, the
@@ -44,6 +46,8 @@ class MetricsAccumulator {
       const double e = z[l] - zd;
       max_error_[l] = std::max(max_error_[l], std::abs(e));
       error_squared_[l] += e * e * h;
+      shallowest_[l] = std::min(shallowest_[l], z[l]);
+      deepest_[l] = std::max(deepest_[l], z[l]);
     }
     while (t > legs_[leg_].until) ++leg_;
     const LegSpan& leg = legs_[leg_];
@@ -92,6 +96,8 @@ class MetricsAccumulator {
     m.thrust_impulse = impulse_[l];
     m.thrust_squared = squared_[l];
     m.max_velocity_estimate_error = max_velocity_error_[l];
+    m.shallowest_depth = shallowest_[l];
+    m.deepest_depth = deepest_[l];
   }
 
  private:
@@ -106,6 +112,7 @@ class MetricsAccumulator {
   double steady_from_ = 0, tolerance_ = 0, steady_time_ = 0;
   Lanes<W> max_error_{}, error_squared_{}, overshoot_{}, inside_since_{}, steady_sum_{};
   Lanes<W> max_sliding_{}, time_saturated_{}, variation_{}, impulse_{}, squared_{}, max_velocity_error_{};
+  Lanes<W> shallowest_{}, deepest_{};  // true depth extremes [m]
 };
 
 }  // namespace heave

@@ -109,6 +109,15 @@ std::string message(ReturnCode code) {
     case ReturnCode::BandsOutOfRange:
       return "the percentile bands may have at most " + std::to_string(s.max_band_points) +
              " points, and runs times band points may be at most " + std::to_string(s.max_band_samples);
+    case ReturnCode::EnvelopeInvalid:
+      return "the envelope's depths must lie within " + num(r.depth) + " m, min_altitude_m must be at least 0, and "
+             "min_depth_m must be shallower than both max_depth_m and seabed_depth_m less min_altitude_m";
+    case ReturnCode::EnvelopeViolated: return "the trajectory leaves the envelope";
+    case ReturnCode::PowerModelInvalid:
+      return "powers and the hotel load must be between 0 and " + num(r.power) + " W, a power table needs at least two "
+             "points with strictly increasing thrust, a disk area and a water density must be above 0 and an "
+             "efficiency in (0, 1]";
+    case ReturnCode::PowerTableTooNarrow: return "the power table must cover the whole thrust range it is used over";
   }
   return "unknown error";
 }
@@ -153,6 +162,10 @@ std::string_view name(ReturnCode code) {
     case ReturnCode::SpreadOutOfRange: return "spread_out_of_range";
     case ReturnCode::ThreadsOutOfRange: return "threads_out_of_range";
     case ReturnCode::BandsOutOfRange: return "bands_out_of_range";
+    case ReturnCode::EnvelopeInvalid: return "envelope_invalid";
+    case ReturnCode::EnvelopeViolated: return "envelope_violated";
+    case ReturnCode::PowerModelInvalid: return "power_model_invalid";
+    case ReturnCode::PowerTableTooNarrow: return "power_table_too_narrow";
   }
   return "unknown";
 }

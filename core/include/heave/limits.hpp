@@ -18,6 +18,8 @@ struct ValidRange {
   double duration = 1.0e7;           // arrive-by, dwell, any plan or schedule [s] (about 116 days)
   double min_net_force_ratio = 1e-6; // min(u2 - N, N - u1) / max(|u1|, |u2|, |N|)
   int max_legs = 1000;               // legs in one schedule
+  double power = 1.0e7;              // hotel load and thruster power [W]
+  double energy = 1.0e9;             // battery capacity [Wh]
 };
 
 inline constexpr ValidRange kValidRange{};

@@ -18,6 +18,7 @@
 //   thrust_impulse      integral of |T| dt, T the applied thrust [N s] (Simpson's rule on each plant step).
 //   thrust_squared      integral of T^2 dt [N^2 s].
 //   max_velocity_estimate_error  max |v_hat - z'| at the controller ticks [m/s].
+//   shallowest_depth, deepest_depth  min z and max z over the samples [m] (the envelope's extremes).
 #include <array>
 #include <cstddef>
 #include <string_view>
@@ -46,6 +47,8 @@ struct Metrics {
   double thrust_impulse = 0;           // [N s]
   double thrust_squared = 0;           // [N^2 s]
   double max_velocity_estimate_error = 0;  // [m/s]
+  double shallowest_depth = 0;         // [m]
+  double deepest_depth = 0;            // [m]
 };
 
 // The metrics as an enumeration, for Monte-Carlo statistics.

@@ -47,10 +47,17 @@ enum class ReturnCode {
   SpreadOutOfRange,          // a parameter spread negative, a relative one >= 1, or drawn models out of kValidRange
   ThreadsOutOfRange,         // thread count above max_threads
   BandsOutOfRange,           // band points not in [0, max_band_points], or runs x band points above max_band_samples
+  // The safety envelope (envelope.hpp) and the power model (power.hpp).
+  EnvelopeInvalid,           // a bound beyond kValidRange.depth, a negative altitude, or no depth left between the bounds
+  EnvelopeViolated,          // the trajectory leaves the envelope (or starts outside it)
+  PowerModelInvalid,         // a power or hotel load negative or beyond kValidRange.power, a table of fewer than two
+                             // points or thrusts not strictly increasing, a disk area or density not > 0, an
+                             // efficiency outside (0, 1]
+  PowerTableTooNarrow,       // the power table does not cover the thrust range it is asked for
 };
 
 // The last code: tests iterate over [Ok, kLastReturnCode].
-inline constexpr ReturnCode kLastReturnCode = ReturnCode::BandsOutOfRange;
+inline constexpr ReturnCode kLastReturnCode = ReturnCode::PowerTableTooNarrow;
 
 // The one status shape of every result: each core answer (PlanResult, ScheduleResult, SimulationResult,
 // MonteCarloResult, ...) is a Status with its value beside it, so a caller checks ok() and reads code and

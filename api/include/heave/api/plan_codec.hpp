@@ -4,6 +4,7 @@
 #include <variant>
 #include <vector>
 
+#include "heave/api/envelope_codec.hpp"
 #include "heave/api/json_writer.hpp"
 #include "heave/api/mission_codec.hpp"
 #include "heave/schedule.hpp"
@@ -19,6 +20,7 @@ struct PlanRequest {
   int samples = 0;
   VehicleForm vehicle_form;
   ThrustForm thrust_form;
+  std::optional<EnvelopeRequest> envelope;  // a plan that leaves it is refused
 };
 
 struct ScheduleRequest {
@@ -29,6 +31,7 @@ struct ScheduleRequest {
   int samples = 0;
   VehicleForm vehicle_form;
   ThrustForm thrust_form;
+  std::optional<EnvelopeRequest> envelope;  // a schedule that leaves it is refused
 };
 
 std::variant<PlanRequest, Problem> read_plan_request(const Json& doc);

@@ -38,6 +38,7 @@ struct MissionRequest {
   std::vector<Leg> legs;               // a schedule reference when not empty
   std::optional<double> arrive_by;     // [s]
   ReferenceChoice reference = ReferenceChoice::TimeOptimal;
+  std::optional<EnvelopeRequest> envelope;  // the reference must stay inside; runs are reported against it
 };
 
 // What the request gave itself rather than left to a default: to resolve the defaults, to point errors
