@@ -62,7 +62,9 @@ inline void expect_metrics(const json& j, const Metrics& m) {
   EXPECT_EQ(j["thrust_impulse_n_s"].get<double>(), m.thrust_impulse);
   EXPECT_EQ(j["thrust_squared_n2_s"].get<double>(), m.thrust_squared);
   EXPECT_EQ(j["max_velocity_estimate_error_m_s"].get<double>(), m.max_velocity_estimate_error);
-  EXPECT_EQ(j.size(), m.arrived ? 13u : 12u) << j.dump();
+  EXPECT_EQ(j["shallowest_depth_m"].get<double>(), m.shallowest_depth);
+  EXPECT_EQ(j["deepest_depth_m"].get<double>(), m.deepest_depth);
+  EXPECT_EQ(j.size(), m.arrived ? 15u : 14u) << j.dump();
 }
 
 inline void expect_sliding_mode(const json& j, const SlidingModeReport& r) {

@@ -262,6 +262,18 @@ cases.push(
   refused('montecarlo a truth', MC, { ...dive, truth: { inertia_kg: 80 } }, '/truth', 'not_applicable', true),
   refused('montecarlo a spread of 1', MC, { ...dive, monte_carlo: { spread: { drag_fraction: 1 } } }, '/monte_carlo/spread/drag_fraction', 'range', true),
   refused('montecarlo an unknown worst_by', MC, { ...dive, monte_carlo: { worst_by: 'max_error' } }, '/monte_carlo/worst_by', 'choice', true),
+  // The envelope (issue 15): inside, refused, invalid, and the reports of a simulation and a Monte-Carlo.
+  { name: 'plan inside an envelope', method: 'POST', path: '/api/v1/plan', ...json({ ...plan, envelope: { min_depth_m: -1, max_depth_m: 100, seabed_depth_m: 80, min_altitude_m: 5 } }), status: 200 },
+  { name: 'schedule inside an envelope', method: 'POST', path: '/api/v1/schedule', ...json({ ...plan, target_depth_m: undefined, legs: [{ target_depth_m: 2 }, { target_depth_m: 1, dwell_s: 2 }], envelope: { min_depth_m: -0.5 } }), status: 200 },
+  refused('plan beyond the depth rating', '/api/v1/plan', { ...plan, envelope: { max_depth_m: 1 } }, '/target_depth_m', 'envelope_violated', false),
+  refused('schedule leg beyond the seabed', '/api/v1/schedule', { ...plan, target_depth_m: undefined, legs: [{ target_depth_m: 1 }, { target_depth_m: 9 }], envelope: { seabed_depth_m: 10, min_altitude_m: 2 } }, '/legs/1/target_depth_m', 'envelope_violated', false),
+  refused('plan an inverted envelope', '/api/v1/plan', { ...plan, envelope: { min_depth_m: 5, max_depth_m: 4 } }, '/envelope/max_depth_m', 'envelope_invalid', false),
+  refused('plan an empty envelope', '/api/v1/plan', { ...plan, envelope: {} }, '/envelope', 'required', true),
+  refused('plan a breach probability', '/api/v1/plan', { ...plan, envelope: { max_depth_m: 10, max_breach_probability: 0.1 } }, '/envelope/max_breach_probability', 'not_applicable', true),
+  { name: 'simulate against an envelope', method: 'POST', path: SIM, ...json({ ...dive, envelope: { max_depth_m: 2.0001 } }), status: 200 },
+  { name: 'compare against an envelope', method: 'POST', path: CMP, ...json({ ...dive, envelope: { min_depth_m: -1 } }), status: 200 },
+  { name: 'montecarlo against an envelope', method: 'POST', path: MC, status: 200,
+    ...json({ ...dive, monte_carlo: { runs: 20, band_points: 10 }, envelope: { max_depth_m: 2.0001, max_breach_probability: 0.001 } }) },
 
   { name: 'vehicles', method: 'GET', path: '/api/v1/vehicles', status: 200 },
   { name: 'openapi', method: 'GET', path: '/api/v1/openapi.json', status: 200 },

@@ -73,6 +73,12 @@ export const REQUEST_FIELDS = Object.freeze([
     unsent: { compare: 'Compare flies each reference at its fastest: the arrive-by deadline is not applied' },
   }),
   n('samples', '/samples', ['plan']),
+  // The safety envelope: every action; the risk question is the Monte-Carlo's.
+  n('envMin', '/envelope/min_depth_m', ALL),
+  n('envMax', '/envelope/max_depth_m', ALL),
+  n('envSeabed', '/envelope/seabed_depth_m', ALL),
+  n('envAltitude', '/envelope/min_altitude_m', ALL),
+  n('envRisk', '/envelope/max_breach_probability', ['montecarlo']),
 
   // The closed loop: Simulate, Compare, Monte-Carlo.
   c('simRef', '/reference', ['simulate'], { omit: 'time_optimal' }),

@@ -5,6 +5,7 @@ import { stateToHash, actuatorLimits, nominalVehicle } from './state.js';
 import { buildRequest } from './request.js';
 import { api, ApiProblem, clearProblems, showProblem, hideBanner } from './api.js';
 import { createPlotGroup, trajectoryCharts, trackingCharts, comparisonCharts, monteCarloCharts } from './plots.js';
+import { renderEnvelopeNote, withEnvelope } from './envelope.js';
 import { normalize, renderSummary, renderLegs, renderFeasibility } from './results.js';
 import { legColumns } from './times.js';
 import { withVariant, showVariantNote } from './variant.js';
@@ -90,7 +91,8 @@ function renderSimulatePanel(res) {
       + 'not the form\'s; its metrics equal that run\'s.';
   }
   renderSimulationSummary($('simulate-summary'), r);
-  renderPlots('simulate', trackingCharts(r), 'No series was requested (series points = 0): nothing to plot.');
+  renderEnvelopeNote($('simulate-summary'), r.envelope);
+  renderPlots('simulate', withEnvelope(trackingCharts(r), r.envelope), 'No series was requested (series points = 0): nothing to plot.');
   $('simulate-guarantee-section').hidden = false;
   renderGuarantee($('simulate-guarantee'), r.sliding_mode);
   renderSimulationMetrics($('simulate-metrics'), r);
@@ -110,7 +112,8 @@ function renderMonteCarloPanel(res) {
   const r = res.response;
   $('montecarlo-endpoint').textContent = `POST ${res.endpoint}`;
   renderMonteCarloSummary($('montecarlo-summary'), r);
-  renderPlots('montecarlo', monteCarloCharts(r), 'No bands were requested (band points = 0): nothing to plot.');
+  renderEnvelopeNote($('montecarlo-summary'), r.envelope);
+  renderPlots('montecarlo', withEnvelope(monteCarloCharts(r), r.envelope), 'No bands were requested (band points = 0): nothing to plot.');
   renderMonteCarloTable($('montecarlo-table'), r);
   renderWorst($('montecarlo-worst'), r, nominalVehicle(res.state, app.vehicles));
   $('replay-worst').disabled = !r.worst?.replay;
@@ -122,7 +125,8 @@ function renderPlanPanel(res) {
   res.result = r;
   $('plan-endpoint').textContent = `POST ${res.endpoint}`;
   renderSummary($('summary'), r);
-  const specs = withVariant(trajectoryCharts(r, { actuator: actuatorLimits(res.state) }));
+  renderEnvelopeNote($('summary'), res.response.envelope);
+  const specs = withEnvelope(withVariant(trajectoryCharts(r, { actuator: actuatorLimits(res.state) })), res.response.envelope);
   showVariantNote(res);
   if (specs.length > 0) {
     // The same plots with new data while the profile is edited (cheap); otherwise new plots.

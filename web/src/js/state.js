@@ -45,6 +45,8 @@ export const SIM_FIELDS = Object.freeze({
   mcWorst: { hash: 'worst', def: 'max_error_m', choices: ['max_error_m', 'rms_error_m', 'arrival_time_s', 'overshoot_m', 'abs_steady_state_error_m', 'time_saturated_s', 'thrust_squared_n2_s'] },
   mcVaryDist: { hash: 'vd', def: '1', choices: ['1', '0'] },
   mcVaryNoise: { hash: 'vn', def: '1', choices: ['1', '0'] },
+  envMin: { hash: 'emin', def: '' }, envMax: { hash: 'emax', def: '' }, envSeabed: { hash: 'ebed', def: '' },
+  envAltitude: { hash: 'ealt', def: '' }, envRisk: { hash: 'erisk', def: '' },
 });
 
 export const DEFAULTS = Object.freeze({
