@@ -291,7 +291,10 @@ test_image() {
   pass "container serves /healthz, /readyz, POST /api/v1/plan and / ($page) on 127.0.0.1:$CONTAINER_PORT, healthy, uid 10001"
 
   stop_container 3000
-  podman logs "$CONTAINER" 2>&1 | grep -q 'listening .*address=http://0.0.0.0:8080' || fail "the container's log lacks the listening line"
+  # Read the whole log first: grep -q closing the pipe early makes podman fail with SIGPIPE under pipefail.
+  podman logs "$CONTAINER" >"$WORK/container.log" 2>&1 || true
+  grep -q 'listening .*address=http://0.0.0.0:8080' "$WORK/container.log" \
+    || { tail -n 20 "$WORK/container.log" >&2; fail "the container's log lacks the listening line"; }
   podman rm "$CONTAINER" >/dev/null 2>>"$WORK/podman.log"
   pass "container exits with status 0 in $STOP_MS ms on SIGTERM"
 
