@@ -5,7 +5,6 @@
 # the page-truth tests in headless Chromium), one file after the other, and stops
 # the server, also when a test fails. Screenshots and the load timing go to artifacts/.
 #   scripts/test_web.sh            (scripts/test.sh runs it after the C++ suites)
-#   HEAVE_WEB_TEST_PORT=18210 scripts/test_web.sh    a fixed port instead of any free one
 source "$(dirname "$0")/lib.sh"
 apt_ensure "${HEAVE_BROWSER_PACKAGES[@]}"
 heave_web_build
@@ -13,7 +12,7 @@ heave_web_build
 
 log="$(mktemp)"
 trap 'heave_serve_stop "${HEAVE_SERVE_PID:-}"; rm -f "$log"' EXIT
-HEAVE_SERVE_FIXED_PORT="${HEAVE_WEB_TEST_PORT:-0}" heave_serve "$log" --web-root "$HEAVE_ROOT/web/dist"
+heave_serve "$log" --web-root "$HEAVE_ROOT/web/dist"
 url="$HEAVE_SERVE_URL"
 
 echo "heave: browser tests against $url/" >&2
