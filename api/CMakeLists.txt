@@ -8,10 +8,17 @@ add_library(heave_api
   src/envelope_codec.cpp
   src/handlers.cpp
   src/json_writer.cpp
+  src/mavlink_items.cpp
   src/mission_codec.cpp
+  src/mission_export.cpp
+  src/mission_import.cpp
+  src/mission_text.cpp
+  src/mission_writers.cpp
   src/monte_carlo_codec.cpp
+  src/moos_reader.cpp
   src/plan_codec.cpp
   src/problem.cpp
+  src/qgc_readers.cpp
   src/reader.cpp
   src/simulation_checks.cpp
   src/simulation_fields.cpp

@@ -3,7 +3,8 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "HEAVE_FUZZ needs clang (libFuzzer)")
 endif()
 
-set(HEAVE_FUZZ_HANDLERS plan schedule simulate compare montecarlo)
+# import: the mission file readers (MOOS .bhv, QGC .plan, QGC WPL 110), the format detected from the bytes.
+set(HEAVE_FUZZ_HANDLERS plan schedule simulate compare montecarlo import)
 # The simulation endpoints' plant-step budgets are divided by api::kFuzzBudgetDivisor here (limits.hpp):
 # under the sanitizers a request at the full budget would outlast libFuzzer's -timeout.
 target_compile_definitions(heave_api PUBLIC HEAVE_FUZZ_BUDGET)

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "heave/api/handlers.hpp"
+#include "heave/api/missions.hpp"
 
 namespace {
 

@@ -35,16 +35,22 @@ bool read_all(const std::string& path, std::string& out, std::string& error) {
   return true;
 }
 
-std::string maybe_pretty(const std::string& body, bool pretty) {
-  if (!pretty) return body;
-  return nlohmann::ordered_json::parse(body).dump(2);
+bool is_json(const std::string& content_type) {
+  return content_type.starts_with("application/json") || content_type.starts_with("application/problem+json");
+}
+
+std::string maybe_pretty(const api::Response& r, bool pretty) {
+  if (!pretty || !is_json(r.content_type)) return r.body;
+  return nlohmann::ordered_json::parse(r.body).dump(2);
 }
 
 }  // namespace
 
 int print_response(const api::Response& r, bool pretty) {
   std::ostream& out = r.status < 400 ? std::cout : std::cerr;
-  out << maybe_pretty(r.body, pretty) << '\n';
+  const std::string text = maybe_pretty(r, pretty);
+  out << text;
+  if (text.empty() || text.back() != '\n') out << '\n';  // files (exports) end in their own newline
   return r.status < 400 ? kOk : kInvalidInput;
 }
 

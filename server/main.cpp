@@ -6,11 +6,14 @@
 #include <iostream>
 #include <atomic>
 #include <chrono>
+#include <optional>
 #include <thread>
 
 #include "cli_commands.hpp"
 #include "heave/api/handlers.hpp"
 #include "heave/api/limits.hpp"
+#include "heave/api/missions.hpp"
+#include "heave/api/reader.hpp"
 #include "heave/limits.hpp"
 #include "http_server.hpp"
 #include "log.hpp"
@@ -102,6 +105,46 @@ int main(int argc, char** argv) {
   document("simulate", "Simulate a controller flying a reference (POST /api/v1/simulate)", heave::api::handle_simulate);
   document("compare", "Fly the time-optimal plan and the two baselines (POST /api/v1/compare)", heave::api::handle_compare);
   document("montecarlo", "Monte-Carlo runs over the unknown truth (POST /api/v1/montecarlo)", heave::api::handle_montecarlo);
+
+  // Mission files in and out (docs/missions.md): the options are the HTTP query parameters of
+  // POST /api/v1/import and /api/v1/export, passed to the same handlers.
+  std::string import_format;
+  CLI::App* import_cmd = app.add_subcommand("import", "Read a mission file into legs (POST /api/v1/import)");
+  import_cmd->add_option("file", input, "Mission file (.bhv, .plan, QGC WPL 110), or - for standard input")->required();
+  import_cmd->add_option("--format", import_format, "Force the format instead of detecting it from the content")
+      ->check(CLI::IsMember({"moos", "qgc-plan", "qgc-wpl"}));
+  import_cmd->callback([&] {
+    heave::api::QueryParams query;
+    if (!import_format.empty()) query.emplace_back("format", import_format);
+    std::exit(heave::cli::run_document_command(
+        [query](std::string_view file) { return heave::api::handle_import(file, query); }, input, pretty));
+  });
+  std::string export_format, moos_part;
+  std::optional<double> rate_hz, home_lat, home_lon, capture_delta;
+  CLI::App* export_cmd = app.add_subcommand(
+      "export", "Plan a /schedule or /plan request and write it as a mission file on stdout (POST /api/v1/export)");
+  export_cmd->add_option("request", input, "Request document (JSON file, or - for standard input)")->required();
+  export_cmd->add_option("--format", export_format, "Mission format to write")
+      ->required()->check(CLI::IsMember({"moos", "qgc-plan", "qgc-wpl", "csv"}));
+  export_cmd->add_option("--rate-hz", rate_hz, "Set-point rate of the CSV and the uTimerScript events (default 10 Hz)");
+  export_cmd->add_option("--home-latitude-deg", home_lat, "QGC: latitude of the home position (default 0)");
+  export_cmd->add_option("--home-longitude-deg", home_lon, "QGC: longitude of the home position (default 0)");
+  export_cmd->add_option("--moos-part", moos_part, "MOOS: both (default), bhv (the BHV_GoToDepth block) or timer (the uTimerScript block)")
+      ->check(CLI::IsMember({"both", "bhv", "timer"}));
+  export_cmd->add_option("--capture-delta-m", capture_delta, "MOOS: capture_delta of the BHV_GoToDepth block (default 1 m)");
+  export_cmd->callback([&] {
+    heave::api::QueryParams query{{"format", export_format}};
+    const auto number = [&](const char* key, const std::optional<double>& v) {
+      if (v) query.emplace_back(key, heave::api::format_exact(*v));
+    };
+    number("rate_hz", rate_hz);
+    number("home_latitude_deg", home_lat);
+    number("home_longitude_deg", home_lon);
+    number("capture_delta_m", capture_delta);
+    if (!moos_part.empty()) query.emplace_back("moos_part", moos_part);
+    std::exit(heave::cli::run_document_command(
+        [query](std::string_view body) { return heave::api::handle_export(body, query); }, input, pretty));
+  });
 
   ServeOptions serve_options;
   heave::server::ServerConfig& config = serve_options.server;

@@ -49,6 +49,8 @@ add_executable(heave_api_tests
   api/compare_handler_test.cpp
   api/montecarlo_handler_test.cpp
   api/envelope_handler_test.cpp
+  api/mission_import_test.cpp
+  api/mission_export_test.cpp
 )
 target_link_libraries(heave_api_tests PRIVATE heave_api heave_test_support heave_warnings GTest::gtest_main)
 # The validation test reads the core's sources for every field name its checks can return.

@@ -238,3 +238,43 @@ TEST(Cli, PathologicalRequestsGiveTheIndependentMinimumTimeOrTheNamedField) {
 }
 
 }  // namespace
+
+// Mission files: heave import prints the legs, heave export writes the file on stdout, and an export
+// imports back to the same legs.
+TEST(Cli, ImportAndExportMissionFiles) {
+  const CliRun moos = heave("import " HEAVE_TEST_DATA_DIR "/missions/moos-ivp_n5_go_to_depth_beta.bhv --pretty");
+  ASSERT_EQ(moos.exit_code, 0) << moos.err;
+  const json legs = json::parse(moos.out)["legs"];
+  EXPECT_EQ(legs, json::parse(R"([{"target_depth_m": 15, "dwell_s": 30}])"));
+
+  json req = json::parse(kRemus);
+  req.erase("target_depth_m");
+  req["legs"] = json::parse(R"([{"target_depth_m": 4, "dwell_s": 2.5}, {"target_depth_m": 1}])");
+  const std::string path = write_temp("schedule.json", req.dump());
+  for (const char* format : {"moos", "qgc-plan", "qgc-wpl"}) {
+    const CliRun out = heave(std::string("export --format ") + format + " " + path);
+    ASSERT_EQ(out.exit_code, 0) << out.err;
+    EXPECT_TRUE(out.err.empty());
+    const CliRun back = heave(std::string("import - --format ") + format, out.out);
+    ASSERT_EQ(back.exit_code, 0) << back.err << out.out;
+    EXPECT_EQ(json::parse(back.out)["legs"], json::parse(R"([{"target_depth_m": 4, "dwell_s": 2.5}, {"target_depth_m": 1, "dwell_s": 0}])"))
+        << format;
+  }
+  const CliRun csv = heave("export --format csv --rate-hz 2 -", req.dump());
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  EXPECT_TRUE(csv.out.starts_with("time_s,depth_m,velocity_m_s,acceleration_m_s2,thrust_n\n0,0,0,"));
+}
+
+TEST(Cli, BadMissionFilesExitTwoNamingTheLine) {
+  const CliRun r = heave("import -", "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t0\t0\t0\t1\n1\t0\t3\t16\t0\t0\t0\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(json::parse(r.err)["errors"][0]["field"], "line 3");
+  const CliRun bin = heave("import -", std::string("\0\x01\x02", 3));
+  EXPECT_EQ(bin.exit_code, 2);
+  EXPECT_EQ(json::parse(bin.err)["errors"][0]["code"], "not_text");
+  const CliRun rate = heave("export --format csv --rate-hz 5000 -", kRemus);
+  EXPECT_EQ(rate.exit_code, 2);
+  EXPECT_EQ(json::parse(rate.err)["errors"][0]["field"], "rate_hz");
+  EXPECT_NE(heave("export -", kRemus).exit_code, 0);  // --format is required
+}

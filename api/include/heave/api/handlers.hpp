@@ -3,6 +3,8 @@
 // HTTP server both call these, so a test can exercise every endpoint with a string.
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace heave::api {
 
@@ -13,6 +15,9 @@ struct Response {
 };
 
 Response problem_response(const struct Problem& p);
+
+// The query parameters of a request (name, value), in their order; the CLI passes its options as these.
+using QueryParams = std::vector<std::pair<std::string, std::string>>;
 
 Response handle_plan(std::string_view body);      // POST /api/v1/plan
 Response handle_schedule(std::string_view body);  // POST /api/v1/schedule

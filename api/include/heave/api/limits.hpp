@@ -13,6 +13,16 @@ inline constexpr int kMaxSamples = 20000;       // per trajectory in one respons
 inline constexpr int kMaxJsonDepth = 16;        // nesting of a request document
 inline constexpr std::size_t kMaxBodyBytes = 1 << 20;  // request body [bytes] (HTTP 413 beyond)
 
+// Mission files (heave import, POST /api/v1/import; docs/missions.md): what one file may hold.
+inline constexpr std::size_t kMaxMissionFileBytes = kMaxBodyBytes;
+inline constexpr std::size_t kMaxMissionLines = 20'000;  // lines of a text file (.bhv, QGC WPL)
+inline constexpr std::size_t kMaxMissionItems = 10'000;  // mission items, or behaviour/process blocks
+// Set-points of one export (CSV rows, uTimerScript events): the rate times the duration, plus the
+// switch instants. At about 60 bytes a row, 4 to 6 MB.
+inline constexpr std::size_t kMaxExportSetpoints = 100'000;
+inline constexpr double kDefaultSetpointRateHz = 10.0;
+inline constexpr double kMaxSetpointRateHz = 1000.0;
+
 // The simulation endpoints answer synchronously, so their cost is bounded in plant steps (RK4 steps of
 // the true plant: horizon / min(plant step, controller period) per run), which the time of a run grows
 // with. Measured on the project's 2-core build machine (Release, docs/simulation.md section 8): 30 ns
