@@ -24,9 +24,12 @@ for target in "$fuzz"/fuzz/heave_fuzz_*; do
   name="${target##*/heave_fuzz_}"
   mkdir -p "$work/$name"
   cp "$HEAVE_ROOT/fuzz/corpus/$name"/* "$work/$name/"
+  # A target's own dictionary (fuzz/<name>.dict, the mission files' words for import) or the request vocabulary.
+  dict="$HEAVE_ROOT/fuzz/$name.dict"
+  [ -f "$dict" ] || dict="$HEAVE_ROOT/fuzz/json.dict"
   echo "heave: fuzzing $name for ${seconds}s"
   "$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-    -dict="$HEAVE_ROOT/fuzz/json.dict" -print_final_stats=1 "$work/$name" 2>&1 | tail -n 12
+    -dict="$dict" -print_final_stats=1 "$work/$name" 2>&1 | tail -n 12
   test "${PIPESTATUS[0]}" -eq 0
 done
 echo "heave: fuzzing found nothing"
