@@ -14,6 +14,7 @@
 #include <cerrno>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -48,9 +49,67 @@ void address_of(const sockaddr_storage& a, std::string& ip, int& port) {
   ip = text;
 }
 
+struct Connection;
+
+// A streamed response between its worker and the front: the worker appends to `pending` (and waits
+// while it is full), the front takes it whole once it has sent the previous piece.
+class StreamOutput final : public ResponseOutput {
+ public:
+  using Notify = std::function<void(Connection&)>;
+  StreamOutput(Connection& c, std::size_t bound, const std::atomic<bool>& stopping, Notify notify)
+      : connection_(c), bound_(bound), stopping_(stopping), notify_(std::move(notify)) {}
+
+  bool write(std::string_view bytes) override {
+    std::unique_lock lock(mutex_);
+    room_.wait(lock, [&] { return lost_ || pending_.size() < bound_; });
+    if (lost_) return false;
+    const bool was_empty = pending_.empty();  // (otherwise the front has been told and takes it all)
+    pending_.append(bytes);
+    lock.unlock();
+    if (was_empty) notify_(connection_);
+    return true;
+  }
+  const std::atomic<bool>& stopping() const override { return stopping_; }
+
+  // Front thread.
+  std::string take() {
+    std::string out;
+    {
+      std::lock_guard lock(mutex_);
+      out.swap(pending_);
+    }
+    room_.notify_one();
+    return out;
+  }
+  void lose() {
+    {
+      std::lock_guard lock(mutex_);
+      lost_ = true;
+      std::string().swap(pending_);
+    }
+    room_.notify_all();
+  }
+  void reset() {  // for the connection's next request (no worker holds it now)
+    std::lock_guard lock(mutex_);
+    lost_ = false;
+    std::string().swap(pending_);
+  }
+
+ private:
+  Connection& connection_;
+  const std::size_t bound_;
+  const std::atomic<bool>& stopping_;
+  Notify notify_;
+  std::mutex mutex_;
+  std::condition_variable room_;
+  std::string pending_;
+  bool lost_ = false;
+};
+
 enum class Phase {
   Reading,    // a request is awaited or being read
   Queued,     // a whole request waits for a worker or a worker answers it: the front keeps off
+              // (but sends what a streaming worker writes)
   Writing,    // the response is being sent
   Lingering,  // the response is sent, the connection ends: reading what the client still sends
 };
@@ -76,6 +135,11 @@ struct Connection {
   int served = 0;
   std::string remote_ip, local_ip;
   int remote_port = 0, local_port = 0;
+  // A streamed response (Queued, the worker still writing): `out` holds the piece being sent.
+  std::unique_ptr<StreamOutput> output;  // made at the first request, reused by the next ones
+  bool streaming = false;     // the worker has written to the output
+  bool stream_lost = false;   // dropped: the socket is shut down, closed once the worker is done
+  std::optional<Clock::time_point> stalled_since;  // bytes to send, and the client took none since
 };
 
 struct Job {
@@ -115,6 +179,7 @@ struct ConnectionFront::Impl {
 
   std::mutex done_mutex;
   std::vector<Completion> done;
+  std::vector<Connection*> outputs;  // streamed pieces written (before the completion of the same)
 
   Impl(FrontConfig c, Process p, Render r) : config(std::move(c)), process(std::move(p)), render(std::move(r)) {
     epoll_fd = ::epoll_create1(EPOLL_CLOEXEC);
@@ -145,6 +210,9 @@ struct ConnectionFront::Impl {
   void dispatch(Connection& c, FrontRequest request, Clock::time_point now);
   void refuse(Connection& c, FrontRefusal r, Clock::time_point now);
   void write_to(Connection& c, Clock::time_point now);
+  void notify_output(Connection& c);
+  void pump(Connection& c, Clock::time_point now);  // sends a stream's pieces as they come
+  void lose_stream(Connection& c);
   void check_deadlines(Clock::time_point now);
   void watch(Connection& c, std::uint32_t events);
   void unwatch(Connection& c);
@@ -249,7 +317,7 @@ void ConnectionFront::Impl::run_worker() {
     bool first = false;
     {
       std::lock_guard lock(done_mutex);
-      first = done.empty();
+      first = done.empty() && outputs.empty();
       done.push_back({job.connection, std::move(response)});
     }
     if (first) wake();  // (otherwise a wake-up is on its way and the front takes them all)
@@ -292,6 +360,8 @@ void ConnectionFront::Impl::run_front() {
       // Idle connections end now; the others once their request is answered or its deadline passed.
       std::vector<Connection*> idle;
       for (auto& [fd, c] : connections) {
+        // A stream still running at the deadline: its writes fail, its worker returns.
+        if (now >= *hard_stop && c->phase == Phase::Queued && c->streaming && !c->stream_lost) lose_stream(*c);
         const bool over = now >= *hard_stop && c->phase != Phase::Queued;  // (a worker holds a queued one)
         // A connection that has not sent its first request yet was just accepted: its client is
         // about to send it (after a Connection: close it reconnected), so it gets a moment.
@@ -340,14 +410,52 @@ void ConnectionFront::Impl::take_adopted(Clock::time_point now) {
   }
 }
 
+// A worker thread: a stream's first piece since the front last took them.
+void ConnectionFront::Impl::notify_output(Connection& c) {
+  bool first = false;
+  {
+    std::lock_guard lock(done_mutex);
+    first = done.empty() && outputs.empty();
+    outputs.push_back(&c);
+  }
+  if (first) wake();
+}
+
 void ConnectionFront::Impl::take_completions(Clock::time_point now) {
   std::vector<Completion> finished;
+  std::vector<Connection*> written;
   {
     std::lock_guard lock(done_mutex);
     finished.swap(done);
+    written.swap(outputs);
+  }
+  // Pieces first: a worker writes its pieces before it completes.
+  for (Connection* c : written) {
+    if (c->stream_lost) continue;
+    if (!c->streaming) {
+      // The kernel's part of the bound too: its send buffer would otherwise grow to megabytes
+      // (tcp_wmem) for a client that does not read.
+      const int size = static_cast<int>(config.max_stream_buffered_bytes);
+      ::setsockopt(c->fd, SOL_SOCKET, SO_SNDBUF, &size, sizeof size);
+    }
+    c->streaming = true;
+    if (c->out_pos == c->out.size()) pump(*c, now);  // (otherwise EPOLLOUT comes, and pump takes it)
   }
   for (Completion& f : finished) {
     Connection& c = *f.connection;
+    if (c.streaming) {
+      // What is still unsent of the stream goes first, then the worker's last bytes.
+      c.streaming = false;
+      c.stalled_since.reset();
+      if (c.stream_lost) {
+        close(c);
+        continue;
+      }
+      std::string rest = c.out.substr(c.out_pos);
+      rest += c.output->take();
+      rest += f.response.bytes;
+      f.response.bytes = std::move(rest);
+    }
     c.out = std::move(f.response.bytes);
     c.out_pos = 0;
     c.close_after = f.response.close;
@@ -359,6 +467,11 @@ void ConnectionFront::Impl::take_completions(Clock::time_point now) {
 }
 
 void ConnectionFront::Impl::on_event(Connection& c, std::uint32_t events, Clock::time_point now) {
+  if (c.phase == Phase::Queued && c.streaming) {
+    if (events & (EPOLLERR | EPOLLHUP)) return lose_stream(c);
+    if (events & EPOLLOUT) pump(c, now);
+    return;
+  }
   if (c.phase == Phase::Writing) {
     if (events & (EPOLLERR | EPOLLHUP)) return close(c);
     if (events & EPOLLOUT) write_to(c, now);
@@ -502,6 +615,16 @@ bool ConnectionFront::Impl::try_complete(Connection& c, Clock::time_point now) {
 
 void ConnectionFront::Impl::dispatch(Connection& c, FrontRequest request, Clock::time_point now) {
   request.close = request.close || draining || c.served + 1 >= config.keep_alive_max_requests;
+  if (!c.output) {
+    c.output = std::make_unique<StreamOutput>(c, config.max_stream_buffered_bytes, stopping,
+                                              [this](Connection& to) { notify_output(to); });
+  } else {
+    c.output->reset();
+  }
+  c.streaming = false;
+  c.stream_lost = false;
+  c.stalled_since.reset();
+  request.output = c.output.get();
   {
     std::lock_guard lock(jobs_mutex);
     if (jobs.size() < config.max_queued_requests) {
@@ -567,6 +690,48 @@ void ConnectionFront::Impl::write_to(Connection& c, Clock::time_point now) {
   // (otherwise epoll reports the next request: reading now would mostly find nothing)
 }
 
+void ConnectionFront::Impl::pump(Connection& c, Clock::time_point now) {
+  for (;;) {
+    if (c.out_pos == c.out.size()) {
+      std::string more = c.output->take();
+      if (more.empty()) {
+        std::string().swap(c.out);
+        c.out_pos = 0;
+        c.stalled_since.reset();
+        unwatch(c);  // until the worker writes again
+        return;
+      }
+      c.out = std::move(more);
+      c.out_pos = 0;
+    }
+    const ssize_t n = ::send(c.fd, c.out.data() + c.out_pos, c.out.size() - c.out_pos, MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (n > 0) {
+      c.out_pos += static_cast<std::size_t>(n);
+      c.stalled_since.reset();
+      continue;
+    }
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+      if (!c.stalled_since) c.stalled_since = now;
+      watch(c, EPOLLOUT);
+      return;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    return lose_stream(c);  // the client is gone
+  }
+}
+
+// The client of a stream is gone or stopped reading: the worker's writes fail from now on, and the
+// connection is closed once the worker has returned (it still refers to it).
+void ConnectionFront::Impl::lose_stream(Connection& c) {
+  c.stream_lost = true;
+  c.output->lose();
+  unwatch(c);
+  ::shutdown(c.fd, SHUT_RDWR);
+  std::string().swap(c.out);
+  c.out_pos = 0;
+  c.stalled_since.reset();
+}
+
 void ConnectionFront::Impl::check_deadlines(Clock::time_point now) {
   // Whole requests that waited too long for a worker are refused (503), oldest first.
   std::vector<Connection*> late;
@@ -584,6 +749,12 @@ void ConnectionFront::Impl::check_deadlines(Clock::time_point now) {
   }
   std::vector<Connection*> expired;
   for (auto& [fd, c] : connections) {
+    // A stream is not bound by the request timeout, but by its client's reading: dropped when it
+    // has taken nothing of what waits for write_timeout.
+    if (c->phase == Phase::Queued && c->streaming && !c->stream_lost && c->stalled_since &&
+        now - *c->stalled_since >= config.write_timeout) {
+      lose_stream(*c);
+    }
     if ((c->phase == Phase::Reading || c->phase == Phase::Writing || c->phase == Phase::Lingering) && now >= c->deadline) {
       expired.push_back(c.get());
     }

@@ -7,11 +7,17 @@
 // worker pool; workers run httplib's request processing on those bytes in memory and never touch a
 // socket; the front writes the answers. So a slow, idle or hostile client holds a few kilobytes and
 // no thread, and pipelined requests are answered in order, one at a time.
+//
+// A worker may also send its response while it produces it (a stream of server-sent events): it
+// writes pieces to the request's ResponseOutput, the front sends each as it comes, and the worker
+// waits while the client has not taken what it was given (back-pressure).
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "request_head.hpp"
 
@@ -34,6 +40,26 @@ struct FrontConfig {
   // would go beyond. With the head and body limits, this bounds what slow or flooding clients cost.
   std::size_t max_buffered_bytes = 64u << 20;
   int keep_alive_max_requests = 1000;       // requests on one connection; the last one says close
+  // A streamed response: a write is taken while less than this waits for the front; the front takes
+  // what waits once it has sent the previous piece, and the connection's kernel send buffer is set to
+  // this size too (Linux doubles it). So at most about 4 x this + 2 writes of a stream wait for a
+  // client that reads nothing (512 KiB + 2 writes by default); such a client, taking nothing for
+  // write_timeout, is dropped.
+  std::size_t max_stream_buffered_bytes = 128u << 10;
+};
+
+// Where a worker writes a response that it sends while producing it (ConnectionFront::Process).
+class ResponseOutput {
+ public:
+  virtual ~ResponseOutput() = default;
+  // Queues `bytes` for the client after everything written before; the front sends them at once.
+  // Blocks while max_stream_buffered_bytes of this response wait (the client reads slower than the
+  // worker writes). False once the response is lost: the client closed the connection or read
+  // nothing for write_timeout, or the server stops and its deadline has passed. Stop writing then.
+  virtual bool write(std::string_view bytes) = 0;
+  // Raised when the server begins to stop: a stream should end now, with its last piece (it has
+  // until request_timeout after the stop began before its writes fail).
+  virtual const std::atomic<bool>& stopping() const = 0;
 };
 
 // One whole request for a worker, and where it came from.
@@ -42,9 +68,10 @@ struct FrontRequest {
   bool close = false;  // the response must end the connection (draining, or the keep-alive maximum)
   std::string remote_ip, local_ip;
   int remote_port = 0, local_port = 0;
+  ResponseOutput* output = nullptr;  // for a streamed response; valid while the worker answers
 };
 struct FrontResponse {
-  std::string bytes;   // the whole HTTP response
+  std::string bytes;   // the whole HTTP response, or what follows what was written to the output
   bool close = false;  // the connection ends after it
 };
 
@@ -59,7 +86,9 @@ struct FrontRefusal {
 
 class ConnectionFront {
  public:
-  using Process = std::function<FrontResponse(FrontRequest&)>;         // on a worker thread
+  // On a worker thread. Its response is what it wrote to request.output (if anything), then the
+  // bytes it returns.
+  using Process = std::function<FrontResponse(FrontRequest&)>;
   using Render = std::function<std::string(const FrontRefusal&)>;      // the whole response; front thread
   ConnectionFront(FrontConfig config, Process process, Render render);
   ~ConnectionFront();  // shutdown()
@@ -71,7 +100,7 @@ class ConnectionFront {
   // From now on every response says Connection: close and ends its connection.
   void begin_drain();
   // Closes idle connections at once, lets requests being read run to their deadline and answers
-  // every request already read, then stops the threads. Returns within about request_timeout +
+  // every request already read (streams see ResponseOutput::stopping()), then stops the threads. Returns within about request_timeout +
   // write_timeout whatever clients do. Idempotent.
   void shutdown();
 

@@ -21,6 +21,7 @@
 #include "heave/api/limits.hpp"
 #include "heave/limits.hpp"
 #include "connection_front.hpp"
+#include "listener.hpp"
 #include "http_headers.hpp"
 #include "metrics.hpp"
 #include "transport_problems.hpp"
@@ -52,13 +53,15 @@ struct RequestContext {
 thread_local RequestContext t_request;
 
 // One whole request, read and checked by the connection front, as httplib's stream: reads come from
-// the request's bytes (then end of stream), writes go to the response's. No socket is touched.
+// the request's bytes (then end of stream), writes go to the response's. No socket is touched. Once
+// live (a streamed response has begun), what was written and every write after go to the front's
+// ResponseOutput as they come.
 class MemoryStream final : public httplib::Stream {
  public:
   MemoryStream(const FrontRequest& request, std::string& out) : request_(request), out_(out) {}
   using httplib::Stream::write;
   bool is_readable() const override { return pos_ < request_.bytes.size(); }
-  bool is_writable() const override { return true; }
+  bool is_writable() const override { return !lost_; }
   ssize_t read(char* ptr, size_t size) override {
     const std::size_t n = std::min(size, request_.bytes.size() - pos_);
     std::copy_n(request_.bytes.data() + pos_, n, ptr);
@@ -66,7 +69,14 @@ class MemoryStream final : public httplib::Stream {
     return static_cast<ssize_t>(n);
   }
   ssize_t write(const char* ptr, size_t size) override {
-    out_.append(ptr, size);
+    if (!live_) {
+      out_.append(ptr, size);
+      return static_cast<ssize_t>(size);
+    }
+    if (lost_ || !request_.output->write(std::string_view(ptr, size))) {
+      lost_ = true;
+      return -1;  // (httplib then ends the response and the connection)
+    }
     return static_cast<ssize_t>(size);
   }
   void get_remote_ip_and_port(std::string& ip, int& port) const override {
@@ -80,11 +90,29 @@ class MemoryStream final : public httplib::Stream {
   // (httplib compares it with FD_SETSIZE before its select(); there is no socket to select on)
   socket_t socket() const override { return INVALID_SOCKET; }
 
+  // From now on writes go out as they come: the head written so far first. False when the request
+  // came without an output (or the client is gone already).
+  bool go_live() {
+    if (live_) return !lost_;
+    if (request_.output == nullptr) return false;
+    live_ = true;
+    std::string head;
+    head.swap(out_);
+    if (!request_.output->write(head)) lost_ = true;
+    return !lost_;
+  }
+  const std::atomic<bool>& stopping() const { return request_.output->stopping(); }
+
  private:
   const FrontRequest& request_;
   std::string& out_;
   std::size_t pos_ = 0;
+  bool live_ = false, lost_ = false;
 };
+
+// The stream of the request this worker thread answers (set by TunedServer::answer): a streamed
+// response's content provider, called inside process_request on the same thread, writes through it.
+thread_local MemoryStream* t_stream = nullptr;
 
 // Whether the head of an HTTP response says Connection: close (as httplib writes it).
 bool says_close(std::string_view response) {
@@ -93,43 +121,27 @@ bool says_close(std::string_view response) {
   return head.find("\r\nConnection: close\r\n") != std::string_view::npos;
 }
 
-// httplib's accept loop hands each connection to its task queue, whose job calls the virtual
-// process_and_close_socket(): the queue runs that job at once on the accepting thread, and the
-// override gives the socket to the connection front; the queue's shutdown (when stop() has closed
-// the listener) is the front's. Workers answer whole requests with httplib's process_request() on a
-// MemoryStream. Also exposes the listening socket for the backlog re-listen: Debian's library was
-// built with a listen backlog of 5, which overflows (1 s SYN-retry tails) with a few dozen clients
-// connecting at once.
+// heave accepts connections itself (listener.hpp) and gives them to the connection front; httplib
+// only answers whole requests: workers run its process_request() on a MemoryStream. Its listen loop
+// and stop() are never used. Exposes the socket httplib bound for the backlog re-listen (Debian's
+// library was built with a listen backlog of 5, which overflows, with 1 s SYN-retry tails, when a few
+// dozen clients connect at once) and for the Listener, which owns it from then on. httplib keeps the
+// descriptor's number: it reads it only in its listen loop and stop() (never called here) and in its
+// content writers' shutting-down check, which must not cut a response short.
 class TunedServer : public httplib::Server {
  public:
   socket_t listening_socket() const { return svr_sock_; }
-  void set_front(ConnectionFront* front) { front_ = front; }
 
   FrontResponse answer(FrontRequest& request) {
     FrontResponse response;
     MemoryStream stream(request, response.bytes);
+    t_stream = &stream;
     bool connection_closed = false;
     const bool ok = process_request(stream, request.close, connection_closed, nullptr);
+    t_stream = nullptr;
     response.close = !ok || connection_closed || request.close || says_close(response.bytes);
     return response;
   }
-
- private:
-  bool process_and_close_socket(socket_t sock) override {
-    front_->adopt(sock);
-    return true;
-  }
-  ConnectionFront* front_ = nullptr;
-};
-
-class FrontQueue final : public httplib::TaskQueue {
- public:
-  explicit FrontQueue(ConnectionFront& front) : front_(front) {}
-  void enqueue(std::function<void()> fn) override { fn(); }
-  void shutdown() override { front_.shutdown(); }
-
- private:
-  ConnectionFront& front_;
 };
 
 const char* reason_phrase(int status) {
@@ -217,10 +229,11 @@ struct HttpServer::Impl {
   RequestIdGenerator ids;
   TunedServer http;
   std::unique_ptr<ConnectionFront> front;
+  std::unique_ptr<Listener> listener;  // from bind()
   int bound_port = -1;
 
   std::atomic<bool> ready{true};
-  std::atomic<bool> stop_requested{false}, serve_called{false}, serve_returned{false}, listener_closed{false};
+  std::atomic<bool> stop_requested{false}, running{false}, listener_closed{false};
 
   Impl(ServerConfig c, std::vector<Route> r, ServiceLog l);
   void add_operational_routes();
@@ -242,6 +255,7 @@ struct HttpServer::Impl {
   std::optional<api::Response> refuse_post(const httplib::Request& req, const Route& route) const;
   httplib::Server::HandlerResponse refuse(const httplib::Request& req, httplib::Response& res, api::Response r);
   void send(const httplib::Request& req, httplib::Response& res, api::Response r);
+  void send_stream(const httplib::Request& req, httplib::Response& res, api::Response r);
   void send_and_close(const httplib::Request& req, httplib::Response& res, api::Response r);
   void access_log(const httplib::Request& req, int status, std::uint64_t bytes, std::int64_t duration_ns) const;
 };
@@ -266,9 +280,6 @@ void HttpServer::Impl::configure_front() {
   front = std::make_unique<ConnectionFront>(
       f, [this](FrontRequest& r) { return http.answer(r); },
       [this](const FrontRefusal& r) { return render_refusal(r); });
-  http.set_front(front.get());
-  ConnectionFront* fp = front.get();
-  http.new_task_queue = [fp] { return new FrontQueue(*fp); };
 }
 
 // A refusal of the front: a problem document on a connection that closes, counted and logged like
@@ -550,11 +561,35 @@ void ignore_ranges(const httplib::Request& req) { const_cast<httplib::Request&>(
 void HttpServer::Impl::send(const httplib::Request& req, httplib::Response& res, api::Response r) {
   ignore_ranges(req);
   t_request.answered = true;
+  if (r.stream) {
+    send_stream(req, res, std::move(r));
+    return;
+  }
   skip_compression_if_small(req, r.body.size());
   res.status = r.status;
   res.headers.erase("Content-Type");
   res.set_header("Content-Type", r.content_type);
   res.body = std::move(r.body);  // no copy of large trajectories
+}
+
+// A streamed body: chunked, never compressed (a compressor would hold pieces back until its buffer
+// fills), each write of the route's producer one chunk sent at once through the connection front
+// (MemoryStream::go_live), which bounds what waits for a slow reader and drops one that stops.
+void HttpServer::Impl::send_stream(const httplib::Request& req, httplib::Response& res, api::Response r) {
+  mutable_request(req).headers.erase("Accept-Encoding");
+  res.status = r.status;
+  res.set_header("Cache-Control", "no-store");
+  res.set_header("X-Accel-Buffering", "no");  // nginx: pass the pieces on as they come
+  auto producer = std::make_shared<decltype(r.stream)>(std::move(r.stream));
+  res.set_chunked_content_provider(r.content_type, [producer](std::size_t, httplib::DataSink& sink) {
+    MemoryStream* stream = t_stream;
+    if (stream != nullptr && stream->go_live()) {
+      (*producer)([&sink](std::string_view chunk) { return sink.is_writable() && sink.write(chunk.data(), chunk.size()); },
+                  stream->stopping());
+    }
+    sink.done();
+    return true;
+  });
 }
 
 // For a response given before the request body was read: the unread body is still on the
@@ -628,6 +663,8 @@ bool HttpServer::bind() {
   if (::listen(m.http.listening_socket(), m.config.listen_backlog) != 0 && m.log.logger) {
     m.log.logger->warn(LogLine(m.log.format, "listen_backlog_unchanged").field("backlog", m.config.listen_backlog).str());
   }
+  ConnectionFront* front = m.front.get();
+  m.listener = std::make_unique<Listener>(m.http.listening_socket(), [front](int socket) { front->adopt(socket); });
   return true;
 }
 
@@ -635,13 +672,14 @@ int HttpServer::port() const { return impl_->bound_port; }
 
 bool HttpServer::serve() {
   Impl& m = *impl_;
-  m.serve_called = true;
-  bool ok = true;
-  if (!m.stop_requested) {
-    m.front->start();
-    ok = m.http.listen_after_bind();
-  }
-  m.serve_returned = true;
+  if (!m.listener) return false;  // not bound
+  // (stopped already: the Listener accepts and the front answers what the kernel has queued)
+  m.front->start();
+  m.running = true;
+  const bool ok = m.listener->run();  // until stop(): then the kernel's queue is accepted too
+  m.listener_closed = true;
+  m.front->shutdown();  // the requests in flight are answered, every connection closed
+  m.running = false;
   return ok;
 }
 
@@ -655,14 +693,10 @@ void HttpServer::stop() {
   Impl& m = *impl_;
   begin_drain();
   if (m.stop_requested.exchange(true)) return;
-  // httplib's stop() does nothing before listen_after_bind() has set is_running(): wait for that
-  // while serve() is on its way (serve() itself returns at once if it has not begun yet).
-  while (m.serve_called && !m.serve_returned && !m.http.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  m.listener_closed = true;
-  m.http.stop();
+  if (m.listener) m.listener->stop();  // serve() returns once the front has answered what is in flight
 }
 
-bool HttpServer::is_running() const { return impl_->http.is_running(); }
+bool HttpServer::is_running() const { return impl_->running; }
 bool HttpServer::is_ready() const { return impl_->ready; }
 const Metrics& HttpServer::metrics() const { return *impl_->metrics; }
 

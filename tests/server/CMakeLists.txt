@@ -14,9 +14,11 @@ add_executable(heave_server_tests
   observability_test.cpp
   openapi_contract_test.cpp
   request_head_test.cpp
+  listener_test.cpp
   shutdown_test.cpp
   signal_test.cpp
   static_files_test.cpp
+  stream_transport_test.cpp
 )
 target_link_libraries(heave_server_tests PRIVATE heave_http heave_test_http_client heave_test_support heave_warnings
   nlohmann_json::nlohmann_json GTest::gtest_main)

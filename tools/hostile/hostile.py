@@ -486,7 +486,8 @@ def sigterm_under_load(binary, label, clients=16):
             + str(len(body)).encode() + b"\r\n\r\n" + body)
     get = b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n"
     # lost: requests on a connection that had answered before (kept alive); reset: the first request
-    # of a connection made as the listener closed (the kernel resets what waits in its backlog).
+    # of a new connection unanswered (a connection the kernel had queued when the listener closed:
+    # heave accepts its whole queue before closing, so none); refused: connect() failed after the close.
     stats = {"answered": 0, "lost": 0, "reset": 0, "after": 0, "after_close": 0, "refused": 0}
     lock = threading.Lock()
     term_at = [None]
@@ -552,9 +553,9 @@ def sigterm_under_load(binary, label, clients=16):
     for t in threads:
         t.join(30)
     h.stop()
-    check(code == 0 and stats["lost"] == 0 and stats["after"] > 0 and stats["after_close"] == stats["after"],
+    check(code == 0 and stats["lost"] == 0 and stats["reset"] == 0 and stats["after"] > 0 and stats["after_close"] == stats["after"],
           f"{label}: SIGTERM under {clients} keep-alive clients: exit {code}, {stats['answered']} answered, {stats['lost']} lost on "
-          f"kept-alive connections ({stats['reset']} first requests of connections made as the listener closed were reset), "
+          f"kept-alive connections, {stats['reset']} first requests of new connections reset, {stats['refused']} connections refused once the listener closed, "
           f"{stats['after_close']} of {stats['after']} answers after SIGTERM with Connection: close")
 
 

@@ -1,6 +1,8 @@
 #pragma once
 // One pure function per endpoint: request body in, {status, content type, body} out. The CLI and the
 // HTTP server both call these, so a test can exercise every endpoint with a string.
+#include <atomic>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -12,6 +14,13 @@ struct Response {
   int status = 200;
   std::string content_type = "application/json";
   std::string body;
+  // A body produced while it is sent (text/event-stream, say) instead of `body`: the HTTP server
+  // calls it once, on its worker thread, with a writer and a flag. Each write goes to the client at
+  // once (one chunk of a chunked response, never compressed) and blocks while the client is slow to
+  // read; it answers false once the client is gone (stop writing then). The flag is raised when the
+  // server begins to stop: end the stream then, with a last event.
+  using Writer = std::function<bool(std::string_view chunk)>;
+  std::function<void(const Writer& write, const std::atomic<bool>& stopping)> stream = {};
 };
 
 Response problem_response(const struct Problem& p);
