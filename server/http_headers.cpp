@@ -59,6 +59,25 @@ BodyType classify_body_type(std::string_view content_type) {
   return charset_ok ? BodyType::Json : BodyType::BadCharset;
 }
 
+bool is_text_body(std::string_view content_type) {
+  if (trim(content_type).empty()) return true;
+  bool first = true, text = false, charset_ok = true;
+  for_each_part(content_type, ';', [&](std::string_view part) {
+    if (first) {
+      text = iequals(part, "text/plain") || iequals(part, "application/octet-stream");
+      first = false;
+      return;
+    }
+    const std::size_t eq = part.find('=');
+    if (eq == std::string_view::npos) return;
+    if (iequals(trim(part.substr(0, eq)), "charset")) {
+      const std::string_view value = unquote(trim(part.substr(eq + 1)));
+      charset_ok = iequals(value, "utf-8") || iequals(value, "utf8") || iequals(value, "us-ascii");
+    }
+  });
+  return text && charset_ok;
+}
+
 bool accepts_gzip(std::string_view accept_encoding) {
   bool gzip = false;
   for_each_part(accept_encoding, ',', [&](std::string_view item) {

@@ -15,6 +15,9 @@ enum class BodyType {
   BadCharset,  // application/json with a charset other than UTF-8
 };
 BodyType classify_body_type(std::string_view content_type);
+// A body a text file may come as: no Content-Type, text/plain or application/octet-stream (what a
+// browser gives a picked file), with no charset or charset=utf-8.
+bool is_text_body(std::string_view content_type);
 
 // Whether `accept_encoding` admits gzip (named or by "*", with q > 0).
 bool accepts_gzip(std::string_view accept_encoding);

@@ -185,6 +185,13 @@ std::optional<std::size_t> declared_length(const httplib::Request& req, bool& va
   return n;
 }
 
+// The query parameters in their order (httplib keeps them in a multimap sorted by name).
+api::QueryParams query_params(const httplib::Request& req) {
+  api::QueryParams out;
+  for (const auto& [key, value] : req.params) out.emplace_back(key, value);
+  return out;
+}
+
 bool can_drain(const httplib::Request& req) {
   if (!reads_body(req)) return false;
   bool valid = true;
@@ -496,7 +503,9 @@ std::optional<api::Response> HttpServer::Impl::refuse_post(const httplib::Reques
   const std::string encoding = req.get_header_value("Content-Encoding");
   if (!encoding.empty() && encoding != "identity") return unsupported_content_encoding(encoding);
   const std::string type = req.get_header_value("Content-Type");
-  if (const BodyType t = classify_body_type(type); t != BodyType::Json) return unsupported_media_type(t, type);
+  if (const BodyType t = classify_body_type(type); t != BodyType::Json && !(route.accepts_text && is_text_body(type))) {
+    return unsupported_media_type(t, type);
+  }
   bool valid = true;
   const std::optional<std::size_t> length = declared_length(req, valid);
   if (!valid) return bad_request("the Content-Length header is not a number");
@@ -537,7 +546,7 @@ void HttpServer::Impl::read_body_and_answer(const httplib::Request& req, httplib
   }
   api::Response r = t.refusal      ? std::move(*t.refusal)
                     : over_limit   ? payload_too_large(std::nullopt, limit)
-                    : complete     ? route->handler(body)
+                    : complete     ? (route->query_handler ? route->query_handler(body, query_params(req)) : route->handler(body))
                                    : bad_request("the request body could not be read completely");
   if (complete) send(req, res, std::move(r));
   else send_and_close(req, res, std::move(r));

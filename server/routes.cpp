@@ -1,5 +1,7 @@
 #include "routes.hpp"
 
+#include "heave/api/missions.hpp"
+
 namespace heave::server {
 
 // Adding an endpoint is one line here (and its operation in api/openapi.json, which the tests
@@ -11,6 +13,8 @@ std::vector<Route> api_routes() {
       post("/api/v1/simulate", api::handle_simulate),
       post("/api/v1/compare", api::handle_compare),
       post("/api/v1/montecarlo", api::handle_montecarlo),
+      post_with_query("/api/v1/import", api::handle_import, true),
+      post_with_query("/api/v1/export", api::handle_export, false),
       get("/api/v1/vehicles", api::handle_vehicles),
       get("/api/v1/openapi.json", api::handle_openapi),
   };

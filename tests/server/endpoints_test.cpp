@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "heave/api/handlers.hpp"
+#include "heave/api/missions.hpp"
 #include "support/http_client.hpp"
 #include "support/requests.hpp"
 #include "support/test_server.hpp"
@@ -48,6 +49,35 @@ TEST_F(Endpoints, ScheduleIsByteIdenticalToTheApiHandler) {
   EXPECT_EQ(r.status, 200);
   EXPECT_EQ(r.body, api::handle_schedule(body).body);
   EXPECT_EQ(json::parse(r.body)["schedule"]["legs"].size(), 5u);
+}
+
+// A mission file as the body (as text, as a browser's picked file, without a type), the format forced in
+// the query; an export with its query parameters, byte for byte the handler's answer.
+TEST_F(Endpoints, MissionImportAndExport) {
+  const std::string wpl = "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t0\t0\t0\t1\n1\t0\t3\t16\t4\t0\t0\t0\t0\t0\t-6\t1\n";
+  for (const char* type : {"text/plain", "application/octet-stream", "text/plain; charset=utf-8", ""}) {
+    const HttpResult r = client.send("POST", "/api/v1/import", wpl, type);
+    ASSERT_TRUE(r.ok);
+    EXPECT_EQ(r.status, 200) << type << r.body;
+    EXPECT_EQ(r.body, api::handle_import(wpl).body) << type;
+  }
+  const HttpResult forced = client.post("/api/v1/import?format=moos", wpl, "text/plain");
+  EXPECT_EQ(forced.status, 422);
+  EXPECT_EQ(json::parse(forced.body)["errors"][0]["code"], "no_depth_change");
+  EXPECT_EQ(client.post("/api/v1/import", wpl, "image/png").status, 415);
+  EXPECT_EQ(client.post("/api/v1/import", wpl, "text/plain; charset=latin1").status, 415);
+
+  const std::string body = schedule_request(3).dump();
+  const HttpResult csv = client.post("/api/v1/export?format=csv&rate_hz=2", body);
+  ASSERT_TRUE(csv.ok);
+  EXPECT_EQ(csv.status, 200);
+  EXPECT_EQ(csv.header("Content-Type"), "text/csv; charset=utf-8");
+  EXPECT_EQ(csv.body, api::handle_export(body, {{"format", "csv"}, {"rate_hz", "2"}}).body);
+  const HttpResult moos = client.post("/api/v1/export?format=moos&moos_part=bhv", body);
+  EXPECT_EQ(moos.status, 200);
+  EXPECT_NE(moos.body.find("Behavior = BHV_GoToDepth"), std::string::npos);
+  EXPECT_EQ(client.post("/api/v1/export", body).status, 422);  // format is required
+  EXPECT_EQ(client.post("/api/v1/export?format=moos", body, "text/plain").status, 415);  // a request is JSON
 }
 
 TEST_F(Endpoints, VehiclesAndOpenApiAreTheLibrarysDocuments) {

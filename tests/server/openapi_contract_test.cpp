@@ -447,7 +447,11 @@ TEST_F(OpenApi, EveryOperationDocumentsEveryAnswer) {
       const json& rs = op.at("responses");
       for (const char* status : {"414", "500", "default"}) EXPECT_TRUE(rs.contains(status)) << where << " " << status;
       EXPECT_EQ(rs.value("default", json::object()).value("$ref", ""), "#/components/responses/Problem") << where;
-      EXPECT_EQ(op.value("parameters", json::array()), json::parse(R"([{"$ref": "#/components/parameters/X-Request-Id"}])")) << where;
+      // X-Request-Id first; the mission import and export add their query parameters after it.
+      const json params = op.value("parameters", json::array());
+      ASSERT_FALSE(params.empty()) << where;
+      EXPECT_EQ(params.front(), json::parse(R"({"$ref": "#/components/parameters/X-Request-Id"})")) << where;
+      for (std::size_t i = 1; i < params.size(); ++i) EXPECT_EQ(params[i].value("in", ""), "query") << where;
       for (auto& [status, r] : rs.items()) {
         EXPECT_TRUE(resolve(r).at("headers").contains("X-Request-Id")) << where << " " << status;
         // HEAD and OPTIONS answers of their own have no body (shared refusals are described once).

@@ -156,12 +156,38 @@ for (const [path, item] of Object.entries(doc.paths)) {
     { name: 'nested too deep', method: 'POST', path, body: `{"a":${'['.repeat(40)}${']'.repeat(40)}}`, type: 'application/json', status: 400 },
     { name: 'unknown field', method: 'POST', path, ...json({ no_such_field: 1 }), status: 422, schemaRejects: true },
     { name: 'body over the limit', method: 'POST', path, body: ' '.repeat(limits.max_body_bytes + 1), type: 'application/json', status: 413 },
-    { name: 'as text/plain', method: 'POST', path, body: '{}', type: 'text/plain', status: 415 },
-    { name: 'without Content-Type', method: 'POST', path, body: '{}', type: null, status: 415 },
+    // A mission import takes a file as text too (the operation documents text/plain).
+    ...(item.post.requestBody?.content?.['text/plain'] ? [] : [
+      { name: 'as text/plain', method: 'POST', path, body: '{}', type: 'text/plain', status: 415 },
+      { name: 'without Content-Type', method: 'POST', path, body: '{}', type: null, status: 415 },
+    ]),
     { name: 'compressed', method: 'POST', path, body: '{}', type: 'application/json', headers: { 'Content-Encoding': 'gzip' }, status: 415 },
     { name: 'GET on a POST route', method: 'GET', path, status: 405 },
   );
 }
+// Mission files: the documented WPL example imported (as text, as a picked file, forced), a real MOOS
+// file refused when forced as a .plan, and exports of each format with their query.
+const wpl = doc.paths['/api/v1/import'].post.requestBody.content['text/plain'].example;
+const mission = { vehicle: { preset: 'remus-like' }, thrust: { min_n: -30, max_n: 30 }, legs: [{ target_depth_m: 5, dwell_s: 10 }, { target_depth_m: 2 }] };
+cases.push(
+  { name: 'import a WPL list', method: 'POST', path: '/api/v1/import', body: wpl, type: 'text/plain', status: 200,
+    expected: doc.paths['/api/v1/import'].post.responses['200'].content['application/json'].example },
+  { name: 'import a picked file', method: 'POST', path: '/api/v1/import', body: wpl, type: 'application/octet-stream', status: 200 },
+  { name: 'import without Content-Type', method: 'POST', path: '/api/v1/import', body: wpl, type: null, status: 200 },
+  { name: 'import forced as moos', method: 'POST', path: '/api/v1/import', query: '?format=moos', body: wpl, type: 'text/plain', status: 422, error: { field: '', code: 'no_depth_change' } },
+  { name: 'import a binary file', method: 'POST', path: '/api/v1/import', body: '\u0000\u0001ELF', type: 'application/octet-stream', status: 422, error: { field: '', code: 'not_text' } },
+  { name: 'import a bad line', method: 'POST', path: '/api/v1/import', body: 'QGC WPL 110\n0\t1\n', type: 'text/plain', status: 422, error: { field: 'line 2', code: 'syntax' } },
+  { name: 'import a binary content type', method: 'POST', path: '/api/v1/import', body: wpl, type: 'image/png', status: 415 },
+  { name: 'export qgc-wpl', method: 'POST', path: '/api/v1/export', query: '?format=qgc-wpl', ...json(mission), status: 200,
+    expected: doc.paths['/api/v1/export'].post.responses['200'].content['text/plain'].example },
+  { name: 'export qgc-plan', method: 'POST', path: '/api/v1/export', query: '?format=qgc-plan', ...json(mission), status: 200,
+    expected: doc.paths['/api/v1/export'].post.responses['200'].content['application/json'].example },
+  { name: 'export csv', method: 'POST', path: '/api/v1/export', query: '?format=csv&rate_hz=0.2', ...json(mission), status: 200,
+    expected: doc.paths['/api/v1/export'].post.responses['200'].content['text/csv'].example },
+  { name: 'export moos', method: 'POST', path: '/api/v1/export', query: '?format=moos&moos_part=bhv', ...json(mission), status: 200 },
+  { name: 'export without format', method: 'POST', path: '/api/v1/export', ...json(mission), status: 422, error: { field: 'format', code: 'required' } },
+  { name: 'export with an unknown parameter', method: 'POST', path: '/api/v1/export', query: '?format=csv&rate_hz=1000&x=1', ...json(mission), status: 422, error: { field: 'x', code: 'unknown_field' } },
+);
 // A simulation refusal: 422 with this field and code among the errors.
 const refused = (name, path, request, field, code, schemaRejects) =>
   ({ name, method: 'POST', path, ...json(request), status: 422, error: { field, code }, schemaRejects });

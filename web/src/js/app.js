@@ -15,6 +15,7 @@ import { listSaved, saveShown, useSelected, deleteSelected } from './garage.js';
 import { keepVariant, clearVariant } from './variant.js';
 import { buildBrief, printBrief } from './brief.js';
 import { PANELS, plots, groups, run, post, activate, showTabs, afterPlanRender } from './panels.js';
+import { wireMissions } from './missions.js';
 
 // ---- wiring -----------------------------------------------------------------------------------
 
@@ -117,6 +118,7 @@ $('copy-link').addEventListener('click', async () => {
     status.textContent = `Link: ${location.href}`;
   }
 });
+wireMissions();
 $('reset-zoom').addEventListener('click', () => plots.resetZoom());
 for (const id of ['simulate', 'compare', 'montecarlo']) {
   $(`${id}-reset-zoom`).addEventListener('click', () => groups[id].resetZoom());
