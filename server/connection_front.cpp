@@ -65,6 +65,7 @@ class StreamOutput final : public ResponseOutput {
     if (lost_) return false;
     const bool was_empty = pending_.empty();  // (otherwise the front has been told and takes it all)
     pending_.append(bytes);
+    written_ = true;
     lock.unlock();
     if (was_empty) notify_(connection_);
     return true;
@@ -89,9 +90,15 @@ class StreamOutput final : public ResponseOutput {
     }
     room_.notify_all();
   }
+  // The worker's own thread: whether it wrote to the output (its last bytes then go through the front).
+  bool written() {
+    std::lock_guard lock(mutex_);
+    return written_;
+  }
   void reset() {  // for the connection's next request (no worker holds it now)
     std::lock_guard lock(mutex_);
     lost_ = false;
+    written_ = false;
     std::string().swap(pending_);
   }
 
@@ -103,7 +110,7 @@ class StreamOutput final : public ResponseOutput {
   std::mutex mutex_;
   std::condition_variable room_;
   std::string pending_;
-  bool lost_ = false;
+  bool lost_ = false, written_ = false;
 };
 
 enum class Phase {
@@ -144,12 +151,14 @@ struct Connection {
 
 struct Job {
   Connection* connection;
+  int fd;  // the connection's socket: a worker sends its answer itself (see run_worker)
   FrontRequest request;
   Clock::time_point queued;
 };
 struct Completion {
   Connection* connection;
   FrontResponse response;
+  std::size_t sent = 0;  // bytes of the response the worker sent itself
 };
 
 }  // namespace
@@ -175,6 +184,7 @@ struct ConnectionFront::Impl {
   std::mutex jobs_mutex;
   std::condition_variable jobs_ready;
   std::deque<Job> jobs;
+  std::vector<Job> ready_jobs;  // front thread: made whole in this turn of the loop (flush_jobs)
   bool workers_stop = false;
 
   std::mutex done_mutex;
@@ -208,6 +218,7 @@ struct ConnectionFront::Impl {
   void advance(Connection& c, Clock::time_point now);
   bool try_complete(Connection& c, Clock::time_point now);  // false: the request is not whole yet
   void dispatch(Connection& c, FrontRequest request, Clock::time_point now);
+  void flush_jobs(Clock::time_point now);
   void refuse(Connection& c, FrontRefusal r, Clock::time_point now);
   void write_to(Connection& c, Clock::time_point now);
   void notify_output(Connection& c);
@@ -265,16 +276,17 @@ void ConnectionFront::shutdown() {
 
 std::size_t ConnectionFront::open_connections() const { return impl_->open.load(); }
 
+// One-shot: each event disarms the connection until the front arms it again (for what it waits for
+// next). So a connection a worker holds stays registered but silent (a hang-up is reported whatever
+// the interest set, once), and handing a request to a worker costs no system call.
 void ConnectionFront::Impl::watch(Connection& c, std::uint32_t events) {
   epoll_event ev{};
-  ev.events = events;
+  ev.events = events | EPOLLONESHOT;
   ev.data.fd = c.fd;
   ::epoll_ctl(epoll_fd, c.registered ? EPOLL_CTL_MOD : EPOLL_CTL_ADD, c.fd, &ev);
   c.registered = true;
 }
 
-// While a worker has the request the connection is out of epoll: a hang-up is reported whatever the
-// interest set, and would spin the loop.
 void ConnectionFront::Impl::unwatch(Connection& c) {
   if (c.registered) ::epoll_ctl(epoll_fd, EPOLL_CTL_DEL, c.fd, nullptr);
   c.registered = false;
@@ -314,11 +326,28 @@ void ConnectionFront::Impl::run_worker() {
       response.close = true;
     }
     response.close = response.close || job.request.close;
+    // The worker sends the answer itself, as far as the socket takes it at once: the front thread
+    // then only arms the connection again. (A connection a worker holds is never closed by the
+    // front; a streamed answer's last bytes follow what waits in its output, through the front.)
+    std::size_t sent = 0;
+    auto* output = static_cast<StreamOutput*>(job.request.output);
+    if (!response.bytes.empty() && (output == nullptr || !output->written())) {
+      while (sent < response.bytes.size()) {
+        const ssize_t n = ::send(job.fd, response.bytes.data() + sent, response.bytes.size() - sent, MSG_NOSIGNAL | MSG_DONTWAIT);
+        if (n > 0) {
+          sent += static_cast<std::size_t>(n);
+        } else if (n < 0 && errno == EINTR) {
+          continue;
+        } else {
+          break;  // (the socket is full, or the client gone: the front finds out)
+        }
+      }
+    }
     bool first = false;
     {
       std::lock_guard lock(done_mutex);
       first = done.empty() && outputs.empty();
-      done.push_back({job.connection, std::move(response)});
+      done.push_back({job.connection, std::move(response), sent});
     }
     if (first) wake();  // (otherwise a wake-up is on its way and the front takes them all)
   }
@@ -342,6 +371,7 @@ void ConnectionFront::Impl::run_front() {
     }
     take_adopted(now);
     take_completions(now);
+    flush_jobs(now);
     if (now - last_check >= kTick || stopping) {
       check_deadlines(now);
       last_check = now;
@@ -356,6 +386,7 @@ void ConnectionFront::Impl::run_front() {
           if (c->phase == Phase::Reading && !c->in_request) reading.push_back(c.get());
         }
         for (Connection* c : reading) read_from(*c, now);
+        flush_jobs(now);
       }
       // Idle connections end now; the others once their request is answered or its deadline passed.
       std::vector<Connection*> idle;
@@ -404,9 +435,7 @@ void ConnectionFront::Impl::take_adopted(Clock::time_point now) {
              now);
       continue;
     }
-    watch(ref, EPOLLIN | EPOLLRDHUP);
-    // (the first bytes may be there already)
-    read_from(ref, now);
+    read_from(ref, now);  // (the first bytes may be there already; it arms the connection for the rest)
   }
 }
 
@@ -457,7 +486,7 @@ void ConnectionFront::Impl::take_completions(Clock::time_point now) {
       f.response.bytes = std::move(rest);
     }
     c.out = std::move(f.response.bytes);
-    c.out_pos = 0;
+    c.out_pos = f.sent;
     c.close_after = f.response.close;
     c.phase = Phase::Writing;
     c.deadline = now + config.write_timeout;
@@ -526,8 +555,12 @@ void ConnectionFront::Impl::read_from(Connection& c, Clock::time_point now) {
     }
     return close(c);  // the client reset the connection, or ended it while lingering
   }
+  if (c.phase == Phase::Lingering) return watch(c, EPOLLIN | EPOLLRDHUP);
   if (c.phase != Phase::Reading) return;
-  if (!c.peer_closed) return advance(c, now);
+  if (!c.peer_closed) {
+    if (!try_complete(c, now)) watch(c, EPOLLIN | EPOLLRDHUP);  // the rest of the request
+    return;
+  }
   unwatch(c);  // (the end of the stream would be reported again and again)
   advance(c, now);
   // c may be gone here; if it is still reading, its request can never complete.
@@ -625,19 +658,34 @@ void ConnectionFront::Impl::dispatch(Connection& c, FrontRequest request, Clock:
   c.stream_lost = false;
   c.stalled_since.reset();
   request.output = c.output.get();
+  c.phase = Phase::Queued;  // (disarmed: it is not armed again before the answer, see watch)
+  ready_jobs.push_back({&c, c.fd, std::move(request), now});
+}
+
+// The requests made whole in one turn of the loop go to the workers together: one lock of the
+// queue, and no worker woken while the front still holds it.
+void ConnectionFront::Impl::flush_jobs(Clock::time_point now) {
+  if (ready_jobs.empty()) return;
+  std::size_t added = 0;
+  std::vector<Connection*> full;
   {
     std::lock_guard lock(jobs_mutex);
-    if (jobs.size() < config.max_queued_requests) {
-      c.phase = Phase::Queued;
-      unwatch(c);
-      jobs.push_back({&c, std::move(request), now});
-      jobs_ready.notify_one();
-      return;
+    for (Job& job : ready_jobs) {
+      if (jobs.size() < config.max_queued_requests) {
+        jobs.push_back(std::move(job));
+        ++added;
+      } else {
+        full.push_back(job.connection);
+      }
     }
   }
-  refuse(c, {503, "every worker is busy and " + std::to_string(config.max_queued_requests) + " requests wait; retry later",
-             "", "", c.remote_ip, 1},
-         now);
+  ready_jobs.clear();
+  for (std::size_t i = 0; i < std::min(added, workers.size()); ++i) jobs_ready.notify_one();
+  for (Connection* c : full) {
+    refuse(*c, {503, "every worker is busy and " + std::to_string(config.max_queued_requests) + " requests wait; retry later",
+                "", "", c->remote_ip, 1},
+           now);
+  }
 }
 
 void ConnectionFront::Impl::refuse(Connection& c, FrontRefusal r, Clock::time_point now) {
@@ -698,7 +746,7 @@ void ConnectionFront::Impl::pump(Connection& c, Clock::time_point now) {
         std::string().swap(c.out);
         c.out_pos = 0;
         c.stalled_since.reset();
-        unwatch(c);  // until the worker writes again
+        // (disarmed, see watch, until the worker writes again)
         return;
       }
       c.out = std::move(more);
