@@ -9,7 +9,7 @@
 #        a non-root user, and a clean (status 0) and prompt exit on SIGTERM.
 # compose  docker/compose.yaml brought up with its one command (Debian's docker-compose against
 #        `podman system service`): three replicas behind nginx, requests spread over all three,
-#        every replica exits with status 0 on `stop`.
+#        the hostile-client suite (tools/hostile) through it, every replica exits with status 0 on `stop`.
 # manifests  docker/k8s/*.yaml against the Kubernetes API schemas and the deployment's own rules
 #        (scripts/deploy/validate_k8s.mjs), docker/compose.yaml against the compose schema; offline.
 # Everything listens on free ports of 127.0.0.1 (scripts/lib.sh); every loop is bounded in count and time.
@@ -420,6 +420,13 @@ test_compose() {
   [ "$used" -eq 3 ] && [ "$min" -ge 15 ] \
     || fail "compose: plans not spread over the 3 replicas: $(tr -s ' \n' ' ' <"$WORK/compose-spread")"
   pass "compose up in $t_up s: 90 plans through nginx spread over 3 replicas ($(awk '{ printf "%s ", $1 }' "$WORK/compose-spread"))"
+
+  # The hostile-client suite through the deployment itself: nginx in its container (the image's
+  # docker/nginx.conf) before the three replicas, reached through the published port.
+  python3 "$HEAVE_ROOT/tools/hostile/hostile.py" --url "$base" --slow-deadline 10 >"$WORK/compose-hostile.log" 2>&1 \
+    || { cat "$WORK/compose-hostile.log" >&2; fail "hostile clients through compose"; }
+  grep '^ok' "$WORK/compose-hostile.log" | sed 's/^/deploy:   /'
+  pass "hostile clients through compose: $(tail -n 1 "$WORK/compose-hostile.log")"
 
   local ids; ids=$("${COMPOSE[@]}" ps -q heave)
   "${COMPOSE[@]}" stop -t 10 >"$WORK/compose-stop.log" 2>&1 || fail "docker-compose stop failed"
