@@ -44,6 +44,11 @@ std::variant<ExportOptions, Problem> read_options(const QueryParams& query) {
       if (auto v = query_number(key, value, -180, 180, false, "degrees", errors)) o.home.longitude_deg = *v;
     } else if (key == "capture_delta_m") {
       if (auto v = query_number(key, value, 0, 1000, false, "m", errors)) o.capture_delta_m = *v;
+    } else if (key == "comments") {
+      if (value != "true" && value != "false") {
+        errors.push_back({"comments", "must be true or false (got " + quote(value) + ")", "choice"});
+      }
+      o.comments = value == "true";
     } else if (key == "moos_part") {
       if (value != "both" && value != "bhv" && value != "timer") {
         errors.push_back({"moos_part", "must be one of both, bhv, timer (got " + quote(value) + ")", "choice"});
@@ -51,7 +56,7 @@ std::variant<ExportOptions, Problem> read_options(const QueryParams& query) {
       o.moos_part = value;
     } else {
       errors.push_back({key, "is not a known parameter (known here: format, rate_hz, home_latitude_deg, home_longitude_deg, "
-                             "moos_part, capture_delta_m)", "unknown_field"});
+                             "moos_part, capture_delta_m, comments)", "unknown_field"});
     }
   }
   if (!format) errors.push_back({"format", "is required: moos, qgc-plan, qgc-wpl or csv", "required"});
@@ -193,7 +198,7 @@ Response handle_export(std::string_view body, const QueryParams& query) {
   if (o.format == "moos") return {200, "text/plain; charset=utf-8", write_moos(m, o)};
   if (o.format == "qgc-plan") return {200, "application/json", write_qgc_plan(m, o)};
   if (o.format == "qgc-wpl") return {200, "text/plain; charset=utf-8", write_qgc_wpl(m, o)};
-  return {200, "text/csv; charset=utf-8", write_setpoint_csv(m)};
+  return {200, "text/csv; charset=utf-8", write_setpoint_csv(m, o)};
 }
 
 }  // namespace heave::api

@@ -101,6 +101,7 @@ struct ExportOptions {
   LatLon home;
   std::string moos_part = "both";  // both | bhv | timer
   double capture_delta_m = 1;
+  bool comments = false;  // qgc-wpl, csv: '#' lines with the datum, sign convention and planned times
 };
 
 struct PlannedMission {
@@ -114,7 +115,7 @@ struct PlannedMission {
 std::string write_moos(const PlannedMission& m, const ExportOptions& o);
 std::string write_qgc_plan(const PlannedMission& m, const ExportOptions& o);
 std::string write_qgc_wpl(const PlannedMission& m, const ExportOptions& o);
-std::string write_setpoint_csv(const PlannedMission& m);
+std::string write_setpoint_csv(const PlannedMission& m, const ExportOptions& o);
 
 // A number as the text formats carry it: fixed notation, at most 9 decimals, no trailing zeros
 // (reads back within 5e-10; MOOS's isNumber takes no exponent).

@@ -1,6 +1,7 @@
 // The mission writers (docs/missions.md section 4): MOOS-IvP .bhv + uTimerScript, QGC .plan, QGC WPL
-// 110, set-point CSV. Each states its datum and sign convention and carries the planned times where the
-// format has room for them (comments in MOOS, a "heave" object in the .plan, the rows of the CSV).
+// 110, set-point CSV. Each states its datum and sign convention and carries the planned times: comments
+// in MOOS, a "heave" object in the .plan, and, when asked (comments = true), '#' lines in the WPL list and
+// the CSV, whose usual readers (QGroundControl, a CSV header) refuse any extra line.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -55,6 +56,23 @@ std::vector<Item> mavlink_items(const PlannedMission& m) {
     }
   }
   return out;
+}
+
+// The '#' lines of a WPL or CSV export with comments: the datum, the sign convention, the vehicle
+// and duration, and each leg's planned times (with `item`, the WPL line index of its NAV item).
+std::string comment_lines(const PlannedMission& m, const char* what, const char* datum, const char* sign,
+                          const std::vector<long long>& item) {
+  std::string s = std::string("# heave export: ") + what + "\n# datum: " + datum + "\n# sign: " + sign + "\n";
+  s += "# planned by heave for " + m.vehicle + ": " + std::to_string(m.legs.size()) + " legs, " + text_number(m.duration) + " s\n";
+  for (std::size_t i = 0; i < m.legs.size(); ++i) {
+    std::string line = leg_line(i, m.legs[i], "# ");
+    if (!item.empty()) {
+      line.pop_back();
+      line += ", item " + std::to_string(item[i]) + "\n";
+    }
+    s += line;
+  }
+  return s;
 }
 
 }  // namespace
@@ -155,8 +173,7 @@ std::string write_qgc_plan(const PlannedMission& m, const ExportOptions& o) {
 }
 
 std::string write_qgc_wpl(const PlannedMission& m, const ExportOptions& o) {
-  // The format has no comments (QGroundControl refuses any line that is not 12 fields): the planned
-  // times are in the .plan and MOOS exports and the CSV.
+  // QGroundControl refuses any line that is not 12 tab-separated fields: '#' lines only when asked.
   std::string s = "QGC WPL 110\n";
   const auto row = [&](std::size_t index, int current, int frame, int command, const double* p, int autocontinue) {
     s += std::to_string(index);
@@ -172,15 +189,30 @@ std::string write_qgc_wpl(const PlannedMission& m, const ExportOptions& o) {
     s += std::to_string(autocontinue);
     s += '\n';
   };
+  const std::vector<Item> list = mavlink_items(m);
+  if (o.comments) {  // after the version line, which every reader wants first
+    std::vector<long long> item(m.legs.size(), 0);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (list[i].frame == 3) item[static_cast<std::size_t>(list[i].leg)] = static_cast<long long>(i + 1);
+    }
+    s += comment_lines(m, "QGC WPL 110 for ArduSub (pymavlink/MAVProxy skip '#' lines; QGroundControl refuses them)",
+                       "the home position, at the water's surface (ArduSub): depth 0",
+                       "altitude = -depth [m], frame 3 (relative to home); MAVLink altitude is positive up", item);
+  }
   const double home[7] = {0, 0, 0, 0, o.home.latitude_deg, o.home.longitude_deg, 0};
   row(0, 1, 0, 16, home, 1);
-  const std::vector<Item> list = mavlink_items(m);
   for (std::size_t i = 0; i < list.size(); ++i) row(i + 1, 0, list[i].frame, list[i].command, list[i].param, 1);
   return s;
 }
 
-std::string write_setpoint_csv(const PlannedMission& m) {
-  std::string s = "time_s,depth_m,velocity_m_s,acceleration_m_s2,thrust_n\n";
+std::string write_setpoint_csv(const PlannedMission& m, const ExportOptions& o) {
+  std::string s;
+  if (o.comments) {
+    s = comment_lines(m, "set-points (the header line follows these '#' lines)",
+                      "depth 0 is the request's depth 0 (the surface when the request's depths are from it)",
+                      "depth_m positive down; velocity_m_s, acceleration_m_s2 and thrust_n (the model's u) positive downward", {});
+  }
+  s += "time_s,depth_m,velocity_m_s,acceleration_m_s2,thrust_n\n";
   s.reserve(m.setpoints.size() * 64);
   for (const Sample& p : m.setpoints) {
     bool first = true;

@@ -146,7 +146,7 @@ ImportResult read_qgc_wpl(std::string_view text) {
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const std::string_view line = trim(lines[i]);
     const std::size_t ln = i + 1;
-    if (line.empty()) continue;
+    if (line.empty() || line.front() == '#') continue;  // a comment, as pymavlink's mavwp reads them
     std::vector<std::string_view> f;
     // Fields are tab-separated; some writers use spaces, which are taken too.
     std::size_t pos = 0;

@@ -222,6 +222,86 @@ TEST(MissionExport, PlanRequestIsOneLeg) {
   EXPECT_GT(j["legs"][0]["max_speed_m_s"].get<double>(), 0.0);  // the arrive-by plan's chosen speed limit
 }
 
+// comments=true: the WPL list and the CSV state the datum and the sign convention and carry each leg's
+// planned times in '#' lines, the times those of POST /api/v1/schedule for the same request; without
+// the '#' lines the files are byte for byte the plain exports, and the WPL list still imports to the
+// same legs (heave skips '#' lines as pymavlink does).
+TEST(MissionExport, CommentsStateTheDatumAndThePlannedTimes) {
+  const json req = schedule_request();
+  const json planned = json::parse(handle_schedule(req.dump()).body)["schedule"]["legs"];
+  for (const char* format : {"qgc-wpl", "csv"}) {
+    SCOPED_TRACE(format);
+    const std::string type = std::string(format) == "csv" ? "text/csv; charset=utf-8" : "text/plain; charset=utf-8";
+    const std::string plain = export_ok(req, {{"format", format}}, type);
+    EXPECT_EQ(plain.find('#'), std::string::npos);
+    EXPECT_EQ(export_ok(req, {{"format", format}, {"comments", "false"}}, type), plain);
+    const std::string commented = export_ok(req, {{"format", format}, {"comments", "true"}}, type);
+    std::istringstream lines(commented);
+    std::string line, rest;
+    std::vector<std::string> comments;
+    while (std::getline(lines, line)) {
+      if (line.starts_with("#")) comments.push_back(line);
+      else rest += line + "\n";
+    }
+    EXPECT_EQ(rest, plain);  // the same file once the '#' lines are taken out
+    ASSERT_EQ(comments.size(), 4 + planned.size());
+    EXPECT_TRUE(comments[1].starts_with("# datum: ")) << comments[1];
+    EXPECT_TRUE(comments[2].starts_with("# sign: ")) << comments[2];
+    EXPECT_NE(comments[2].find("positive"), std::string::npos);
+    // "# leg 1: 0 m -> 10 m, starts 0 s, arrives 17.4 s, holds 5.5 s, ends 22.9 s, speed limit 0.3 m/s[, item 3]"
+    const std::regex leg(R"(^# leg (\d+): .* starts ([0-9.]+) s, arrives ([0-9.]+) s, holds ([0-9.]+) s, ends ([0-9.]+) s, speed limit 0\.3 m/s(, item (\d+))?$)");
+    for (std::size_t i = 0; i < planned.size(); ++i) {
+      std::smatch m;
+      ASSERT_TRUE(std::regex_match(comments[4 + i], m, leg)) << comments[4 + i];
+      EXPECT_EQ(std::stoul(m[1]), i + 1);
+      EXPECT_NEAR(std::stod(m[2]), planned[i]["start_s"].get<double>(), 1e-9);
+      EXPECT_NEAR(std::stod(m[3]), planned[i]["arrival_s"].get<double>(), 1e-9);
+      EXPECT_NEAR(std::stod(m[4]), planned[i]["dwell_s"].get<double>(), 1e-9);
+      EXPECT_NEAR(std::stod(m[5]), planned[i]["end_s"].get<double>(), 1e-9);
+      EXPECT_EQ(m[6].matched, std::string(format) == "qgc-wpl");
+    }
+    if (std::string(format) == "qgc-wpl") {
+      EXPECT_TRUE(commented.starts_with("QGC WPL 110\n# heave export: "));
+      const json a = import_ok(commented), b = import_ok(plain);
+      EXPECT_EQ(a["legs"], b["legs"]);
+      // The same items, on lines moved down by the comment lines.
+      const auto without_lines = [](json notes) {
+        for (json& n : notes) n.erase("line");
+        return notes;
+      };
+      EXPECT_EQ(without_lines(a["skipped"]), without_lines(b["skipped"]));
+      EXPECT_EQ(without_lines(a["source"]["leg_items"]), without_lines(b["source"]["leg_items"]));
+      EXPECT_EQ(a["source"]["leg_items"][0]["line"].get<long long>(),
+                b["source"]["leg_items"][0]["line"].get<long long>() + static_cast<long long>(comments.size()));
+      // The item named in each leg's comment is the NAV item the import reads that leg from.
+      for (std::size_t i = 0; i < planned.size(); ++i) {
+        std::smatch m;
+        std::regex_match(comments[4 + i], m, leg);
+        EXPECT_EQ(std::stoll(m[7]), a["source"]["leg_items"][i]["index"].get<long long>()) << i;
+      }
+    } else {
+      EXPECT_TRUE(commented.starts_with("# heave export: "));
+    }
+  }
+  EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {{"format", "csv"}, {"comments", "yes"}}), 422)),
+            std::vector<std::string>{"comments"});
+}
+
+// An export is planned as its endpoint plans: a schedule that leaves its envelope is refused, as
+// POST /api/v1/schedule refuses it, and nothing is written.
+TEST(MissionExport, EnvelopeIsHonoured) {
+  json req = schedule_request();
+  req["envelope"] = {{"max_depth_m", 20}};
+  const json direct = test::expect_problem(handle_schedule(req.dump()), 422);
+  for (const char* format : {"moos", "qgc-plan", "qgc-wpl", "csv"}) {
+    const json p = test::expect_problem(export_as(req, {{"format", format}}), 422);
+    EXPECT_EQ(p["errors"], direct["errors"]) << format;
+    EXPECT_EQ(p["errors"][0]["code"], "envelope_violated") << format;
+  }
+  req["envelope"] = {{"max_depth_m", 30}};
+  EXPECT_EQ(export_as(req, {{"format", "moos"}}).status, 200);
+}
+
 TEST(MissionExport, Refusals) {
   const json req = schedule_request();
   EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {}), 422)), std::vector<std::string>{"format"});

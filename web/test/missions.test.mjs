@@ -72,6 +72,27 @@ test('Export: each format downloads what the API answers for the page\'s request
     assert.equal(got, want.text, format);
     assert.match(await page.textContent('#mission-status'), new RegExp(`^Exported 5 legs as heave-mission\\.${ext}\\.`));
   }
+  // With '#' lines: the CSV and WPL downloads are the API's answers with comments=true, and state the datum.
+  await page.check('#mission-comments');
+  for (const [format, ext] of [['csv', 'csv'], ['qgc-wpl', 'waypoints']]) {
+    await page.selectOption('#mission-format', format);
+    await page.fill('#mission-rate', '');
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#mission-export')]);
+    const got = readFileSync(await dl.path(), 'utf8');
+    const query = new URLSearchParams({ format });
+    const body = { ...request };
+    if (format === 'qgc-wpl') {
+      body.horizontal = imported.horizontal;
+      query.set('home_latitude_deg', String(home.latitude_deg));
+      query.set('home_longitude_deg', String(home.longitude_deg));
+    }
+    query.set('comments', 'true');
+    const want = await post(`api/v1/export?${query}`, JSON.stringify(body), 'application/json');
+    assert.equal(got, want.text, `${ext} with comments`);
+    assert.match(got, /^(QGC WPL 110\n)?# heave export: /);
+    assert.match(got, /\n# datum: /);
+  }
+  await page.uncheck('#mission-comments');
   // The downloaded waypoint list keeps the file's positions and home: importing it gives them back.
   await page.selectOption('#mission-format', 'qgc-wpl');
   const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#mission-export')]);
