@@ -34,6 +34,7 @@ constexpr std::size_t kLingerBytes = 1 << 20;
 constexpr std::size_t kReadChunk = 64 * 1024;
 constexpr std::chrono::milliseconds kTick{50};  // how often deadlines are checked
 constexpr std::chrono::milliseconds kFreshGrace{1000};  // when stopping, for a connection's first request
+constexpr std::chrono::milliseconds kWakeAfter{1};  // a request waiting this long gets a worker woken for it
 
 void address_of(const sockaddr_storage& a, std::string& ip, int& port) {
   char text[INET6_ADDRSTRLEN] = "";
@@ -185,6 +186,8 @@ struct ConnectionFront::Impl {
   std::condition_variable jobs_ready;
   std::deque<Job> jobs;
   std::vector<Job> ready_jobs;  // front thread: made whole in this turn of the loop (flush_jobs)
+  std::atomic<int> busy{0};     // workers answering a request
+  int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool workers_stop = false;
 
   std::mutex done_mutex;
@@ -219,6 +222,7 @@ struct ConnectionFront::Impl {
   bool try_complete(Connection& c, Clock::time_point now);  // false: the request is not whole yet
   void dispatch(Connection& c, FrontRequest request, Clock::time_point now);
   void flush_jobs(Clock::time_point now);
+  bool wake_for_waiting(Clock::time_point now);  // true while requests wait for a worker
   void refuse(Connection& c, FrontRefusal r, Clock::time_point now);
   void write_to(Connection& c, Clock::time_point now);
   void notify_output(Connection& c);
@@ -317,6 +321,7 @@ void ConnectionFront::Impl::run_worker() {
       if (jobs.empty()) return;
       job = std::move(jobs.front());
       jobs.pop_front();
+      ++busy;
     }
     FrontResponse response;
     try {
@@ -350,14 +355,17 @@ void ConnectionFront::Impl::run_worker() {
       done.push_back({job.connection, std::move(response), sent});
     }
     if (first) wake();  // (otherwise a wake-up is on its way and the front takes them all)
+    --busy;  // (then back to the queue: the next request may be there already)
   }
 }
 
 void ConnectionFront::Impl::run_front() {
   std::vector<epoll_event> events(256);
   Clock::time_point last_check = Clock::now();
+  bool requests_waiting = false;
   for (;;) {
-    const int n = ::epoll_wait(epoll_fd, events.data(), static_cast<int>(events.size()), static_cast<int>(kTick.count()));
+    const int timeout_ms = static_cast<int>((requests_waiting ? kWakeAfter : kTick).count());
+    const int n = ::epoll_wait(epoll_fd, events.data(), static_cast<int>(events.size()), timeout_ms);
     const Clock::time_point now = Clock::now();
     for (int i = 0; i < n; ++i) {
       const int fd = events[static_cast<std::size_t>(i)].data.fd;
@@ -372,6 +380,7 @@ void ConnectionFront::Impl::run_front() {
     take_adopted(now);
     take_completions(now);
     flush_jobs(now);
+    requests_waiting = wake_for_waiting(now);
     if (now - last_check >= kTick || stopping) {
       check_deadlines(now);
       last_check = now;
@@ -664,6 +673,19 @@ void ConnectionFront::Impl::dispatch(Connection& c, FrontRequest request, Clock:
 
 // The requests made whole in one turn of the loop go to the workers together: one lock of the
 // queue, and no worker woken while the front still holds it.
+// Front thread, every turn of the loop: one more worker for the oldest request if it has waited
+// kWakeAfter (the loop turns at least every kWakeAfter while requests wait).
+bool ConnectionFront::Impl::wake_for_waiting(Clock::time_point now) {
+  bool waiting = false, late = false;
+  {
+    std::lock_guard lock(jobs_mutex);
+    waiting = !jobs.empty();
+    late = waiting && now - jobs.front().queued >= kWakeAfter;
+  }
+  if (late) jobs_ready.notify_one();
+  return waiting;
+}
+
 void ConnectionFront::Impl::flush_jobs(Clock::time_point now) {
   if (ready_jobs.empty()) return;
   std::size_t added = 0;
@@ -680,7 +702,13 @@ void ConnectionFront::Impl::flush_jobs(Clock::time_point now) {
     }
   }
   ready_jobs.clear();
-  for (std::size_t i = 0; i < std::min(added, workers.size()); ++i) jobs_ready.notify_one();
+  // A sleeping worker is woken only while fewer workers than cores are busy: beyond, the busy ones
+  // take the queued requests as they finish (a wake-up, a context switch and a sleep per request
+  // cost more than a tiny request; with 64 workers each request used to wake another, cold one).
+  // A request that waits over kWakeAfter all the same gets a worker (wake_for_waiting), so a long
+  // computation holding the cores does not hold up a short request.
+  const int idle_cores = std::max(cores - busy.load(), 0);
+  for (std::size_t i = 0; i < std::min({added, workers.size(), static_cast<std::size_t>(idle_cores)}); ++i) jobs_ready.notify_one();
   for (Connection* c : full) {
     refuse(*c, {503, "every worker is busy and " + std::to_string(config.max_queued_requests) + " requests wait; retry later",
                 "", "", c->remote_ip, 1},
