@@ -57,8 +57,8 @@ struct Connection;
 class StreamOutput final : public ResponseOutput {
  public:
   using Notify = std::function<void(Connection&)>;
-  StreamOutput(Connection& c, std::size_t bound, const std::atomic<bool>& stopping, Notify notify)
-      : connection_(c), bound_(bound), stopping_(stopping), notify_(std::move(notify)) {}
+  StreamOutput(Connection& c, std::size_t bound, const std::atomic<bool>& stopping, std::atomic<int>& busy, Notify notify)
+      : connection_(c), bound_(bound), stopping_(stopping), busy_(busy), notify_(std::move(notify)) {}
 
   bool write(std::string_view bytes) override {
     std::unique_lock lock(mutex_);
@@ -66,6 +66,9 @@ class StreamOutput final : public ResponseOutput {
     if (lost_) return false;
     const bool was_empty = pending_.empty();  // (otherwise the front has been told and takes it all)
     pending_.append(bytes);
+    // A streaming worker mostly waits (for its pace or its reader): it no longer counts as busy for
+    // the wake-ups (flush_jobs), or a few long streams would delay every other request.
+    if (!written_) busy_.fetch_sub(1);
     written_ = true;
     lock.unlock();
     if (was_empty) notify_(connection_);
@@ -107,6 +110,7 @@ class StreamOutput final : public ResponseOutput {
   Connection& connection_;
   const std::size_t bound_;
   const std::atomic<bool>& stopping_;
+  std::atomic<int>& busy_;
   Notify notify_;
   std::mutex mutex_;
   std::condition_variable room_;
@@ -336,7 +340,8 @@ void ConnectionFront::Impl::run_worker() {
     // front; a streamed answer's last bytes follow what waits in its output, through the front.)
     std::size_t sent = 0;
     auto* output = static_cast<StreamOutput*>(job.request.output);
-    if (!response.bytes.empty() && (output == nullptr || !output->written())) {
+    const bool streamed = output != nullptr && output->written();  // (and so no longer counted busy)
+    if (!response.bytes.empty() && !streamed) {
       while (sent < response.bytes.size()) {
         const ssize_t n = ::send(job.fd, response.bytes.data() + sent, response.bytes.size() - sent, MSG_NOSIGNAL | MSG_DONTWAIT);
         if (n > 0) {
@@ -355,7 +360,7 @@ void ConnectionFront::Impl::run_worker() {
       done.push_back({job.connection, std::move(response), sent});
     }
     if (first) wake();  // (otherwise a wake-up is on its way and the front takes them all)
-    --busy;  // (then back to the queue: the next request may be there already)
+    if (!streamed) --busy;  // (then back to the queue: the next request may be there already)
   }
 }
 
@@ -658,7 +663,7 @@ bool ConnectionFront::Impl::try_complete(Connection& c, Clock::time_point now) {
 void ConnectionFront::Impl::dispatch(Connection& c, FrontRequest request, Clock::time_point now) {
   request.close = request.close || draining || c.served + 1 >= config.keep_alive_max_requests;
   if (!c.output) {
-    c.output = std::make_unique<StreamOutput>(c, config.max_stream_buffered_bytes, stopping,
+    c.output = std::make_unique<StreamOutput>(c, config.max_stream_buffered_bytes, stopping, busy,
                                               [this](Connection& to) { notify_output(to); });
   } else {
     c.output->reset();
