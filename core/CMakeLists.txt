@@ -7,6 +7,7 @@ add_library(heave_core
   src/envelope.cpp
   src/envelope_statistics.cpp
   src/feasibility.cpp
+  src/guarantee_advice.cpp
   src/guarantee_report.cpp
   src/metrics.cpp
   src/model.cpp

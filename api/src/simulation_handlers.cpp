@@ -4,6 +4,7 @@
 #include <array>
 #include <utility>
 
+#include "heave/api/guarantee_advice.hpp"
 #include "heave/api/handlers.hpp"
 #include "heave/api/monte_carlo_codec.hpp"
 #include "heave/api/simulation_codec.hpp"
@@ -50,7 +51,7 @@ Response handle_simulate(std::string_view body) {
   w.begin_object();
   w.key("reference");
   write_reference(w, req.mission.reference, ref, req);
-  write_run_fields(w, r);
+  write_run_fields(w, r, [&](JsonWriter& out) { write_guarantee_advice(out, req, req.mission.reference, ref, r); });
   write_run_envelope(w, req.mission.envelope, r.metrics);
   settings_field(w, req);
   w.end_object();
@@ -94,7 +95,7 @@ Response handle_compare(std::string_view body) {
     w.key(name(refs[i].first)).begin_object();
     w.key("reference");
     write_reference(w, refs[i].first, refs[i].second, req);
-    write_run_fields(w, *runs[i]);
+    write_run_fields(w, *runs[i], [&](JsonWriter& out) { write_guarantee_advice(out, req, refs[i].first, refs[i].second, *runs[i]); });
     write_run_envelope(w, req.mission.envelope, runs[i]->metrics);
     w.end_object();
   }

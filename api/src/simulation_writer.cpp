@@ -34,7 +34,7 @@ void write_metrics(JsonWriter& w, const Metrics& m) {
   w.end_object();
 }
 
-void write_sliding_mode(JsonWriter& w, const SlidingModeReport& r) {
+void write_sliding_mode(JsonWriter& w, const SlidingModeReport& r, const std::function<void(JsonWriter&)>& more) {
   w.begin_object();
   w.field("gain_required_n", r.gain_required).field("gain_max_n", r.gain_max).field("error_bound_m", r.error_bound);
   w.field("feedforward_min_n", r.feedforward_min).field("feedforward_max_n", r.feedforward_max);
@@ -45,6 +45,7 @@ void write_sliding_mode(JsonWriter& w, const SlidingModeReport& r) {
   w.field("sensing_exact", r.sensing_exact).field("actuator_ideal", r.actuator_ideal);
   w.field("command_within_actuator", r.command_within_actuator);
   w.field("guarantee_applies", r.guarantee_applies).field("bound_held", r.bound_held);
+  if (more) more(w);
   w.end_object();
 }
 
@@ -100,12 +101,12 @@ void write_reference(JsonWriter& w, ReferenceChoice kind, const Reference& ref, 
   w.end_object();
 }
 
-void write_run_fields(JsonWriter& w, const SimulationResult& r) {
+void write_run_fields(JsonWriter& w, const SimulationResult& r, const std::function<void(JsonWriter&)>& more_sliding_mode) {
   w.key("metrics");
   write_metrics(w, r.metrics);
   if (r.sliding_mode.valid) {
     w.key("sliding_mode");
-    write_sliding_mode(w, r.sliding_mode);
+    write_sliding_mode(w, r.sliding_mode, more_sliding_mode);
   }
   w.key("grid");
   write_grid(w, r);

@@ -99,7 +99,9 @@ void expect_replay(const json& request) {
   EXPECT_EQ(sim["metrics"], worst["metrics"]) << worst["replay"].dump();
   EXPECT_EQ(sim.contains("sliding_mode"), worst.contains("sliding_mode"));
   if (worst.contains("sliding_mode")) {
-    EXPECT_EQ(sim["sliding_mode"], worst["sliding_mode"]);
+    json report = sim["sliding_mode"];
+    report.erase("advice");  // /simulate advises; the worst run's report is the run's alone
+    EXPECT_EQ(report, worst["sliding_mode"]);
   }
   EXPECT_EQ(sim["settings"]["truth"], worst["inputs"]["plant"]);
 }

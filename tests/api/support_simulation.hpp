@@ -85,7 +85,13 @@ inline void expect_sliding_mode(const json& j, const SlidingModeReport& r) {
   EXPECT_EQ(j["command_within_actuator"], r.command_within_actuator);
   EXPECT_EQ(j["guarantee_applies"], r.guarantee_applies);
   EXPECT_EQ(j["bound_held"], r.bound_held);
-  EXPECT_EQ(j.size(), 17u);
+  // ...and the guarantee advice of /simulate and /compare (guarantee_advice_test.cpp), empty when it applies.
+  const std::size_t advice = j.contains("advice") ? 1 : 0;
+  if (advice) {
+    EXPECT_TRUE(j["advice"].is_array());
+    EXPECT_EQ(j["advice"].empty(), r.guarantee_applies);
+  }
+  EXPECT_EQ(j.size(), 17u + advice);
 }
 
 inline void expect_column(const json& j, const std::vector<double>& v, const char* name) {

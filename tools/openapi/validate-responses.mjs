@@ -337,7 +337,10 @@ async function replays(base, request, metrics, sliding, what) {
   const again = JSON.parse(text);
   // Bit for bit: no tolerance.
   check(JSON.stringify(again.metrics) === JSON.stringify(metrics), `${what}: other metrics ${difference(metrics, again.metrics)}`);
-  if (sliding) check(JSON.stringify(again.sliding_mode) === JSON.stringify(sliding), `${what}: another sliding-mode report`);
+  // The report without its advice: the advice names the fields of the request as written (a replay
+  // spells out defaults the original left out), and a Monte-Carlo worst run's report has none.
+  const report = ({ advice, ...rest } = {}) => rest;
+  if (sliding) check(JSON.stringify(report(again.sliding_mode)) === JSON.stringify(report(sliding)), `${what}: another sliding-mode report`);
 }
 
 const produced = new Set(); // "post /api/v1/plan 200"

@@ -105,7 +105,9 @@ test('minimum thrust above the net buoyancy: the server message next to the thru
   assert.match(await page.getAttribute('#uMin', 'aria-describedby'), /\buMin-err\b/);
   assert.equal(await page.evaluate(() => document.activeElement.id), 'uMin', 'focus moves to the field');
   assert.ok(await page.isHidden('#banner'), 'a field error needs no banner');
-  assert.ok(await page.isHidden('#panel-plan'), 'no stale result is shown');
+  // The last good plan stays on screen, dimmed and marked stale (test/truth.test.mjs checks it further).
+  assert.ok(await page.$eval('#panel-plan', (e) => e.classList.contains('failed')), 'the earlier result is dimmed');
+  assert.match(await page.textContent('#stale'), /last request failed/);
   assert.match(await page.textContent('#empty'), /Designed min u₁ N/, 'the results area lists the invalid input');
   // Fixed, the error goes.
   await page.fill('#uMin', '-30');

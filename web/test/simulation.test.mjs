@@ -345,7 +345,9 @@ test('invalid simulation values: the API\'s message next to the field it names, 
     assert.equal(await page.locator('[aria-invalid="true"]').count(), 1, `${c.name}: only that field is marked`);
     assert.ok(await page.isHidden('#banner'), `${c.name}: no banner`);
     assert.equal(await page.evaluate(() => document.activeElement.id), c.input, `${c.name}: focus on the field`);
-    assert.ok(await page.isHidden(`#panel-${c.action}`), `${c.name}: no stale result`);
+    // An earlier result stays, dimmed and marked stale; none is shown as current.
+    assert.ok(await page.isHidden(`#panel-${c.action}`) || await page.$eval(`#panel-${c.action}`, (e) => e.classList.contains('failed')),
+      `${c.name}: no result shown as current`);
   }
   // Fixed, the marks go.
   await setSim(page, { mcRuns: 40 });

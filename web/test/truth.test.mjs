@@ -18,6 +18,18 @@ after(async () => {
 
 const act = (id) => plan(page, () => page.click(`#${id}`));
 
+// A simulation input by id, its collapsed group opened first.
+async function setSimField(id, v) {
+  const kind = await page.evaluate((i) => {
+    const e = document.getElementById(i);
+    for (let d = e.closest('details'); d; d = d.parentElement?.closest('details')) d.open = true;
+    return e.tagName === 'SELECT' ? 'select' : e.type;
+  }, id);
+  if (kind === 'select') await page.selectOption(`#${id}`, String(v));
+  else if (kind === 'checkbox') await page.setChecked(`#${id}`, Boolean(v));
+  else await page.fill(`#${id}`, String(v));
+}
+
 // Which inputs an action reads, by the group they are in: Plan the mission and its output; the
 // simulations also the closed-loop groups (Compare and Simulate not the Monte-Carlo group, Compare
 // not the speed limit and arrive-by, which it says it does not apply, Monte-Carlo not the true
@@ -94,6 +106,175 @@ test('every action sends exactly the inputs the form shows, for one leg and for 
   assert.deepEqual(mc.legs, [{ target_depth_m: 5, dwell_s: 10 }, { target_depth_m: 12, dwell_s: 0 }, { target_depth_m: 3, dwell_s: 5 }]);
   assert.equal(mc.target_depth_m, undefined, 'Monte-Carlo of a schedule flies its legs, not leg 1');
   assert.equal(mc.arrive_by_s, undefined);
+});
+
+// The three-leg schedule of the issue: a 0.3 m hop whose brake (0.51 s) and acceleration (1.2 s)
+// are shorter than the 1.55 s spacing of 30 samples over 45 s.
+const HOP = { legs: [[10, 5], [10.3, 0], [4, 0]], fields: { z0: 0, v0: 0, samples: 30, maxSpeed: '' } };
+
+test('plans are drawn exactly: every phase end is a point of every plotted series, thrust a step function', async () => {
+  await page.click('label[for="vm-preset"]');
+  await page.selectOption('#preset', 'remus-like');
+  await setInputs(page, { thrust: 'actuator', fields: { actMin: -40, actMax: 40, margin: 10 } });
+  await setInputs(page, HOP);
+  assert.equal(await plan(page), 'ok');
+  const { phases, feasibility, data } = await page.evaluate(() => {
+    const { app, plots } = window.heave;
+    const r = app.results.plan.response;
+    const legs = r.schedule.legs;
+    return {
+      phases: legs.flatMap((l) => l.plan.phases.map((p) => ({ ...p, start_s: p.start_s + l.start_s, end_s: p.end_s + l.start_s }))),
+      feasibility: r.feasibility,
+      data: Object.fromEntries(plots.charts.map((u, i) => [['depth', 'velocity', 'acceleration', 'thrust'][i], [u.data[0], u.data[1]]])),
+    };
+  });
+  const short = phases.filter((p) => p.end_s - p.start_s < 1.5486);
+  assert.ok(short.length >= 2, `phases shorter than the sample spacing: ${short.map((p) => p.kind)}`);
+  // The model's acceleration at a state, from its own coefficients (the REMUS-like preset: a, b, N).
+  const vehicles = await (await fetch(new URL('/api/v1/vehicles', page.url()))).json();
+  const m = vehicles.vehicles.find((v) => v.id === 'remus-like').vehicle;
+  const accel = (u, v) => (u - m.net_buoyancy_n - m.drag_kg_per_m * v * Math.abs(v)) / m.inertia_kg;
+  const near = (x, y, tol) => Math.abs(x - y) <= tol;
+  const valuesAt = (key, t) => data[key][0].flatMap((x, i) => (x === t ? [data[key][1][i]] : []));
+  for (const p of phases) {
+    for (const [t, z, v] of [[p.start_s, p.start_depth_m, p.start_velocity_m_s], [p.end_s, p.end_depth_m, p.end_velocity_m_s]]) {
+      assert.ok(valuesAt('depth', t).some((y) => near(y, z, 1e-12)), `depth at ${p.kind} ${t} s: ${valuesAt('depth', t)} (API ${z})`);
+      assert.ok(valuesAt('velocity', t).some((y) => near(y, v, 1e-12)), `velocity at ${t} s`);
+    }
+    // Thrust: the phase's value at its start and at its end (the step's two corners).
+    assert.ok(valuesAt('thrust', p.start_s).includes(p.thrust_n), `thrust ${p.thrust_n} N at the start of ${p.kind} (${p.start_s} s)`);
+    assert.ok(valuesAt('thrust', p.end_s).includes(p.thrust_n), `thrust ${p.thrust_n} N at the end of ${p.kind}`);
+    assert.ok(valuesAt('acceleration', p.start_s).some((y) => near(y, accel(p.thrust_n, p.start_velocity_m_s), 1e-9)), `acceleration at the start of ${p.kind}`);
+    assert.ok(valuesAt('acceleration', p.end_s).some((y) => near(y, accel(p.thrust_n, p.end_velocity_m_s), 1e-9)), `acceleration at the end of ${p.kind}`);
+  }
+  // Between two consecutive points the thrust is constant or jumps in place (a step, never a ramp).
+  const [tx, ty] = data.thrust;
+  for (let i = 1; i < tx.length; i++) assert.ok(ty[i] === ty[i - 1] || tx[i] === tx[i - 1], `thrust ramps between ${tx[i - 1]} and ${tx[i]} s`);
+  assert.ok(feasibility.hover_thrust_n === m.net_buoyancy_n);
+});
+
+test('typed numbers: a decimal comma is refused at the field, 1e3 and spaces read as typed, an empty start shows its default', async () => {
+  await page.fill('#maxSpeed', '');
+  await setInputs(page, { legs: [[5, 0]] });
+  await page.fill('#leg-0-depth', '2,5');
+  assert.equal(await plan(page), 'problem');
+  assert.equal(await page.getAttribute('#leg-0-depth', 'aria-invalid'), 'true');
+  assert.match(await page.textContent('#leg-0-depth-err'), /comma.*2\.5/);
+  assert.ok(await page.isVisible('#leg-0-depth-err'));
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'leg-0-depth');
+  await page.fill('#leg-0-depth', ' 1e1 ');
+  await page.fill('#z0', '');
+  assert.equal(await plan(page), 'ok');
+  const req = await page.evaluate(() => window.heave.app.results.plan.request);
+  assert.equal(req.target_depth_m, 10);
+  assert.equal(req.start.depth_m, undefined, 'an empty start depth is left out...');
+  assert.equal(await page.getAttribute('#z0', 'placeholder'), '0', '...and its input shows the 0 m the API then uses');
+  await page.fill('#z0', '0x10');
+  assert.equal(await plan(page), 'problem');
+  assert.equal(await page.textContent('#z0-err'), 'is not a number');
+  await page.fill('#z0', '0');
+});
+
+test('the defaults simulate with the guarantee holding', async () => {
+  const ctx2 = await launch();
+  const p = await firstPage(ctx2);
+  await open(p);
+  assert.equal(await plan(p, () => p.click('#simulate')), 'ok');
+  const sm = await p.evaluate(() => window.heave.app.results.simulate.response.sliding_mode);
+  assert.equal(sm.guarantee_applies, true, JSON.stringify(sm));
+  assert.deepEqual(sm.advice, []);
+  assert.ok(await p.isHidden('#simulate-advice'));
+  await ctx2.close();
+});
+
+test('guarantee advice: the failed condition in words with its number, and Apply makes it hold', async () => {
+  await page.click('#tab-plan');
+  await setSimField('estKind', 'observer');
+  await setSimField('simSync', false);
+  assert.equal(await act('simulate'), 'ok');
+  let sm = await page.evaluate(() => window.heave.app.results.simulate.response.sliding_mode);
+  assert.equal(sm.guarantee_applies, false);
+  const shown = await page.$$eval('#simulate-advice li', (lis) => lis.map((li) => li.textContent));
+  assert.equal(shown.length, sm.advice.length);
+  for (const [i, a] of sm.advice.entries()) assert.ok(shown[i].includes(a.message), `${shown[i]} shows "${a.message}"`);
+  assert.ok(shown.some((t) => /true velocity/.test(t)));
+  const rate = sm.advice.find((a) => a.changes.some((c) => c.field === '/simulation/controller_rate_hz'));
+  assert.ok(rate && /at least \d+ Hz/.test(rate.message), JSON.stringify(sm.advice));
+  // Apply each condition's first item: the form takes the values, Simulate runs again.
+  for (const cond of ['sensing_exact', 'sampling_fast_enough']) {
+    const i = sm.advice.findIndex((a) => a.condition === cond);
+    assert.ok(i >= 0, cond);
+    const changes = sm.advice[i].changes;
+    assert.equal(await plan(page, () => page.click(`#simulate-advice li[data-index="${i}"] .apply-advice`)), 'ok');
+    sm = await page.evaluate(() => window.heave.app.results.simulate.response.sliding_mode);
+    assert.equal(sm[cond], true, `${cond} holds after Apply`);
+    const req = await page.evaluate(() => window.heave.app.results.simulate.request);
+    for (const c of changes) {
+      const got = c.field.split('/').slice(1).reduce((o, t) => o?.[t], req);
+      assert.equal(got, c.value, `the request carries ${c.field} = ${c.value}`);
+    }
+  }
+  // What remains (the thrust margin of this mission) is applied in turn: then the guarantee holds.
+  for (let k = 0; k < 4 && sm.advice.length > 0; k++) {
+    assert.equal(await plan(page, () => page.click('#simulate-advice li[data-index="0"] .apply-advice')), 'ok');
+    sm = await page.evaluate(() => window.heave.app.results.simulate.response.sliding_mode);
+  }
+  assert.equal(sm.guarantee_applies, true, JSON.stringify(sm));
+  assert.ok(await page.isHidden('#simulate-advice'));
+});
+
+test('a failed request keeps the last good result, dimmed and stale; a long error reads across the form; the busy state shows', async () => {
+  await page.click('#tab-plan');
+  await setInputs(page, { legs: [[5, 0]], fields: { maxSpeed: '' } });
+  assert.equal(await plan(page), 'ok');
+  const duration = await page.evaluate(() => window.heave.app.results.plan.response.plan.duration_s);
+  await page.fill('#actMin', '8');
+  assert.equal(await plan(page), 'problem');
+  assert.ok(await page.isVisible('#panel-plan'), 'the last good result is still shown');
+  assert.ok(await page.$eval('#panel-plan', (e) => e.classList.contains('failed')));
+  assert.ok(await page.isVisible('#stale'));
+  assert.match(await page.textContent('#stale'), /last request failed/);
+  const opacity = await page.$eval('#summary', (e) => Number(getComputedStyle(e).opacity));
+  assert.ok(opacity < 0.6, `dimmed: opacity ${opacity}`);
+  assert.equal(JSON.parse(await page.getAttribute('[data-card="duration"] .card-value', 'data-value')), duration);
+  // The server's message (about 90 characters) under the actuator minimum: as wide as the form, 3 lines at most.
+  const box = await page.$eval('#actMin-err', (e) => ({ w: e.getBoundingClientRect().width, h: e.getBoundingClientRect().height, lh: parseFloat(getComputedStyle(e).lineHeight), text: e.textContent }));
+  assert.ok(box.text.length > 40, box.text);
+  assert.ok(box.w > 250 && box.h <= 3.2 * box.lh, `error box ${box.w} x ${box.h} px for "${box.text}"`);
+  await page.fill('#actMin', '-40');
+  // A slow answer: the busy note names the request, the button is marked, the old result stays until the new one.
+  await page.route('**/api/v1/plan', async (route) => { await new Promise((r) => setTimeout(r, 700)); await route.continue(); });
+  await page.click('#plan');
+  await page.waitForSelector('#busy:not([hidden])');
+  assert.match(await page.textContent('#busy'), /Planning… POST \/api\/v1\/plan/);
+  assert.equal(await page.getAttribute('#plan', 'aria-busy'), 'true');
+  await page.waitForSelector('#busy', { state: 'hidden' });
+  await page.unroute('**/api/v1/plan');
+  assert.ok(!(await page.$eval('#panel-plan', (e) => e.classList.contains('failed'))), 'a good answer is current again');
+  assert.ok(await page.isHidden('#stale'));
+});
+
+test('the surface is drawn on the depth plot; a target above it is warned of in the plot, the panel and the legs table', async () => {
+  await page.click('#tab-plan');
+  await setInputs(page, { legs: [[5, 0]], fields: { z0: 0, maxSpeed: '', arriveBy: '' } });
+  assert.equal(await plan(page), 'ok');
+  // The surface line: a row of its colour (#0e7490) at y(0 m) in the depth plot.
+  const surfacePixels = () => page.evaluate(() => {
+    const u = window.heave.plots.charts[0];
+    const y = Math.round((u.valToPos(0, 'y', true)));
+    const d = u.ctx.getImageData(0, Math.max(0, y - 1), u.ctx.canvas.width, 3).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i + 3] > 150 && Math.abs(d[i] - 0x0e) + Math.abs(d[i + 1] - 0x74) + Math.abs(d[i + 2] - 0x90) < 60) n++;
+    return n;
+  });
+  assert.ok(await surfacePixels() > 100, 'the surface line is drawn');
+  assert.ok(await page.isHidden('#plan-warnings'));
+  await setInputs(page, { legs: [[5, 0], [-3, 0]] });
+  assert.equal(await plan(page), 'ok');
+  assert.match(await page.textContent('#plan-warnings'), /Above the surface.*leg 2 \(-3 m\)/);
+  assert.match(await page.textContent('#legs-table tr[data-leg="1"]'), /above the surface/);
+  assert.ok(await surfacePixels() > 100);
+  await setInputs(page, { legs: [[5, 0]] });
 });
 
 test('no uncaught errors in the page', () => {

@@ -11,6 +11,7 @@ export const app = {
   results: {}, // panel id -> { endpoint, request, response, text, state, hash, result, unsent, replay? }
   active: 'plan', // the tab shown
   emptyFor: null, // the panel whose failure the empty area lists
+  failed: {}, // panel id -> its last request failed (its result, if any, is kept dimmed and stale)
   seq: 0,
   timing: {}, // panel id -> { requestMs, renderMs } of its last answer
   runs: 0, // completed runs, also in <html data-runs data-outcome> for the browser tests

@@ -14,7 +14,9 @@ import {
   renderMonteCarloSummary, renderMonteCarloTable, renderWorst,
 } from './simresults.js';
 import { $, form, banner, app, done } from './page.js';
-import { readForm, persist } from './form.js';
+import { fmt } from './format.js';
+import { readForm, persist, writeForm } from './form.js';
+import { renderAdvice, applyChanges } from './advice.js';
 
 // Two rows of plots fit above the fold of a 1366x768 laptop next to the cards. Every group shares
 const plotHeight = () => Math.round(Math.max(150, Math.min(250, (window.innerHeight - 320) / 2)));
@@ -95,6 +97,17 @@ function renderSimulatePanel(res) {
   renderPlots('simulate', withEnvelope(trackingCharts(r), r.envelope), 'No series was requested (series points = 0): nothing to plot.');
   $('simulate-guarantee-section').hidden = false;
   renderGuarantee($('simulate-guarantee'), r.sliding_mode);
+  renderAdvice($('simulate-advice'), r.sliding_mode, {
+    disabled: res.replay ? 'A replayed run: its request is not the form\'s' : '',
+    onApply: (changes) => {
+      const { state, error } = applyChanges(app.state, changes);
+      if (error) return;
+      app.state = state;
+      writeForm(state);
+      persist();
+      run('simulate');
+    },
+  });
   renderSimulationMetrics($('simulate-metrics'), r);
   $('simulate-request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
 }
@@ -126,6 +139,11 @@ function renderPlanPanel(res) {
   $('plan-endpoint').textContent = `POST ${res.endpoint}`;
   renderSummary($('summary'), r);
   renderEnvelopeNote($('summary'), res.response.envelope);
+  // Depth is positive down: a target (or the start) above the surface plans, but is no mission.
+  const above = r.legs.filter((l) => l.target < 0).map((l) => `leg ${l.index + 1} (${fmt(l.target)} m)`);
+  if (r.start.depth_m < 0) above.unshift(`the start (${fmt(r.start.depth_m)} m)`);
+  $('plan-warnings').hidden = above.length === 0;
+  $('plan-warnings').textContent = above.length ? `Above the surface (depth < 0): ${above.join(', ')}.` : '';
   const specs = withEnvelope(withVariant(trajectoryCharts(r, { actuator: actuatorLimits(res.state) })), res.response.envelope);
   showVariantNote(res);
   if (specs.length > 0) {
@@ -174,9 +192,11 @@ export function showTabs() {
     tab.tabIndex = on ? 0 : -1;
     tab.classList.toggle('has-result', Boolean(app.results[id]));
     panel.section.hidden = !(on && app.results[id]);
+    panel.section.classList.toggle('failed', Boolean(app.failed[id] && app.results[id]));
   }
   const empty = $('empty');
-  empty.hidden = Boolean(app.results[app.active]);
+  // A failed run keeps the last good result (dimmed, marked stale) under the list of what failed.
+  empty.hidden = Boolean(app.results[app.active]) && !app.failed[app.active];
   if (!empty.hidden && app.emptyFor !== app.active) {
     empty.replaceChildren(PANELS[app.active].prompt ?? 'Planning…');
   }
@@ -235,7 +255,7 @@ export async function post(id, req, extra, focus) {
     return;
   }
   const seq = ++app.seq;
-  setBusy(true, id);
+  setBusy(true, id, req.endpoint);
   try {
     const t0 = performance.now();
     const { data, text } = await api.post(req.endpoint, req.body);
@@ -243,6 +263,7 @@ export async function post(id, req, extra, focus) {
     const t1 = performance.now();
     const res = { endpoint: req.endpoint, request: req.body, response: data, text, unsent: req.unsent ?? [], ...extra };
     app.results[id] = res;
+    app.failed[id] = false;
     if (app.emptyFor === id) app.emptyFor = null;
     activate(id);
     panel.render(res);
@@ -273,8 +294,8 @@ function showUnsent(id, unsent) {
 }
 
 function fail(id, problem, toInput, focus) {
-  app.results[id] = null;
-  PANELS[id].clear();
+  app.failed[id] = true;
+  if (!app.results[id]) PANELS[id].clear();
   showTabs();
   const first = showProblem(form, banner, problem, toInput);
   listInvalid(id);
@@ -282,10 +303,21 @@ function fail(id, problem, toInput, focus) {
   updateStale();
 }
 
-function setBusy(busy, id) {
+const BUSY_TEXT = { plan: 'Planning', simulate: 'Simulating', compare: 'Comparing', montecarlo: 'Running the Monte-Carlo' };
+
+// A request in flight: its button and the results area say so (the previous result stays until the answer).
+function setBusy(busy, id, endpoint) {
   form.setAttribute('aria-busy', String(busy));
   $('results').setAttribute('aria-busy', String(busy));
-  for (const b of document.querySelectorAll('[data-action]')) b.classList.toggle('busy', busy && (!id || b.dataset.action === id));
+  for (const b of document.querySelectorAll('[data-action]')) {
+    const on = busy && (!id || b.dataset.action === id);
+    b.classList.toggle('busy', on);
+    if (on) b.setAttribute('aria-busy', 'true');
+    else b.removeAttribute('aria-busy');
+  }
+  const note = $('busy');
+  note.hidden = !busy;
+  note.textContent = busy ? `${BUSY_TEXT[id] ?? 'Working'}… POST ${endpoint ?? ''}` : '';
 }
 
 // A result is stale when the inputs differ from those it was made with (a replay has its own).
@@ -293,6 +325,9 @@ export function updateStale() {
   const hash = stateToHash(app.state);
   for (const [id, panel] of Object.entries(PANELS)) {
     const res = app.results[id];
-    panel.stale.hidden = !res || res.replay !== undefined || res.hash === hash;
+    const failed = Boolean(res && app.failed[id]);
+    panel.stale.dataset.text ??= panel.stale.textContent;
+    panel.stale.textContent = failed ? 'Not updated: the last request failed (see above); this is the result of earlier inputs' : panel.stale.dataset.text;
+    panel.stale.hidden = !res || (!failed && (res.replay !== undefined || res.hash === hash));
   }
 }

@@ -18,11 +18,12 @@
 // }
 import uPlot from '../vendor/uplot.js';
 import { fmt } from './format.js';
+import { exactSamples } from './exact.js';
 
 export const COLORS = {
   depth: '#1b5fb4', velocity: '#1d7f3f', acceleration: '#8a3ab9', thrust: '#c2410c',
   limit: '#3a3f47', actuator: '#b91c1c', margin: 'rgba(185, 28, 28, 0.09)', hover: '#6b7280',
-  target: '#1b5fb4', speedLimit: '#3a3f47', terminal: '#9ca3af',
+  target: '#1b5fb4', speedLimit: '#3a3f47', terminal: '#9ca3af', surface: '#0e7490', air: 'rgba(185, 28, 28, 0.08)',
   switch: 'rgba(55, 65, 81, 0.75)', leg: 'rgba(107, 114, 128, 0.45)',
 };
 export const PHASE_COLORS = {
@@ -289,8 +290,9 @@ function drawOver(u, spec) {
 
 // The planned trajectory of a plan or schedule (results.js normalises both): depth, velocity,
 // acceleration and thrust, with the limits and markers. `ctx` = { actuator: {min, max} | null }.
+// The curves go through every thrust switch and phase end exactly (exact.js), not only the samples.
 export function trajectoryCharts(r, ctx = {}) {
-  const s = r.samples;
+  const s = exactSamples(r);
   if (!s || !(s.count >= 2)) return [];
   const x = s.time_s;
   const vlines = [
@@ -340,8 +342,15 @@ export function trajectoryCharts(r, ctx = {}) {
     {
       ...common, key: 'depth', title: 'Depth', symbol: 'z', unit: 'm', invert: true, stripLabels: true,
       series: [{ label: 'z', values: s.depth_m, color: COLORS.depth, width: 2 }],
-      hlines: targets.map((t) => ({ y: t, color: COLORS.target, dash: [1, 3], label: `target ${fmt(t)} m` })),
-      include: [...targets, r.start.depth_m],
+      // The surface (depth 0) always; a target above it is labelled as such in red.
+      hlines: [
+        { y: 0, color: COLORS.surface, label: 'surface 0 m', align: 'left' },
+        ...targets.map((t) => (t < 0
+          ? { y: t, color: COLORS.actuator, dash: [4, 3], label: `target ${fmt(t)} m: above the surface` }
+          : { y: t, color: COLORS.target, dash: [1, 3], label: `target ${fmt(t)} m` })),
+      ],
+      hbands: targets.some((t) => t < 0) || r.start.depth_m < 0 ? [{ from: Math.min(...targets, r.start.depth_m), to: 0, color: COLORS.air }] : [],
+      include: [...targets, r.start.depth_m, 0],
     },
     {
       ...common, key: 'velocity', title: 'Velocity', symbol: 'ż', unit: 'm/s',

@@ -85,9 +85,12 @@ export function renderLegs(table, r, onZoom, extra = []) {
     ...['#', 'Target (m)', 'Start (s)', 'Arrival (s)', 'Travel (s)', 'Dwell (s)', 'End (s)', 'Kind', 'Switches (s)', 'Peak (m/s)', '∫|u| dt (N·s)', '∫u² dt (N²·s)', '']
       .map((h) => el('th', { scope: 'col', class: h === 'Kind' || h === 'Switches (s)' ? 'text' : undefined }, h))));
   if (extra.length > 0) head.firstChild.lastChild.before(...extra.map((c) => el('th', { scope: 'col', class: 'text' }, c.head)));
-  const rows = r.legs.map((l) => el('tr', { 'data-leg': String(l.index) },
+  const rows = r.legs.map((l) => el('tr', { 'data-leg': String(l.index), class: l.target < 0 ? 'warn' : undefined },
     el('th', { scope: 'row' }, String(l.index + 1)),
-    num(l.target), num(l.start), num(l.arrival, 'arrival'), num(l.plan.duration_s), num(l.dwell), num(l.end),
+    l.target < 0
+      ? el('td', { 'data-value': JSON.stringify(l.target), title: `${l.target} m: above the surface`, class: 'above-surface' }, `${fmt(l.target)} ⚠ above the surface`)
+      : num(l.target),
+    num(l.start), num(l.arrival, 'arrival'), num(l.plan.duration_s), num(l.dwell), num(l.end),
     el('td', { class: 'text', 'data-col': 'kind', 'data-value': JSON.stringify(l.plan.kind) }, planKind(l.plan.kind)),
     el('td', { class: 'text', 'data-col': 'switches', 'data-value': JSON.stringify(l.plan.switch_times_s.map((t) => l.start + t)) }, l.plan.switch_times_s.length ? l.plan.switch_times_s.map((t) => fmt(l.start + t)).join(', ') : '—'),
     num(l.plan.peak_speed_m_s), num(l.energy.impulse), num(l.energy.squared),

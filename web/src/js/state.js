@@ -32,11 +32,11 @@ export const SIM_FIELDS = Object.freeze({
   sineAmp: { hash: 'sa', def: '2' }, sineFreq: { hash: 'sf', def: '0.1' }, sinePhase: { hash: 'sp', def: '0' },
   rndRms: { hash: 'rr', def: '0' }, rndFmin: { hash: 'rf0', def: '' }, rndFmax: { hash: 'rf1', def: '' }, rndComp: { hash: 'rc', def: '' },
   senNoise: { hash: 'sn', def: '0' }, senBias: { hash: 'sb', def: '0' }, senRate: { hash: 'sr', def: '' },
-  estKind: { hash: 'est', def: 'observer', choices: ['observer', 'difference_filter', 'true_velocity'] },
+  estKind: { hash: 'est', def: 'true_velocity', choices: ['observer', 'difference_filter', 'true_velocity'] },
   estBw: { hash: 'ebw', def: '10' },
   simRate: { hash: 'hz', def: '100' }, simStep: { hash: 'h', def: '0.001' },
   simHorizon: { hash: 'hor', def: '' }, simSettle: { hash: 'set', def: '' },
-  simSync: { hash: 'sync', def: '0', choices: ['1', '0'] },
+  simSync: { hash: 'sync', def: '1', choices: ['1', '0'] },
   seriesPts: { hash: 'pts', def: '1000' }, arrTol: { hash: 'tol', def: '' },
   mcRuns: { hash: 'runs', def: '100' }, mcSeed: { hash: 'seed', def: '1' },
   mcSampling: { hash: 'smp', def: 'uniform', choices: ['uniform', 'corners'] },
@@ -55,7 +55,7 @@ export const DEFAULTS = Object.freeze({
   a: '65.979', b: '131', n: '7',
   mass: '30.479', addedMass: '35.5', dragPhys: '131', weight: '299', buoyancy: '306',
   thrustMode: 'actuator', // actuator | designed
-  actMin: '-40', actMax: '40', margin: '10',
+  actMin: '-40', actMax: '40', margin: '23', // covers the default simulation's K (22.2 N)
   uMin: '-30', uMax: '30',
   z0: '0', v0: '0',
   legs: Object.freeze([Object.freeze({ depth: '10', dwell: '0', vmax: '', by: '' })]),

@@ -4,6 +4,7 @@
 // fields mapped back to the JSON pointers the user wrote, the cost bounds of limits.hpp, and the writers
 // of results. docs/simulation.md section 8 documents every field and default.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -106,12 +107,13 @@ FieldError diverged_error(const SimulationRequest& req);
 // into the object being written.
 void write_model(JsonWriter& w, const HeaveModel& m);  // {inertia_kg, drag_kg_per_m, net_buoyancy_n}
 void write_metrics(JsonWriter& w, const Metrics& m);
-void write_sliding_mode(JsonWriter& w, const SlidingModeReport& r);
+// `more` writes further fields into the sliding_mode object (the guarantee advice of /simulate, /compare).
+void write_sliding_mode(JsonWriter& w, const SlidingModeReport& r, const std::function<void(JsonWriter&)>& more = {});
 void write_grid(JsonWriter& w, const SimulationResult& r);
 void write_series(JsonWriter& w, const TimeSeries& s);
 void write_reference(JsonWriter& w, ReferenceChoice kind, const Reference& reference, const SimulationRequest& req);
 // metrics, sliding_mode (sliding mode only), grid, disturbance_bound_n, series (when recorded).
-void write_run_fields(JsonWriter& w, const SimulationResult& r);
+void write_run_fields(JsonWriter& w, const SimulationResult& r, const std::function<void(JsonWriter&)>& more_sliding_mode = {});
 // The mission fields of a request document: vehicle (coefficients), thrust (designed), start,
 // target_depth_m or legs, max_speed_m_s, arrive_by_s, reference.
 void write_mission_fields(JsonWriter& w, const MissionRequest& m, bool with_reference);
