@@ -1,5 +1,5 @@
 // The guarantee's failed conditions turned into the settings that would make them hold. Each value
-// comes from the inequality the report checks (simulation.cpp, heave-model.md section 6), solved for
+// comes from the inequality the report checks (guarantee_report.cpp, heave-model.md section 6), solved for
 // the setting, with the run's own numbers; docs/simulation.md "Guarantee advice" writes them out.
 #include "heave/guarantee_advice.hpp"
 
@@ -10,7 +10,7 @@
 namespace heave {
 namespace {
 
-// The report's tolerance (within() in simulation.cpp): a bound holds up to 1e-9 relative.
+// The report's tolerance (within() in guarantee_report.cpp): a bound holds up to 1e-9 relative.
 bool covers(double bound, double value) { return value <= bound * (1.0 + 1e-9) + 1e-12; }
 
 // The largest jump of the nominal feedforward a_h z_d'' at the reference's events in (0, horizon) [N]:
@@ -26,7 +26,7 @@ double feedforward_jump(const Reference& ref, const SimulationConfig& cfg, doubl
   return jump;
 }
 
-// K at e = 0 over the reference, as the report's gain_required (simulation.cpp), or the fixed gain.
+// K at e = 0 over the reference, as the report's gain_required (guarantee_report.cpp), or the fixed gain.
 double gain_needed(const Reference& ref, const SimulationConfig& cfg) {
   const SlidingModeController::Config& c = cfg.sliding_mode;
   if (c.gain_mode == SlidingModeController::GainMode::Fixed) return c.gain;

@@ -277,6 +277,37 @@ test('the surface is drawn on the depth plot; a target above it is warned of in 
   await setInputs(page, { legs: [[5, 0]] });
 });
 
+test('numbers on screen are formatted: no long digit strings, no round-off shown as a value', async () => {
+  await page.click('#tab-plan');
+  await setInputs(page, { legs: [[10, 5], [10.3, 0], [4, 0]], fields: { maxSpeed: '' } });
+  assert.equal(await plan(page), 'ok');
+  for (const action of ['plan', 'simulate']) {
+    if (action !== 'plan') assert.equal(await act(action), 'ok');
+    // Hover the middle of each plot, so the live legends show values too.
+    for (const box of await page.$$(`#${action === 'plan' ? '' : `${action}-`}plots .u-over`)) {
+      const b = await box.boundingBox();
+      await page.mouse.move(b.x + b.width * 0.62, b.y + b.height / 2);
+    }
+    const bad = await page.evaluate((id) => {
+      const root = document.getElementById(`panel-${id}`);
+      const out = [];
+      const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
+      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+        if (n.parentElement.closest('pre, [hidden]')) continue;
+        const t = n.textContent;
+        if (/\d\.\d{6,}|\d{8,}|e-(1\d|[2-9]\d)\b/.test(t)) out.push(t.trim());
+      }
+      // The axis tick labels are drawn on canvas: uPlot keeps their text in the axis splits' values.
+      for (const u of (id === 'plan' ? window.heave.plots : window.heave.groups[id]).charts) {
+        for (const ax of u.axes) for (const v of ax._values ?? []) if (/\d\.\d{6,}|e-(1\d|[2-9]\d)\b/.test(String(v))) out.push(`axis ${v}`);
+      }
+      return out;
+    }, action);
+    assert.deepEqual(bad, [], `${action}: numbers printed unformatted`);
+  }
+  await setInputs(page, { legs: [[5, 0]] });
+});
+
 test('no uncaught errors in the page', () => {
   assert.deepEqual(pageErrors, []);
 });

@@ -2,7 +2,7 @@
 // else localStorage, else the defaults) and plans them. The modules: page.js (shared elements and
 // state), form.js (form <-> state), notes.js (derived notes), panels.js (actions and results),
 // fields.js + request.js (the request of every action, from the table of request fields).
-import { restoreState, stateToHash, hashToState, defaultState } from './state.js';
+import { restoreState, stateToHash, hashToState, defaultState, cloneState } from './state.js';
 import { api, ApiProblem, showBanner } from './api.js';
 import { samplesToCsv, download, SERIES_COLUMNS, compareToCsv, bandsToCsv } from './export.js';
 import { $, form, banner, app } from './page.js';
@@ -20,6 +20,16 @@ import { wireMissions } from './missions.js';
 // ---- wiring -----------------------------------------------------------------------------------
 
 form.addEventListener('input', onEdit);
+// A focused input is never left under the sticky action bar (scroll-padding is not honoured by every
+// focus scroll): the form, or the page on a phone, scrolls it clear.
+form.addEventListener('focusin', (e) => {
+  const bar = $('actions');
+  if (e.target === bar || bar.contains(e.target) || getComputedStyle(bar).position !== 'sticky') return;
+  const r = e.target.getBoundingClientRect(), b = bar.getBoundingClientRect();
+  if (r.bottom <= b.top || r.top >= b.bottom) return;
+  const scroller = form.scrollHeight > form.clientHeight + 1 ? form : document.scrollingElement;
+  scroller.scrollBy(0, r.bottom - b.top + 12);
+});
 // Enter in a field submits the form: it plans, or runs the action of the group the field is in
 // (data-enter: the simulation groups simulate, the Monte-Carlo group runs it).
 // (An implicit submission's submitter is the Plan button, so the group is read on the key.)
@@ -101,12 +111,29 @@ $('keep-variant').addEventListener('click', keepVariant);
 $('clear-variant').addEventListener('click', clearVariant);
 $('print-brief').addEventListener('click', printBrief);
 window.addEventListener('beforeprint', () => buildBrief());
-$('reset-inputs').addEventListener('click', () => {
-  app.state = defaultState();
-  applyPreset(app.state.preset, { thrust: false });
-  writeForm(app.state);
+// Defaults replaces every input; the inputs before it are one Undo away (the note offers it until the next edit).
+function restoreInputs(s) {
+  app.state = s;
+  if (s.vehicleMode === 'preset') applyPreset(s.preset, { thrust: false });
+  writeForm(s);
   persist();
-  run('plan');
+  run('plan', { focus: false });
+}
+$('reset-inputs').addEventListener('click', () => {
+  const before = cloneState(app.state);
+  restoreInputs(defaultState());
+  const status = $('link-status');
+  const undo = document.createElement('button');
+  undo.type = 'button';
+  undo.className = 'small';
+  undo.id = 'undo-defaults';
+  undo.textContent = 'Undo';
+  undo.addEventListener('click', () => {
+    status.replaceChildren('Inputs restored.');
+    restoreInputs(before);
+  });
+  status.replaceChildren('Inputs reset to the defaults. ', undo);
+  undo.focus();
 });
 $('copy-link').addEventListener('click', async () => {
   persist();

@@ -12,6 +12,12 @@ export function fmt(x, sig = 4) {
   return `${Number(m)}e${Number(e)}`;
 }
 
+// x among values of magnitude `scale`: below 1e-9 of it, x is round-off (an axis tick at
+// -7.105e-15 N on a +-40 N axis) and reads 0.
+export function fmtNear(x, scale, sig = 4) {
+  return Number.isFinite(x) && Number.isFinite(scale) && Math.abs(x) < 1e-9 * Math.abs(scale) ? '0' : fmt(x, sig);
+}
+
 // A value with its unit, e.g. "5.948 s".
 export function withUnit(x, unit, sig = 4) {
   const s = fmt(x, sig);

@@ -17,7 +17,7 @@
 //   include: number[],                     y values the range must show (limits, targets)
 // }
 import uPlot from '../vendor/uplot.js';
-import { fmt } from './format.js';
+import { fmt, fmtNear } from './format.js';
 import { exactSamples } from './exact.js';
 
 export const COLORS = {
@@ -165,13 +165,16 @@ function options(holder, width, height, linkX, fig, syncKey) {
     },
     axes: [
       { ...axis, label: 'time t (s)', size: 34 },
-      { ...axis, label: `${spec.symbol || spec.title} (${spec.unit})`, size: 58, values: (u, splits) => splits.map((v) => fmt(v, 4)) },
+      { ...axis, label: `${spec.symbol || spec.title} (${spec.unit})`, size: 58, values: (u, splits) => {
+        const scale = Math.max(...splits.map(Math.abs));
+        return splits.map((v) => fmtNear(v, scale, 4));
+      } },
     ],
     series: [
       { label: 't (s)', value: (u, v) => (v == null ? '—' : fmt(v, 5)) },
       ...spec.series.map((s) => ({
         label: s.label, stroke: s.color, width: s.width ?? 1.75, dash: s.dash, points: { show: false }, spanGaps: s.spanGaps ?? false,
-        value: (u, v) => (v == null ? '—' : `${fmt(v, 4)} ${spec.unit}`),
+        value: (u, v) => (v == null ? '—' : `${fmtNear(v, Math.max(Math.abs(u.scales.y.min ?? 0), Math.abs(u.scales.y.max ?? 0)), 4)} ${spec.unit}`),
       })),
     ],
     bands: (spec.fills ?? []).map((f) => ({ series: [f.between[0] + 1, f.between[1] + 1], fill: f.color })),

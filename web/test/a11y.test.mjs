@@ -1,0 +1,138 @@
+// Accessibility and the phone layout, in headless Chromium: axe-core (the npm package, pinned in
+// web/package.json, injected into the page) finds no serious or critical violation on any panel, at the
+// laptop and the phone size; a skip link leads to the results; the focus is never hidden under the
+// sticky action bar; a selected button shows its focus ring; Defaults can be undone; on a phone the
+// page does not overflow sideways, tap targets are at least 24 px and an action brings the results into view.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { createRequire } from 'node:module';
+import { pageErrors, launch, removeProfiles, firstPage, plan, open, setInputs } from './lib.mjs';
+
+const require = createRequire(import.meta.url);
+const AXE = require.resolve('axe-core/axe.min.js');
+const PHONE = { width: 390, height: 844 };
+
+let ctx, page;
+before(async () => {
+  ctx = await launch();
+  page = await firstPage(ctx);
+  await open(page);
+});
+after(async () => {
+  await ctx?.close();
+  removeProfiles();
+});
+
+// The serious and critical violations of the page as it is now: "rule: target, ..." lines.
+async function violations(p) {
+  if (!(await p.evaluate(() => typeof window.axe !== 'undefined'))) await p.addScriptTag({ path: AXE });
+  const found = await p.evaluate(async () => {
+    const r = await window.axe.run(document, { resultTypes: ['violations'] });
+    return r.violations.filter((v) => ['serious', 'critical'].includes(v.impact))
+      .map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 4).map((n) => n.target.join(' ')).join(', ')}`);
+  });
+  return found;
+}
+
+async function everyPanel(p, where) {
+  for (const action of ['plan', 'simulate', 'compare', 'montecarlo']) {
+    if (action === 'montecarlo') await p.fill('#mcRuns', '20');
+    assert.equal(await plan(p, () => p.click(`#${action}`)), 'ok', `${where}: ${action}`);
+    // The groups open too, so their inputs are checked.
+    await p.evaluate(() => { for (const d of document.querySelectorAll('details')) d.open = true; });
+    assert.deepEqual(await violations(p), [], `${where}, ${action} panel`);
+  }
+}
+
+test('axe-core: no serious or critical violation on any panel (laptop)', async () => {
+  await everyPanel(page, 'laptop');
+  // An error shown next to its field, and the banner, too.
+  await page.fill('#uMin', '');
+  await page.click('label[for="tm-des"]');
+  await page.fill('#uMin', '8');
+  assert.equal(await plan(page), 'problem');
+  assert.deepEqual(await violations(page), [], 'with a field error');
+  await page.click('label[for="tm-act"]');
+});
+
+test('skip link, focus ring on a selected button, focus never under the sticky bar', async () => {
+  await page.reload();
+  await page.waitForFunction(() => Number(document.documentElement.dataset.runs ?? 0) > 0);
+  await page.keyboard.press('Tab');
+  assert.equal(await page.evaluate(() => document.activeElement.className), 'skip-link');
+  assert.ok(await page.isVisible('.skip-link'), 'the skip link shows when focused');
+  await page.keyboard.press('Enter');
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'results', 'it moves the focus to the results');
+  // The selected tab, focused by the keyboard: an outline of at least 2 px.
+  await page.focus('#tab-plan');
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowLeft');
+  const ring = await page.$eval('#tab-plan', (e) => ({ sel: e.getAttribute('aria-selected'), w: parseFloat(getComputedStyle(e).outlineWidth), s: getComputedStyle(e).outlineStyle }));
+  assert.equal(ring.sel, 'true');
+  assert.ok(ring.w >= 2 && ring.s !== 'none', `focus ring on the selected tab: ${JSON.stringify(ring)}`);
+  const seg = await page.evaluate(() => {
+    document.getElementById('vm-preset').focus();
+    const l = document.querySelector('label[for="vm-preset"]');
+    return getComputedStyle(l).boxShadow;
+  });
+  assert.match(seg, /inset/, 'the checked segment shows its focus ring');
+  // Every input of the form, focused in turn, is not under the sticky action bar.
+  const hidden = await page.evaluate(() => {
+    const bar = document.getElementById('actions').getBoundingClientRect();
+    const out = [];
+    for (const e of document.querySelectorAll('#mission input:not([type="radio"]), #mission select')) {
+      if (e.disabled || e.closest('[hidden]') || e.closest('details:not([open])')) continue;
+      e.focus();
+      const r = e.getBoundingClientRect();
+      const barNow = document.getElementById('actions').getBoundingClientRect();
+      if (getComputedStyle(document.getElementById('actions')).position === 'sticky' && r.bottom > barNow.top && r.top < barNow.bottom) out.push(e.id);
+    }
+    return { out, bar: bar.height };
+  });
+  assert.deepEqual(hidden.out, [], 'inputs hidden under the sticky action bar when focused');
+});
+
+test('Defaults can be undone', async () => {
+  await setInputs(page, { legs: [[7, 0], [3, 5]], fields: { z0: 1 } });
+  assert.equal(await plan(page), 'ok');
+  const before = await page.evaluate(() => window.heave.app.results.plan.request);
+  assert.equal(await plan(page, () => page.click('#reset-inputs')), 'ok');
+  assert.match(await page.textContent('#link-status'), /reset to the defaults/);
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'undo-defaults');
+  assert.equal(await page.locator('#legs-body tr').count(), 1);
+  assert.equal(await plan(page, () => page.click('#undo-defaults')), 'ok');
+  assert.deepEqual(await page.evaluate(() => window.heave.app.results.plan.request), before, 'Undo plans the inputs from before');
+  assert.equal(await page.inputValue('#leg-1-depth'), '3');
+});
+
+test('phone (390 x 844): no horizontal overflow, tap targets of 24 px, results brought into view, axe clean', async () => {
+  const pctx = await launch(PHONE);
+  const p = await firstPage(pctx);
+  await open(p);
+  const layout = () => p.evaluate(() => {
+    const small = [];
+    for (const e of document.querySelectorAll('button, select, input, .seg label, a')) {
+      const r = e.getBoundingClientRect();
+      if (r.width === 0 || e.closest('[hidden]') || e.closest('details:not([open])') || (e.tagName === 'INPUT' && e.type === 'radio')) continue;
+      if (r.width < 24 || r.height < 24) small.push(`${e.id || e.className || e.tagName} ${Math.round(r.width)}x${Math.round(r.height)}`);
+    }
+    return { overflow: document.documentElement.scrollWidth - document.documentElement.clientWidth, small };
+  });
+  let l = await layout();
+  assert.ok(l.overflow <= 0, `horizontal overflow ${l.overflow} px`);
+  assert.deepEqual(l.small, [], 'tap targets under 24 px');
+  // The action bar is on screen at the top of the form, and Simulate brings the results into view.
+  const bar = await p.$eval('#actions', (e) => e.getBoundingClientRect().bottom <= window.innerHeight + 1);
+  assert.ok(bar, 'the action bar is reachable without scrolling past the form');
+  assert.equal(await plan(p, () => p.click('#simulate')), 'ok');
+  const top = await p.$eval('#results', (e) => e.getBoundingClientRect().top);
+  assert.ok(Math.abs(top) < 5, `the results are scrolled into view (top at ${top} px)`);
+  l = await layout();
+  assert.ok(l.overflow <= 0, `horizontal overflow with a result: ${l.overflow} px`);
+  await everyPanel(p, 'phone');
+  await pctx.close();
+});
+
+test('no uncaught errors in the pages', () => {
+  assert.deepEqual(pageErrors, []);
+});
