@@ -13,12 +13,14 @@ const AXE = require.resolve('axe-core/axe.min.js');
 const PHONE = { width: 390, height: 844 };
 
 let ctx, page;
+const others = []; // contexts a test opens: closed after all, also when it fails
 before(async () => {
   ctx = await launch();
   page = await firstPage(ctx);
   await open(page);
 });
 after(async () => {
+  for (const c of others) await c.close();
   await ctx?.close();
   removeProfiles();
 });
@@ -47,7 +49,6 @@ async function everyPanel(p, where) {
 test('axe-core: no serious or critical violation on any panel (laptop)', async () => {
   await everyPanel(page, 'laptop');
   // An error shown next to its field, and the banner, too.
-  await page.fill('#uMin', '');
   await page.click('label[for="tm-des"]');
   await page.fill('#uMin', '8');
   assert.equal(await plan(page), 'problem');
@@ -107,6 +108,7 @@ test('Defaults can be undone', async () => {
 
 test('phone (390 x 844): no horizontal overflow, tap targets of 24 px, results brought into view, axe clean', async () => {
   const pctx = await launch(PHONE);
+  others.push(pctx);
   const p = await firstPage(pctx);
   await open(p);
   const layout = () => p.evaluate(() => {
@@ -130,7 +132,6 @@ test('phone (390 x 844): no horizontal overflow, tap targets of 24 px, results b
   l = await layout();
   assert.ok(l.overflow <= 0, `horizontal overflow with a result: ${l.overflow} px`);
   await everyPanel(p, 'phone');
-  await pctx.close();
 });
 
 test('no uncaught errors in the pages', () => {

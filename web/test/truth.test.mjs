@@ -234,11 +234,19 @@ test('a failed request keeps the last good result, dimmed and stale; a long erro
   assert.ok(await page.$eval('#panel-plan', (e) => e.classList.contains('failed')));
   assert.ok(await page.isVisible('#stale'));
   assert.match(await page.textContent('#stale'), /last request failed/);
-  const opacity = await page.$eval('#summary', (e) => Number(getComputedStyle(e).opacity));
-  assert.ok(opacity < 0.6, `dimmed: opacity ${opacity}`);
+  // Dimmed: the curves faded, the cards and tables greyed, the text still readable (the axe check).
+  const dim = await page.evaluate(() => ({
+    canvas: Number(getComputedStyle(document.querySelector('#plots canvas')).opacity),
+    filter: getComputedStyle(document.getElementById('summary')).filter,
+    outline: getComputedStyle(document.getElementById('summary')).outlineStyle,
+  }));
+  assert.ok(dim.canvas < 0.6, `curves faded: opacity ${dim.canvas}`);
+  assert.match(dim.filter, /grayscale\(1\)/);
+  assert.equal(dim.outline, 'dashed');
   assert.equal(JSON.parse(await page.getAttribute('[data-card="duration"] .card-value', 'data-value')), duration);
-  // The server's message (about 90 characters) under the actuator minimum: as wide as the form, 3 lines at most.
-  const box = await page.$eval('#actMin-err', (e) => ({ w: e.getBoundingClientRect().width, h: e.getBoundingClientRect().height, lh: parseFloat(getComputedStyle(e).lineHeight), text: e.textContent }));
+  // The server's message (about 90 characters, at the margin the defaults' 23 N no longer fits): as
+  // wide as the form, 3 lines at most.
+  const box = await page.$eval('#margin-err', (e) => ({ w: e.getBoundingClientRect().width, h: e.getBoundingClientRect().height, lh: parseFloat(getComputedStyle(e).lineHeight), text: e.textContent }));
   assert.ok(box.text.length > 40, box.text);
   assert.ok(box.w > 250 && box.h <= 3.2 * box.lh, `error box ${box.w} x ${box.h} px for "${box.text}"`);
   await page.fill('#actMin', '-40');
@@ -291,15 +299,18 @@ test('numbers on screen are formatted: no long digit strings, no round-off shown
     const bad = await page.evaluate((id) => {
       const root = document.getElementById(`panel-${id}`);
       const out = [];
+      // More than 6 significant digits (0.003639 has 4), or an exponent of round-off (e-10 and below).
+      const long = (t) => /e-(1\d|[2-9]\d)\b/.test(t)
+        || (t.match(/\d+(?:\.\d+)?/g) ?? []).some((x) => x.replace('.', '').replace(/^0+/, '').length > 6);
       const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
       for (let n = walker.nextNode(); n; n = walker.nextNode()) {
         if (n.parentElement.closest('pre, [hidden]')) continue;
         const t = n.textContent;
-        if (/\d\.\d{6,}|\d{8,}|e-(1\d|[2-9]\d)\b/.test(t)) out.push(t.trim());
+        if (long(t)) out.push(t.trim());
       }
       // The axis tick labels are drawn on canvas: uPlot keeps their text in the axis splits' values.
       for (const u of (id === 'plan' ? window.heave.plots : window.heave.groups[id]).charts) {
-        for (const ax of u.axes) for (const v of ax._values ?? []) if (/\d\.\d{6,}|e-(1\d|[2-9]\d)\b/.test(String(v))) out.push(`axis ${v}`);
+        for (const ax of u.axes) for (const v of ax._values ?? []) if (long(String(v))) out.push(`axis ${v}`);
       }
       return out;
     }, action);

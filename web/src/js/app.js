@@ -22,7 +22,15 @@ import { wireMissions } from './missions.js';
 form.addEventListener('input', onEdit);
 // A focused input is never left under the sticky action bar (scroll-padding is not honoured by every
 // focus scroll): the form, or the page on a phone, scrolls it clear.
+// A click's focus is left alone: what was clicked is in view, and scrolling under the pointer between
+// the press and the release would lose the click (a checkbox would not toggle).
+let pressed = false;
+form.addEventListener('pointerdown', () => {
+  pressed = true;
+  setTimeout(() => { pressed = false; }, 0);
+}, true);
 form.addEventListener('focusin', (e) => {
+  if (pressed) return;
   const bar = $('actions');
   if (e.target === bar || bar.contains(e.target) || getComputedStyle(bar).position !== 'sticky') return;
   const r = e.target.getBoundingClientRect(), b = bar.getBoundingClientRect();

@@ -196,6 +196,9 @@ export function placeHandles(res) {
     });
     u.over.append(layer);
   }
+  // A plot with handles is a group of controls, not a picture (an img's children are presentational:
+  // axe's nested-interactive rule); its label still describes the plot.
+  u.root.parentElement?.setAttribute('role', 'group');
   const buttons = layer.children;
   r.legs.forEach((leg, i) => {
     const k = schedule ? 2 * i : i;

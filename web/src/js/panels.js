@@ -268,8 +268,12 @@ export async function post(id, req, extra, focus) {
     activate(id);
     panel.render(res);
     showUnsent(id, res.unsent);
-    // One column (tablet, phone): the results sit below the form; an action brings them into view.
-    if (focus && window.matchMedia('(max-width: 1100px)').matches) $('results').scrollIntoView({ block: 'start' });
+    // One column (tablet, phone): the results sit below the form; an action brings them into view,
+    // after the busy note has gone (its removal would move what is shown: scroll anchoring).
+    if (focus && window.matchMedia('(max-width: 1100px)').matches) {
+      setBusy(false);
+      $('results').scrollIntoView({ block: 'start' });
+    }
     updateStale();
     // Measured for docs/web.md: the API's answer and the page's render of it.
     app.timing[id] = { requestMs: t1 - t0, renderMs: performance.now() - t1 };
