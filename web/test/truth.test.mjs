@@ -3,7 +3,8 @@
 // page's own table of fields), typed numbers are read as typed or refused at the field.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { pageErrors, launch, removeProfiles, firstPage, plan, open, setInputs } from './lib.mjs';
+import { pageErrors, launch, removeProfiles, firstPage, plan, open, setInputs, sig4 } from './lib.mjs';
+import { REQUEST_FIELDS } from '../src/js/fields.js';
 
 let ctx, page;
 before(async () => {
@@ -317,6 +318,139 @@ test('numbers on screen are formatted: no long digit strings, no round-off shown
     assert.deepEqual(bad, [], `${action}: numbers printed unformatted`);
   }
   await setInputs(page, { legs: [[5, 0]] });
+});
+
+// The depth plot's y values at the API's own sample times, and its axis labels.
+const depthPlot = (group) => page.evaluate((g) => {
+  const u = (g === 'plan' ? window.heave.plots : window.heave.groups[g]).charts[0];
+  return { x: u.data[0], y: u.data[1], ylabel: u.axes[1].label, xlabel: u.axes[0].label, xticks: u.axes[0]._values };
+}, group);
+
+test('units: in feet and mm:ss the plots and the simulation panels show them; the API stays SI', async () => {
+  await page.click('#tab-plan');
+  await setInputs(page, { legs: [[10, 0]], fields: { z0: 0, maxSpeed: '', arriveBy: '' } });
+  assert.equal(await plan(page), 'ok');
+  const metres = await depthPlot('plan');
+  assert.match(metres.ylabel, /\(m\)/);
+  assert.match(metres.xlabel, /\(s\)/);
+  await page.selectOption('#depthUnit', 'ft');
+  await page.selectOption('#timeUnit', 'mmss');
+  assert.equal(await plan(page), 'ok');
+  const res = await page.evaluate(() => window.heave.app.results.plan);
+  assert.ok(Math.abs((res.request.target_depth_m ?? res.request.legs?.[0]?.target_depth_m) - 10) < 1e-8, 'the request is in metres');
+  const feet = await depthPlot('plan');
+  assert.match(feet.ylabel, /\(ft\)/);
+  assert.match(feet.xlabel, /mm:ss/);
+  assert.ok(feet.xticks.length > 1 && feet.xticks.every((t) => /^-?\d+:\d\d(\.\d+)?$/.test(t)), `mm:ss ticks: ${feet.xticks}`);
+  // Every sample of the API at its time, in feet (x stays seconds).
+  const smp = res.response.samples;
+  let checked = 0;
+  for (let i = 0; i < smp.count; i++) {
+    const j = feet.x.indexOf(smp.time_s[i]);
+    if (j < 0) continue;
+    assert.ok(Math.abs(feet.y[j] - smp.depth_m[i] / 0.3048) <= 1e-9 * Math.max(1, Math.abs(feet.y[j])), `depth at ${smp.time_s[i]} s`);
+    checked += 1;
+  }
+  assert.ok(checked > smp.count / 2, `${checked} of ${smp.count} samples checked`);
+  assert.equal(await page.textContent('#plots figure[data-key="depth"] figcaption .unit'), 'ft');
+  assert.equal(await page.textContent('#plots figure[data-key="velocity"] figcaption .unit'), 'ft/s');
+  assert.equal(await page.textContent('#plots figure[data-key="thrust"] figcaption .unit'), 'N');
+  // The depth handle sits at the target, 32.81 ft.
+  const at = await page.evaluate(() => {
+    const u = window.heave.plots.charts[0];
+    const h = document.querySelector('.handle-depth[data-leg="0"]');
+    return { top: parseFloat(h.style.top), want: u.valToPos(10 / 0.3048, 'y') };
+  });
+  assert.ok(Math.abs(at.top - at.want) < 0.5, `handle at ${at.top} px, the target at ${at.want} px`);
+  // Simulate: the depth plot in feet, the error in inches, the cards and the metrics in the units.
+  assert.equal(await act('simulate'), 'ok');
+  const sim = await page.evaluate(() => window.heave.app.results.simulate.response);
+  const sd = await depthPlot('simulate');
+  assert.match(sd.ylabel, /\(ft\)/);
+  const k = sd.x.indexOf(sim.series.time_s[Math.floor(sim.series.count / 2)]);
+  assert.ok(k >= 0 && Math.abs(sd.y[k] - sim.series.depth_m[Math.floor(sim.series.count / 2)] / 0.3048) < 1e-9);
+  assert.equal(await page.textContent('#simulate-plots figure[data-key="error"] figcaption .unit'), 'in');
+  const arrival = await page.textContent('#simulate-summary [data-card="arrival"] .card-value');
+  const t = sim.metrics.arrival_time_s;
+  assert.equal(arrival, `${Math.floor(t / 60)}:${(t % 60).toFixed(1).padStart(4, '0')}`);
+  assert.equal(JSON.parse(await page.getAttribute('#simulate-summary [data-card="max-error"] .card-value', 'data-value')), sim.metrics.max_error_m, 'data-value stays SI');
+  assert.equal(await page.textContent('#simulate-summary [data-card="max-error"] .card-value'), `${sig4(sim.metrics.max_error_m / 0.0254)} in`);
+  assert.match(await page.textContent('#simulate-metrics tr[data-row="max_error_m"] th'), /\bin\b/);
+  assert.equal(await page.textContent('#simulate-metrics tr[data-row="max_error_m"] td'), sig4(sim.metrics.max_error_m / 0.0254));
+  await page.selectOption('#depthUnit', 'm');
+  await page.selectOption('#timeUnit', 's');
+  assert.equal(await plan(page, () => page.click('#tab-plan').then(() => page.click('#plan'))), 'ok');
+  assert.match((await depthPlot('plan')).ylabel, /\(m\)/);
+});
+
+// One wrong input in every field the form has, in every form of the vehicle, the thrust and each
+// choice (a select) that enables other inputs: each is refused at its own field with a reason, and
+// nothing is sent.
+test('every field refuses a wrong input at the field, with its reason, and nothing is sent', async () => {
+  await page.click('#tab-plan');
+  await setInputs(page, { legs: [[10, 0], [20, 0]] });
+  assert.equal(await plan(page), 'ok');
+  const sent = [];
+  const onRequest = (r) => { if (r.url().includes('/api/v1/')) sent.push(r.url()); };
+  page.on('request', onRequest);
+  const tested = new Set(), missed = [];
+  const shownInputs = () => page.evaluate(() => {
+    for (const d of document.querySelectorAll('#mission details')) d.open = true;
+    return [...document.querySelectorAll('#mission input[type="text"][data-pointer]')]
+      .filter((e) => !e.disabled && !e.closest('[hidden]') && e.getClientRects().length > 0).map((e) => e.id);
+  });
+  const tryAll = async () => {
+    for (const id of await shownInputs()) {
+      if (tested.has(id)) continue;
+      tested.add(id);
+      const old = await page.inputValue(`#${id}`);
+      await page.fill(`#${id}`, 'abc');
+      // The action that reads it (the table of fields says which; the refusal is read from the DOM).
+      const actions = REQUEST_FIELDS.find((f) => f.key === id)?.actions ?? ['plan'];
+      const action = actions.includes('plan') ? 'plan' : actions[0];
+      const outcome = await plan(page, () => (action === 'plan' ? page.press(`#${id}`, 'Enter') : page.click(`#${action}`)));
+      const r = await page.evaluate((i) => ({
+        invalid: document.getElementById(i).getAttribute('aria-invalid'),
+        err: document.getElementById(`${i}-err`)?.textContent ?? '',
+      }), id);
+      if (outcome !== 'problem' || r.invalid !== 'true' || !/not a (number|time|whole number)/.test(r.err)) missed.push(`${id} (${action}): ${outcome}, aria-invalid ${r.invalid}, "${r.err}"`);
+      await page.fill(`#${id}`, old);
+    }
+  };
+  await tryAll();
+  for (const mode of ['vm-coef', 'vm-phys', 'tm-des']) {
+    await page.click(`label[for="${mode}"]`);
+    await tryAll();
+  }
+  await page.click('label[for="vm-preset"]');
+  await page.click('label[for="tm-act"]');
+  // Every option of every choice, for the inputs it enables.
+  const selects = await page.evaluate(() => [...document.querySelectorAll('#mission select[data-pointer]')]
+    .filter((e) => !e.disabled).map((e) => ({ id: e.id, value: e.value, options: [...e.options].map((o) => o.value) })));
+  for (const sel of selects) {
+    for (const v of sel.options) {
+      if (await page.isDisabled(`#${sel.id}`)) break;
+      await page.selectOption(`#${sel.id}`, v);
+      await tryAll();
+    }
+    await page.selectOption(`#${sel.id}`, sel.value);
+  }
+  page.off('request', onRequest);
+  assert.deepEqual(missed, [], 'inputs not refused at their field');
+  assert.deepEqual(sent, [], 'a request was sent with a wrong input');
+  assert.ok(tested.size >= 50, `${tested.size} fields tried: ${[...tested].join(' ')}`);
+  // The inputs that are not request fields: the yo-yo generator's and the mission start.
+  await page.fill('#yoyoCycles', '2.5');
+  await page.click('#yoyo-fill');
+  assert.equal(await page.getAttribute('#yoyoCycles', 'aria-invalid'), 'true');
+  assert.match(await page.textContent('#yoyoCycles-err'), /whole number/);
+  await page.fill('#yoyoCycles', '3');
+  await page.fill('#missionStart', '25:00');
+  await page.press('#missionStart', 'Tab');
+  assert.match(await page.textContent('#missionStart-err'), /HH:MM/);
+  await page.fill('#missionStart', '');
+  await page.press('#missionStart', 'Tab');
+  assert.equal(await plan(page), 'ok');
 });
 
 test('no uncaught errors in the page', () => {

@@ -241,13 +241,16 @@ function handle(kind, i) {
   return b;
 }
 
+// The depth plot's y in metres: its values are in the display unit of the plan shown (plotunits.js).
+const plotToSI = () => DEPTH_UNITS[unitsOf(shown?.state).depth].toSI;
+
 function positionHandles(u, own) {
   if (!own?.isConnected) return;
   // The plot area's size from uPlot's own numbers (reading the layout would force one).
   const w = u.bbox.width / uPlot.pxRatio, h = u.bbox.height / uPlot.pxRatio;
   const d = editor.drag;
   for (const b of own.children) {
-    let x = u.valToPos(Number(b.dataset.t), 'x'), y = u.valToPos(Number(b.dataset.z), 'y');
+    let x = u.valToPos(Number(b.dataset.t), 'x'), y = u.valToPos(Number(b.dataset.z) / plotToSI(), 'y');
     // The handle being dragged stays under the pointer while the plans catch up.
     if (d && d.at && Number(b.dataset.leg) === d.leg && b.dataset.kind === d.kind) {
       if (d.kind === 'depth') y = d.at;
@@ -379,7 +382,7 @@ function dragTo(ev) {
   const h = layer?.querySelector(`.handle[data-leg="${i}"][data-kind="${kind}"]`);
   if (kind === 'depth') {
     const y = Math.max(0, Math.min(box.height, ev.clientY - box.top));
-    const z = roundTo(u.posToVal(y, 'y'), units);
+    const z = roundTo(u.posToVal(y, 'y') * plotToSI(), units);
     const text = depthText(z, units.depth);
     if (text === legs[i].depth) return;
     if (h) h.style.top = `${y}px`;
@@ -408,7 +411,7 @@ function insertAt(u, e) {
   const box = u.over.getBoundingClientRect();
   const t = u.posToVal(e.clientX - box.left, 'x');
   const units = unitsOf(app.state);
-  const z = roundTo(u.posToVal(e.clientY - box.top, 'y'), units);
+  const z = roundTo(u.posToVal(e.clientY - box.top, 'y') * plotToSI(), units);
   // After the last leg that has started by t.
   let after = -1;
   r.legs.forEach((leg, i) => { if (leg.start <= t) after = i; });

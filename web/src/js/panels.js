@@ -17,6 +17,8 @@ import { $, form, banner, app, done } from './page.js';
 import { fmt } from './format.js';
 import { readForm, persist, writeForm } from './form.js';
 import { renderAdvice, applyChanges } from './advice.js';
+import { inDisplayUnits } from './plotunits.js';
+import { unitsOf } from './units.js';
 
 // Two rows of plots fit above the fold of a 1366x768 laptop next to the cards. Every group shares
 const plotHeight = () => Math.round(Math.max(150, Math.min(250, (window.innerHeight - 320) / 2)));
@@ -92,11 +94,11 @@ function renderSimulatePanel(res) {
     origin.textContent = `Replay of Monte-Carlo run #${res.replay.index} (the worst by ${res.replay.by}): its own request, `
       + 'not the form\'s; its metrics equal that run\'s.';
   }
-  renderSimulationSummary($('simulate-summary'), r);
+  renderSimulationSummary($('simulate-summary'), r, unitsOf(res.state));
   renderEnvelopeNote($('simulate-summary'), r.envelope);
-  renderPlots('simulate', withEnvelope(trackingCharts(r), r.envelope), 'No series was requested (series points = 0): nothing to plot.');
+  renderPlots('simulate', inDisplayUnits(withEnvelope(trackingCharts(r), r.envelope), unitsOf(res.state)), 'No series was requested (series points = 0): nothing to plot.');
   $('simulate-guarantee-section').hidden = false;
-  renderGuarantee($('simulate-guarantee'), r.sliding_mode);
+  renderGuarantee($('simulate-guarantee'), r.sliding_mode, unitsOf(res.state));
   renderAdvice($('simulate-advice'), r.sliding_mode, {
     disabled: res.replay ? 'A replayed run: its request is not the form\'s' : '',
     onApply: (changes) => {
@@ -108,27 +110,27 @@ function renderSimulatePanel(res) {
       run('simulate');
     },
   });
-  renderSimulationMetrics($('simulate-metrics'), r);
+  renderSimulationMetrics($('simulate-metrics'), r, unitsOf(res.state));
   $('simulate-request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
 }
 
 function renderComparePanel(res) {
   const r = res.response;
   $('compare-endpoint').textContent = `POST ${res.endpoint}`;
-  renderCompareSummary($('compare-summary'), r);
-  renderCompareTable($('compare-table'), r);
-  renderPlots('compare', comparisonCharts(r), 'No series was requested (series points = 0): nothing to plot.');
+  renderCompareSummary($('compare-summary'), r, unitsOf(res.state));
+  renderCompareTable($('compare-table'), r, unitsOf(res.state));
+  renderPlots('compare', inDisplayUnits(comparisonCharts(r), unitsOf(res.state)), 'No series was requested (series points = 0): nothing to plot.');
   $('compare-request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
 }
 
 function renderMonteCarloPanel(res) {
   const r = res.response;
   $('montecarlo-endpoint').textContent = `POST ${res.endpoint}`;
-  renderMonteCarloSummary($('montecarlo-summary'), r);
+  renderMonteCarloSummary($('montecarlo-summary'), r, unitsOf(res.state));
   renderEnvelopeNote($('montecarlo-summary'), r.envelope);
-  renderPlots('montecarlo', withEnvelope(monteCarloCharts(r), r.envelope), 'No bands were requested (band points = 0): nothing to plot.');
-  renderMonteCarloTable($('montecarlo-table'), r);
-  renderWorst($('montecarlo-worst'), r, nominalVehicle(res.state, app.vehicles));
+  renderPlots('montecarlo', inDisplayUnits(withEnvelope(monteCarloCharts(r), r.envelope), unitsOf(res.state)), 'No bands were requested (band points = 0): nothing to plot.');
+  renderMonteCarloTable($('montecarlo-table'), r, unitsOf(res.state));
+  renderWorst($('montecarlo-worst'), r, nominalVehicle(res.state, app.vehicles), unitsOf(res.state));
   $('replay-worst').disabled = !r.worst?.replay;
   $('montecarlo-request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
 }
@@ -144,7 +146,8 @@ function renderPlanPanel(res) {
   if (r.start.depth_m < 0) above.unshift(`the start (${fmt(r.start.depth_m)} m)`);
   $('plan-warnings').hidden = above.length === 0;
   $('plan-warnings').textContent = above.length ? `Above the surface (depth < 0): ${above.join(', ')}.` : '';
-  const specs = withEnvelope(withVariant(trajectoryCharts(r, { actuator: actuatorLimits(res.state) })), res.response.envelope);
+  // Built in SI, shown in the display units (plotunits.js).
+  const specs = inDisplayUnits(withEnvelope(withVariant(trajectoryCharts(r, { actuator: actuatorLimits(res.state) })), res.response.envelope), unitsOf(res.state));
   showVariantNote(res);
   if (specs.length > 0) {
     // The same plots with new data while the profile is edited (cheap); otherwise new plots.

@@ -19,6 +19,7 @@
 import uPlot from '../vendor/uplot.js';
 import { fmt, fmtNear } from './format.js';
 import { exactSamples } from './exact.js';
+import { mmss } from './units.js';
 
 export const COLORS = {
   depth: '#1b5fb4', velocity: '#1d7f3f', acceleration: '#8a3ab9', thrust: '#c2410c',
@@ -105,6 +106,7 @@ export function createPlotGroup(container, { syncKey = 'heave-time', height: hei
     const same = charts.length === specs.length && specs.every((sp, i) => {
       const old = holders.get(charts[i])?.spec;
       return old && old.key === sp.key && old.series.length === sp.series.length && old.unit === sp.unit && old.invert === sp.invert
+        && old.timeUnit === sp.timeUnit
         && Boolean(old.strips?.length) === Boolean(sp.strips?.length);
     });
     if (!same) return render(specs);
@@ -164,14 +166,19 @@ function options(holder, width, height, linkX, fig, syncKey) {
       },
     },
     axes: [
-      { ...axis, label: 'time t (s)', size: 34 },
+      // (x stays seconds; in mm:ss, plotunits.js, the ticks and the cursor read it so)
+      spec.timeUnit === 'mmss'
+        ? { ...axis, label: 'time t (mm:ss)', size: 34, values: (u, splits) => splits.map((v) => mmss(v, splitDecimals(splits))) }
+        : { ...axis, label: 'time t (s)', size: 34 },
       { ...axis, label: `${spec.symbol || spec.title} (${spec.unit})`, size: 58, values: (u, splits) => {
         const scale = Math.max(...splits.map(Math.abs));
         return splits.map((v) => fmtNear(v, scale, 4));
       } },
     ],
     series: [
-      { label: 't (s)', value: (u, v) => (v == null ? '—' : fmt(v, 5)) },
+      spec.timeUnit === 'mmss'
+        ? { label: 't (mm:ss)', value: (u, v) => (v == null ? '—' : mmss(v, 1)) }
+        : { label: 't (s)', value: (u, v) => (v == null ? '—' : fmt(v, 5)) },
       ...spec.series.map((s) => ({
         label: s.label, stroke: s.color, width: s.width ?? 1.75, dash: s.dash, points: { show: false }, spanGaps: s.spanGaps ?? false,
         value: (u, v) => (v == null ? '—' : `${fmtNear(v, Math.max(Math.abs(u.scales.y.min ?? 0), Math.abs(u.scales.y.max ?? 0)), 4)} ${spec.unit}`),
@@ -202,6 +209,11 @@ function options(holder, width, height, linkX, fig, syncKey) {
 }
 
 const px = (v) => v * uPlot.pxRatio;
+// Decimals of the seconds in mm:ss ticks: as many as the tick spacing needs (0.5 s apart: one).
+function splitDecimals(splits) {
+  const step = splits.length > 1 ? Math.abs(splits[1] - splits[0]) : 1;
+  return step >= 1 ? 0 : step >= 0.1 ? 1 : 2;
+}
 
 function clipToPlot(u, fn) {
   const { ctx, bbox } = u;

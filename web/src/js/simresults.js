@@ -1,12 +1,27 @@
 // The simulation answers (/simulate, /compare, /montecarlo) -> summary cards and tables. Displays
-// round (lengths of errors in mm); every cell and card keeps the API's full value, in the API's unit,
-// in data-value.
+// round, in the page's display units `u` (unitsOf(state)): lengths of errors in mm (in inches when
+// depths are in feet), speeds in m/s (ft/s), times in s (mm:ss); every cell and card keeps the API's
+// full value, in the API's SI unit, in data-value.
 import { el, card } from './results.js';
 import { fmt, withUnit } from './format.js';
 import { COMPARE_RUNS } from './plots.js';
+import { DEFAULT_UNITS, FOOT_M, mmss } from './units.js';
 
 const MM = 1000;
+const INCH_M = 0.0254;
 const mm = (m, sig = 4) => withUnit(m * MM, 'mm', sig);
+
+// A quantity of `unit` (the API's SI value times `f` is in it) as shown in the units `u`: its unit's
+// label and the text of an SI value.
+function shown(unit, f, u = DEFAULT_UNITS) {
+  if (unit === 'mm' && u.depth === 'ft') return { unit: 'in', text: (v) => fmt(v / INCH_M) };
+  if (unit === 'm/s' && u.depth === 'ft') return { unit: 'ft/s', text: (v) => fmt(v / FOOT_M) };
+  if (unit === 's' && u.time === 'mmss') return { unit: 'mm:ss', text: (v) => mmss(v, 1) };
+  return { unit, text: (v) => fmt(v * f) };
+}
+// An error length and a time with their units, as shown in `u`.
+const errText = (m, u, sig = 4) => (u.depth === 'ft' ? withUnit(m / INCH_M, 'in', sig) : mm(m, sig));
+const timeWithUnit = (t, u) => (u.time === 'mmss' ? mmss(t, 1) : withUnit(t, 's'));
 
 // The conditions of the sliding-mode guarantee, in the report's order, with what each means.
 export const CONDITIONS = [
@@ -35,15 +50,16 @@ function boundFormula(smc) {
 }
 
 // Cards of one run; `m` metrics, `sm` the sliding-mode report (or undefined).
-export function renderSimulationSummary(container, sim) {
+export function renderSimulationSummary(container, sim, u = DEFAULT_UNITS) {
   const m = sim.metrics, sm = sim.sliding_mode;
+  const mm = (x, sig) => errText(x, u, sig);
   const cards = [
-    card('arrival', 'Arrival', m.arrived ? withUnit(m.arrival_time_s, 's') : 'not arrived', m.arrived ? m.arrival_time_s : null,
-      `${m.arrived ? 'within' : 'never within'} ${fmt((sim.settings?.metrics?.arrival_tolerance_m ?? 0.01) * 100)} cm · reference ${withUnit(m.reference_duration_s, 's')}`),
+    card('arrival', 'Arrival', m.arrived ? timeWithUnit(m.arrival_time_s, u) : 'not arrived', m.arrived ? m.arrival_time_s : null,
+      `${m.arrived ? 'within' : 'never within'} ${u.depth === 'ft' ? errText(sim.settings?.metrics?.arrival_tolerance_m ?? 0.01, u) : `${fmt((sim.settings?.metrics?.arrival_tolerance_m ?? 0.01) * 100)} cm`} · reference ${timeWithUnit(m.reference_duration_s, u)}`),
     card('max-error', 'Worst error |e|', mm(m.max_error_m), m.max_error_m, 'max |z − z_d|'),
     card('rms-error', 'RMS error', mm(m.rms_error_m), m.rms_error_m, `steady state ${mm(m.steady_state_error_m, 3)}`),
     card('overshoot', 'Overshoot', mm(m.overshoot_m), m.overshoot_m, 'past the target'),
-    card('saturated', 'Time saturated', withUnit(m.time_saturated_s, 's'), m.time_saturated_s, 'command clipped'),
+    card('saturated', 'Time saturated', timeWithUnit(m.time_saturated_s, u), m.time_saturated_s, 'command clipped'),
     card('energy', 'Energy ∫u² dt', withUnit(m.thrust_squared_n2_s, 'N²·s'), m.thrust_squared_n2_s, `∫|u| dt ${withUnit(m.thrust_impulse_n_s, 'N·s')}`),
   ];
   if (sm) {
@@ -74,7 +90,7 @@ const row = (key, label, unit, v, text, cls) => el('tr', { 'data-row': key },
   el('td', { 'data-value': JSON.stringify(v), title: String(v), ...(cls ? { class: cls } : {}) }, text ?? fmt(v)));
 
 // The guarantee's report: the numbers and each condition.
-export function renderGuarantee(table, sm) {
+export function renderGuarantee(table, sm, u = DEFAULT_UNITS) {
   if (!sm) {
     table.replaceChildren(el('tbody', {}, el('tr', {}, el('td', { class: 'text muted' }, 'Only the sliding-mode controller has a guarantee.'))));
     return;
@@ -86,7 +102,7 @@ export function renderGuarantee(table, sm) {
     row('guarantee_applies', 'Guarantee applies', '', sm.guarantee_applies, verdict(sm.guarantee_applies, 'holds', 'does not hold')),
     ...CONDITIONS.map(cond),
     row('bound_held', 'Bound held on this run', '', sm.bound_held, verdict(sm.bound_held, 'yes', 'no')),
-    row('error_bound_m', 'Error bound', 'mm', sm.error_bound_m, fmt(sm.error_bound_m * MM)),
+    row('error_bound_m', 'Error bound', shown('mm', MM, u).unit, sm.error_bound_m, shown('mm', MM, u).text(sm.error_bound_m)),
     row('gain_required_n', 'Gain required', 'N', sm.gain_required_n),
     row('gain_max_n', 'Gain used, max', 'N', sm.gain_max_n),
     row('feedforward', 'Feedforward range', 'N', [sm.feedforward_min_n, sm.feedforward_max_n], `${fmt(sm.feedforward_min_n)} … ${fmt(sm.feedforward_max_n)}`),
@@ -111,15 +127,16 @@ const METRICS = [
   ['max_velocity_estimate_error_m_s', 'Max |v̂ − ż|', 'm/s', 1],
 ];
 
-const valueCell = (v, f, key) => (v === undefined
+// `d`: shown(...) (or a factor: the value times it, in the API's unit's multiple).
+const valueCell = (v, d, key) => (v === undefined
   ? el('td', { 'data-col': key, class: 'muted' }, '—')
-  : el('td', { 'data-col': key, 'data-value': JSON.stringify(v), title: String(v) }, fmt(v * f)));
+  : el('td', { 'data-col': key, 'data-value': JSON.stringify(v), title: String(v) }, typeof d === 'number' ? fmt(v * d) : d.text(v)));
 
-export function renderSimulationMetrics(table, sim) {
+export function renderSimulationMetrics(table, sim, u = DEFAULT_UNITS) {
   const m = sim.metrics, g = sim.grid;
   const rows = METRICS.map(([k, label, unit, f]) => el('tr', { 'data-row': k },
-    el('th', { scope: 'row' }, label, el('span', { class: 'unit' }, ` ${unit}`)),
-    k === 'arrival_time_s' && !m.arrived ? el('td', { class: 'muted' }, 'not arrived') : valueCell(m[k], f)));
+    el('th', { scope: 'row' }, label, el('span', { class: 'unit' }, ` ${shown(unit, f, u).unit}`)),
+    k === 'arrival_time_s' && !m.arrived ? el('td', { class: 'muted' }, 'not arrived') : valueCell(m[k], shown(unit, f, u))));
   const extra = [
     ['disturbance_bound_n', 'Disturbance bound', 'N', sim.disturbance_bound_n],
     ['horizon_s', 'Horizon', 's', g.horizon_s],
@@ -132,12 +149,12 @@ export function renderSimulationMetrics(table, sim) {
 
 // ---- Compare -------------------------------------------------------------------------------------
 
-export function renderCompareSummary(container, cmp) {
+export function renderCompareSummary(container, cmp, u = DEFAULT_UNITS) {
   const d = cmp.durations;
   const cards = [
-    card('time_optimal', 'Time-optimal', withUnit(d.time_optimal_s, 's'), d.time_optimal_s, 'reference duration'),
-    card('quintic', 'Quintic', withUnit(d.quintic_s, 's'), d.quintic_s, d.quintic_longer_percent !== undefined ? `+${fmt(d.quintic_longer_percent, 3)} % longer` : 'no depth change'),
-    card('filtered_step', 'Filtered step', withUnit(d.filtered_step_s, 's'), d.filtered_step_s, d.filtered_step_longer_percent !== undefined ? `+${fmt(d.filtered_step_longer_percent, 3)} % longer` : 'no depth change'),
+    card('time_optimal', 'Time-optimal', timeWithUnit(d.time_optimal_s, u), d.time_optimal_s, 'reference duration'),
+    card('quintic', 'Quintic', timeWithUnit(d.quintic_s, u), d.quintic_s, d.quintic_longer_percent !== undefined ? `+${fmt(d.quintic_longer_percent, 3)} % longer` : 'no depth change'),
+    card('filtered_step', 'Filtered step', timeWithUnit(d.filtered_step_s, u), d.filtered_step_s, d.filtered_step_longer_percent !== undefined ? `+${fmt(d.filtered_step_longer_percent, 3)} % longer` : 'no depth change'),
   ];
   const to = cmp.runs.time_optimal;
   if (to?.sliding_mode) {
@@ -147,11 +164,12 @@ export function renderCompareSummary(container, cmp) {
   container.replaceChildren(...cards);
 }
 
-export function renderCompareTable(table, cmp) {
+export function renderCompareTable(table, cmp, u = DEFAULT_UNITS) {
   const d = cmp.durations;
+  const T = shown('s', 1, u), E = shown('mm', MM, u);
   const cols = [
-    ['Reference', 'text'], ['Duration (s)'], ['Longer (%)'], ['Arrival (s)'], ['Max |e| (mm)'], ['RMS e (mm)'],
-    ['Overshoot (mm)'], ['Satur. (s)'], ['∫u² dt (N²·s)'], ['Guarantee', 'text'], ['Bound held', 'text'],
+    ['Reference', 'text'], [`Duration (${T.unit})`], ['Longer (%)'], [`Arrival (${T.unit})`], [`Max |e| (${E.unit})`], [`RMS e (${E.unit})`],
+    [`Overshoot (${E.unit})`], [`Satur. (${T.unit})`], ['∫u² dt (N²·s)'], ['Guarantee', 'text'], ['Bound held', 'text'],
   ];
   const head = el('thead', {}, el('tr', {}, cols.map(([h, c]) => el('th', { scope: 'col', class: c }, h))));
   const longer = { time_optimal: undefined, quintic: d.quintic_longer_percent, filtered_step: d.filtered_step_longer_percent };
@@ -161,13 +179,13 @@ export function renderCompareTable(table, cmp) {
     const m = run.metrics, sm = run.sliding_mode, ff = run.reference.feedforward_thrust;
     return el('tr', { 'data-run': k },
       el('th', { scope: 'row', class: `text run-${k}`, title: `nominal feedforward thrust ${fmt(ff.min_n)} … ${fmt(ff.max_n)} N` }, name),
-      valueCell(durations[k], 1, 'duration'),
+      valueCell(durations[k], T, 'duration'),
       valueCell(longer[k], 1, 'longer'),
-      m.arrived ? valueCell(m.arrival_time_s, 1, 'arrival') : el('td', { 'data-col': 'arrival', class: 'muted' }, 'not arrived'),
-      valueCell(m.max_error_m, MM, 'max_error'),
-      valueCell(m.rms_error_m, MM, 'rms_error'),
-      valueCell(m.overshoot_m, MM, 'overshoot'),
-      valueCell(m.time_saturated_s, 1, 'saturated'),
+      m.arrived ? valueCell(m.arrival_time_s, T, 'arrival') : el('td', { 'data-col': 'arrival', class: 'muted' }, 'not arrived'),
+      valueCell(m.max_error_m, E, 'max_error'),
+      valueCell(m.rms_error_m, E, 'rms_error'),
+      valueCell(m.overshoot_m, E, 'overshoot'),
+      valueCell(m.time_saturated_s, T, 'saturated'),
       valueCell(m.thrust_squared_n2_s, 1, 'squared'),
       sm ? el('td', { class: 'text', 'data-col': 'guarantee', 'data-value': JSON.stringify(sm.guarantee_applies), title: sm.guarantee_applies ? '' : `failed: ${failedConditions(sm).join(', ')}` },
         verdict(sm.guarantee_applies, 'holds', 'does not hold')) : el('td', { class: 'text muted' }, '—'),
@@ -192,8 +210,9 @@ const SUMMARY = [
   ['max_velocity_estimate_error_m_s', 'Max |v̂ − ż|', 'm/s', 1],
 ];
 
-export function renderMonteCarloSummary(container, mc) {
+export function renderMonteCarloSummary(container, mc, u = DEFAULT_UNITS) {
   const n = mc.runs;
+  const mm = (x, sig) => errText(x, u, sig);
   const frac = (k) => `${mc[k]} of ${n}`;
   const cards = [
     card('runs', 'Runs', String(n), n, `seed ${mc.settings?.monte_carlo?.seed} · ${mc.settings?.monte_carlo?.sampling}`),
@@ -211,20 +230,20 @@ export function renderMonteCarloSummary(container, mc) {
   container.replaceChildren(...cards);
 }
 
-export function renderMonteCarloTable(table, mc) {
+export function renderMonteCarloTable(table, mc, u = DEFAULT_UNITS) {
   const head = el('thead', {}, el('tr', {}, ['Metric', 'min', 'mean', 'P50', 'P95', 'max'].map((h, i) => el('th', { scope: 'col', class: i === 0 ? 'text' : undefined }, h))));
   const rows = SUMMARY.filter(([k]) => mc.summary[k]).map(([k, label, unit, f]) => {
     const st = mc.summary[k];
     return el('tr', { 'data-row': k },
-      el('th', { scope: 'row' }, label, el('span', { class: 'unit' }, ` ${unit}`)),
+      el('th', { scope: 'row' }, label, el('span', { class: 'unit' }, ` ${shown(unit, f, u).unit}`)),
       ...['min', 'mean', 'p50', 'p95', 'max'].map((q) => (st[q] === undefined
         ? el('td', { 'data-col': q, class: 'muted', title: 'infinite: a run never arrived' }, '∞')
-        : valueCell(st[q], f, q))));
+        : valueCell(st[q], shown(unit, f, u), q))));
   });
   table.replaceChildren(head, el('tbody', {}, rows));
 }
 
-export function renderWorst(container, mc, nominal) {
+export function renderWorst(container, mc, nominal, u = DEFAULT_UNITS) {
   const w = mc.worst;
   if (!w) {
     container.replaceChildren(el('p', { class: 'note' }, 'No worst run reported.'));
@@ -243,8 +262,8 @@ export function renderWorst(container, mc, nominal) {
     row('net_buoyancy_n', 'Drawn N', 'N', p.net_buoyancy_n, `${fmt(p.net_buoyancy_n, 5)}${dN(p.net_buoyancy_n, nominal?.n)}`),
     row('sine_phase_rad', 'Wave phase', 'rad', w.inputs.sine_phase_rad),
     row('seed', 'Run seed', '', w.inputs.seed, String(w.inputs.seed)),
-    row('max_error_m', 'Max |e|', 'mm', w.metrics.max_error_m, fmt(w.metrics.max_error_m * MM)),
-    row('arrival_time_s', 'Arrival', 's', w.metrics.arrived ? w.metrics.arrival_time_s : null, w.metrics.arrived ? fmt(w.metrics.arrival_time_s) : 'not arrived'),
+    row('max_error_m', 'Max |e|', shown('mm', MM, u).unit, w.metrics.max_error_m, shown('mm', MM, u).text(w.metrics.max_error_m)),
+    row('arrival_time_s', 'Arrival', shown('s', 1, u).unit, w.metrics.arrived ? w.metrics.arrival_time_s : null, w.metrics.arrived ? shown('s', 1, u).text(w.metrics.arrival_time_s) : 'not arrived'),
     ...(sm ? [row('guarantee_applies', 'Guarantee', '', sm.guarantee_applies, sm.guarantee_applies ? '✓ holds' : `✗ failed: ${failedConditions(sm).join(', ')}`, 'wrap')] : []),
   ))));
 }

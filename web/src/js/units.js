@@ -85,7 +85,8 @@ export function mmss(seconds, decimals = 1) {
   total -= h * 3600;
   const m = Math.floor(total / 60);
   const sec = total - m * 60;
-  let ss = sec.toFixed(decimals).replace(/\.?0+$/, '');
+  let ss = sec.toFixed(decimals);
+  if (ss.includes('.')) ss = ss.replace(/\.?0+$/, ''); // (trailing zeros of decimals only: 10 s stays 10)
   if (sec < 10) ss = `0${ss}`;
   return h > 0 ? `${sign}${h}:${String(m).padStart(2, '0')}:${ss}` : `${sign}${m}:${ss}`;
 }
