@@ -397,7 +397,8 @@ test('every field refuses a wrong input at the field, with its reason, and nothi
   const shownInputs = () => page.evaluate(() => {
     for (const d of document.querySelectorAll('#mission details')) d.open = true;
     return [...document.querySelectorAll('#mission input[type="text"][data-pointer]')]
-      .filter((e) => !e.disabled && !e.closest('[hidden]') && e.getClientRects().length > 0).map((e) => e.id);
+      // (Export's set-point rate is refused by Export: missions.test.mjs.)
+      .filter((e) => !e.disabled && !e.closest('[hidden], .mission-io') && e.getClientRects().length > 0).map((e) => e.id);
   });
   const tryAll = async () => {
     for (const id of await shownInputs()) {
