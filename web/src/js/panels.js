@@ -336,7 +336,7 @@ export function updateStale() {
     const res = app.results[id];
     const failed = Boolean(res && app.failed[id]);
     panel.stale.dataset.text ??= panel.stale.textContent;
-    panel.stale.textContent = failed ? 'Not updated: the last request failed (see above); this is the result of earlier inputs' : panel.stale.dataset.text;
+    panel.stale.textContent = failed ? 'Not updated: the last request failed (its errors are marked at the inputs); this is the result of earlier inputs' : panel.stale.dataset.text;
     panel.stale.hidden = !res || (!failed && (res.replay !== undefined || res.hash === hash));
   }
 }
