@@ -16,6 +16,7 @@ add_library(heave_api
   src/mission_text.cpp
   src/mission_writers.cpp
   src/monte_carlo_codec.cpp
+  src/monte_carlo_shards.cpp
   src/moos_reader.cpp
   src/plan_codec.cpp
   src/problem.cpp

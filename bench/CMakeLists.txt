@@ -28,3 +28,9 @@ find_package(fmt REQUIRED)
 add_executable(heave_bench_serialisation bench_serialisation.cpp)
 target_link_libraries(heave_bench_serialisation PRIVATE heave_api fmt::fmt heave_warnings benchmark::benchmark_main)
 target_compile_definitions(heave_bench_serialisation PRIVATE HEAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The section-5 Monte-Carlo through run_monte_carlo() and through the loop it replaced, side by side
+# (docs/performance.md, issue 16).
+add_executable(heave_bench_monte_carlo bench_monte_carlo.cpp)
+target_link_libraries(heave_bench_monte_carlo PRIVATE heave_core heave_warnings benchmark::benchmark)
+target_include_directories(heave_bench_monte_carlo PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

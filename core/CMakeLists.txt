@@ -38,4 +38,8 @@ target_include_directories(heave_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(heave_core PRIVATE $<BUILD_INTERFACE:heave_warnings>)
+# The lanes of the closed loop (src/lanes.hpp) are GCC vectors: no contraction into fused multiply-adds,
+# so that a lane's numbers are a single run's; and no note that 64-byte vectors pass differently on
+# AVX-512 (they never cross a library boundary).
+target_compile_options(heave_core PRIVATE -ffp-contract=off $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 target_compile_features(heave_core PUBLIC cxx_std_20)

@@ -11,5 +11,6 @@ heave_configure_and_build
 "$HEAVE_ROOT/scripts/test_openapi.sh"
 "$HEAVE_ROOT/scripts/test_service.sh"
 "$HEAVE_ROOT/scripts/test_package.sh"
+"$HEAVE_ROOT/scripts/test_montecarlo_shards.sh"
 "$HEAVE_ROOT/scripts/test_style.sh"
 echo "heave: all tests passed"

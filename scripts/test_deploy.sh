@@ -451,8 +451,10 @@ test_manifests() {
     (cd "$checks" && npm ci --no-audit --no-fund --loglevel=error >/dev/null) || fail "npm ci in scripts/deploy failed"
   fi
   node "$checks/validate_k8s.mjs" "$HEAVE_ROOT/docker/k8s" || fail "docker/k8s: the manifests have problems (above)"
+  node "$checks/validate_k8s_montecarlo.mjs" "$HEAVE_ROOT/docker/k8s/montecarlo" ||
+    fail "docker/k8s/montecarlo: the sharded Monte-Carlo's manifests have problems (above)"
   docker-compose -f "$HEAVE_ROOT/docker/compose.yaml" config -q || fail "docker/compose.yaml is not a valid compose file"
-  pass "docker/k8s manifests and docker/compose.yaml valid"
+  pass "docker/k8s manifests (the service and the sharded Monte-Carlo Job) and docker/compose.yaml valid"
   passed=$((passed + 1))
 }
 

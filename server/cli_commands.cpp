@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "heave/api/limits.hpp"
+#include "heave/api/monte_carlo_shards.hpp"
 #include "heave/api/problem.hpp"
 
 namespace heave::cli {
@@ -69,6 +70,38 @@ int run_document_command(const Handler& handler, const std::string& path, bool p
     return kInvalidInput;
   }
   return print_response(handler(body), pretty);
+}
+
+std::optional<std::pair<long long, long long>> parse_shard(const std::string& text) {
+  long long i = -1, k = -1;
+  char slash = 0, extra = 0;
+  std::istringstream in(text);
+  if (!(in >> i >> slash >> k) || slash != '/' || (in >> extra)) return std::nullopt;
+  if (!(i >= 0 && k >= 1 && i < k)) return std::nullopt;
+  return std::pair{i, k};
+}
+
+std::string with_shard(std::string_view body, const std::string& shard) {
+  const auto s = parse_shard(shard);
+  if (!s) return std::string(body);
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(body, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object()) return std::string(body);
+  if (!doc.contains("monte_carlo")) doc["monte_carlo"] = nlohmann::ordered_json::object();
+  if (!doc["monte_carlo"].is_object()) return std::string(body);
+  doc["monte_carlo"]["shard"] = {{"index", s->first}, {"count", s->second}};
+  return doc.dump();
+}
+
+int run_merge_command(const std::vector<std::string>& paths, bool pretty) {
+  std::vector<std::string> parts(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    std::string error;
+    if (!read_all(paths[i], parts[i], error)) {
+      std::cerr << api::Problem::of(400, "unreadable-input", "A partial result could not be read", error).to_json() << '\n';
+      return kIoError;
+    }
+  }
+  return print_response(api::merge_montecarlo(parts), pretty);
 }
 
 }  // namespace heave::cli

@@ -2,6 +2,9 @@
 // The CLI's document commands: read a request from a file or standard input, answer it with the
 // same api handler as HTTP, print the response on stdout or the problem document on stderr.
 #include <functional>
+#include <optional>
+#include <utility>
+#include <vector>
 #include <string>
 #include <string_view>
 
@@ -22,5 +25,13 @@ int run_document_command(const Handler& handler, const std::string& path, bool p
 
 // Prints a fixed response (vehicles, openapi).
 int print_response(const api::Response& r, bool pretty);
+
+// "I/K" with 0 <= I < K: {I, K}.
+std::optional<std::pair<long long, long long>> parse_shard(const std::string& text);
+// The request with "monte_carlo": {"shard": {"index": I, "count": K}} set, or unchanged when `shard` is
+// empty or the body is no JSON object (the handler then says what is wrong with it).
+std::string with_shard(std::string_view body, const std::string& shard);
+// heave montecarlo-merge PART...: reads the files and prints the merged answer.
+int run_merge_command(const std::vector<std::string>& paths, bool pretty);
 
 }  // namespace heave::cli

@@ -104,7 +104,26 @@ int main(int argc, char** argv) {
   document("schedule", "Plan a multi-leg depth schedule (POST /api/v1/schedule)", heave::api::handle_schedule);
   document("simulate", "Simulate a controller flying a reference (POST /api/v1/simulate)", heave::api::handle_simulate);
   document("compare", "Fly the time-optimal plan and the two baselines (POST /api/v1/compare)", heave::api::handle_compare);
-  document("montecarlo", "Monte-Carlo runs over the unknown truth (POST /api/v1/montecarlo)", heave::api::handle_montecarlo);
+  // heave montecarlo FILE [--shard I/K]: the shard's partial result (docs/simulation.md 8.3).
+  std::string shard;
+  CLI::App* mc = app.add_subcommand("montecarlo", "Monte-Carlo runs over the unknown truth (POST /api/v1/montecarlo)");
+  mc->add_option("request", input, "Request document (JSON file, or - for standard input)")->required();
+  mc->add_option("--shard", shard, "Compute shard I of K (0 <= I < K) and print its partial result for montecarlo-merge")
+      ->check(CLI::Validator(
+          [](std::string& s) { return heave::cli::parse_shard(s) ? std::string() : "expected I/K with 0 <= I < K"; },
+          "I/K"));
+  mc->callback([&] {
+    const heave::cli::Handler handler = [&](std::string_view body) {
+      return heave::api::handle_montecarlo(heave::cli::with_shard(body, shard));
+    };
+    std::exit(heave::cli::run_document_command(handler, input, pretty));
+  });
+  std::vector<std::string> parts;
+  CLI::App* merge = app.add_subcommand(
+      "montecarlo-merge", "Merge the partial results of a sharded Monte-Carlo into the campaign's answer");
+  merge->add_option("parts", parts, "The K partial results (files written by montecarlo --shard I/K), any order")
+      ->required();
+  merge->callback([&] { std::exit(heave::cli::run_merge_command(parts, pretty)); });
 
   // Mission files in and out (docs/missions.md): the options are the HTTP query parameters of
   // POST /api/v1/import and /api/v1/export, passed to the same handlers.

@@ -110,6 +110,22 @@ void read_monte_carlo(ObjectReader& root, MonteCarloRequest& req) {
   }
   mc.band_points = read_point_count(*r, "band_points", mc.band_points, kMaxBandPoints,
                                     "the bands include the start and the end");
+  if (std::optional<ObjectReader> s = r->object("shard", Need::Optional)) {
+    // Shard index of count: the runs floor(index runs / count) .. floor((index + 1) runs / count) - 1.
+    const auto count = s->integer("count", Need::Required, 1, kMaxMonteCarloRuns);
+    const auto index = s->integer("index", Need::Required, 0, kMaxMonteCarloRuns - 1);
+    if (count && *count > mc.runs) {
+      s->error("count", "a campaign of " + std::to_string(mc.runs) + " runs has at most " + std::to_string(mc.runs) +
+                            " shards; " + std::to_string(*count) + " given");
+    } else if (count && index && *index >= *count) {
+      s->error("index", "the shards of " + std::to_string(*count) + " are 0 to " + std::to_string(*count - 1) + "; " +
+                            std::to_string(*index) + " given");
+    } else if (count && index) {
+      mc.shard = {*index, *count};
+    }
+    req.sharded = true;
+    s->no_other_fields();
+  }
   if (static_cast<double>(mc.runs) * static_cast<double>(mc.band_points) > static_cast<double>(kMaxBandSamples)) {
     r->error("band_points", "runs x band_points = " + std::to_string(mc.runs) + " x " + std::to_string(mc.band_points) +
                                 " = " + std::to_string(mc.runs * mc.band_points) + " band samples; the limit is " +
@@ -120,9 +136,11 @@ void read_monte_carlo(ObjectReader& root, MonteCarloRequest& req) {
 }
 
 std::optional<FieldError> check_monte_carlo(const MonteCarloRequest& req, const Reference& ref) {
-  if (weighted_steps(req.config.base, ref) * static_cast<double>(req.config.runs) >
-      static_cast<double>(kMaxMonteCarloPlantSteps)) {
-    return cost_error(req.simulation, ref, req.config.runs, kMaxMonteCarloPlantSteps);
+  // A shard costs its own runs.
+  const MonteCarloShard& shard = req.config.shard;
+  const std::int64_t runs = shard.end_run(req.config.runs) - shard.first_run(req.config.runs);
+  if (weighted_steps(req.config.base, ref) * static_cast<double>(runs) > static_cast<double>(kMaxMonteCarloPlantSteps)) {
+    return cost_error(req.simulation, ref, runs, kMaxMonteCarloPlantSteps);
   }
   if (const ConfigCheck k = validate(ref, req.config); !k.ok()) return config_error(k.field, k.code, req.simulation, ref);
   return std::nullopt;

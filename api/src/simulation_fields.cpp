@@ -64,6 +64,7 @@ constexpr std::array kPointers{
     Mapping{"runs", "/monte_carlo/runs"},
     Mapping{"threads", "/monte_carlo"},
     Mapping{"lanes", "/monte_carlo"},
+    Mapping{"shard", "/monte_carlo/shard"},
     Mapping{"sampling", "/monte_carlo/sampling"},
     Mapping{"worst_by", "/monte_carlo/worst_by"},
     Mapping{"spread", "/monte_carlo/spread"},

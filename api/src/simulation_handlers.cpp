@@ -7,6 +7,7 @@
 #include "heave/api/guarantee_advice.hpp"
 #include "heave/api/handlers.hpp"
 #include "heave/api/monte_carlo_codec.hpp"
+#include "heave/api/monte_carlo_shards.hpp"
 #include "heave/api/simulation_codec.hpp"
 
 namespace heave::api {
@@ -118,6 +119,7 @@ Response handle_montecarlo(std::string_view body) {
   const MonteCarloResult r = run_monte_carlo(ref, req.config);
   if (!r.ok()) return invalid(config_error(r.field, r.code, sim, ref));
   if (!finite(r)) return invalid(diverged_error(sim));
+  if (req.sharded) return {200, "application/json", monte_carlo_partial(req, Json::parse(body), r)};
   return {200, "application/json", monte_carlo_response(req, ref, r)};
 }
 

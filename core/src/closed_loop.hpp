@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "disturbance_lanes.hpp"
@@ -214,43 +215,38 @@ class Loop {
     const Lanes<W> inv_a = inv_a_, b = b_, nb = n_;
     if (constant_force_) {
       // Ideal thruster and a constant disturbance: the force is constant over the hold.
-      Lanes<W> f;
-      HEAVE_LANES(W) f[l] = c[l] + d[l];
+      const Lanes<W> f = c + d;
       for (std::int64_t j = 1; j <= n; ++j) {
-        HEAVE_LANES(W) rk4_step(z[l], v[l], h, f[l], f[l], f[l], inv_a[l], b[l], nb[l]);
+        rk4_step(z, v, h, f, f, f, inv_a, b, nb);
         const double te = end_of(j);
         ref_now_ = observe(te, h, z, reference_at(j, te));
       }
-      for (int l = 0; l < W; ++l) metrics_.thrust(l, (tb - ta) * std::abs(c[l]), (tb - ta) * c[l] * c[l]);
+      metrics_.thrust((tb - ta) * magnitude<W>(c), (tb - ta) * c * c);
       thrust_ = c;
     } else {
       // A thruster without lag or rate limit jumps to the new command at the start of the hold.
-      Lanes<W> thrust, tm, t1, dm, d1, impulse{}, squared{};
       const bool ideal = thruster_.ideal();
-      for (int l = 0; l < W; ++l) thrust[l] = thruster_.start(thrust_[l], c[l]);
+      Lanes<W> thrust = ideal ? c : thrust_, tm = c, t1 = c;  // ThrusterModel::start
       double ts = ta;  // the start of step j: the end of step j - 1
       for (std::int64_t j = 1; j <= n; ++j) {
         const double te = end_of(j);
-        if (ideal) {
-          tm = c;  // ThrusterModel::advance of an ideal thruster
-          t1 = c;
-        } else {
+        if (!ideal) {  // an ideal thruster's advance is c itself
+          alignas(Lanes<W>) double mid[W], end[W];
           for (int l = 0; l < W; ++l) {
-            tm[l] = thruster_.advance(thrust[l], c[l], half, decay);
-            t1[l] = thruster_.advance(tm[l], c[l], half, decay);
+            mid[l] = thruster_.advance(thrust[l], c[l], half, decay);
+            end[l] = thruster_.advance(mid[l], c[l], half, decay);
           }
+          std::memcpy(&tm, mid, sizeof tm);
+          std::memcpy(&t1, end, sizeof t1);
         }
-        disturbance_.advance(ts + half, dm);
-        disturbance_.advance(te, d1);
-        HEAVE_LANES(W) {
-          rk4_step(z[l], v[l], h, thrust[l] + d[l], tm[l] + dm[l], t1[l] + d1[l], inv_a[l], b[l], nb[l]);
-          // Simpson's rule on the stage values of the applied thrust.
-          impulse[l] = h6 * (std::abs(thrust[l]) + 4.0 * std::abs(tm[l]) + std::abs(t1[l]));
-          squared[l] = h6 * (thrust[l] * thrust[l] + 4.0 * tm[l] * tm[l] + t1[l] * t1[l]);
-          thrust[l] = t1[l];
-          d[l] = d1[l];
-        }
-        for (int l = 0; l < W; ++l) metrics_.thrust(l, impulse[l], squared[l]);
+        const Lanes<W> dm = disturbance_.advance(ts + half);
+        const Lanes<W> d1 = disturbance_.advance(te);
+        rk4_step(z, v, h, thrust + d, tm + dm, t1 + d1, inv_a, b, nb);
+        // Simpson's rule on the stage values of the applied thrust.
+        metrics_.thrust(h6 * (magnitude<W>(thrust) + 4.0 * magnitude<W>(tm) + magnitude<W>(t1)),
+                        h6 * (thrust * thrust + 4.0 * tm * tm + t1 * t1));
+        thrust = t1;
+        d = d1;
         ref_now_ = observe(te, h, z, reference_at(j, te));
         ts = te;
       }

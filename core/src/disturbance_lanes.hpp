@@ -1,7 +1,8 @@
 #pragma once
-// The sinusoids of W lanes' disturbances advanced as phasors (heave/disturbance.hpp), stored component
-// by lane so that one rotation of a component is one SIMD operation over the lanes. Per lane the
-// arithmetic is DisturbanceModel's own, in the same order: the lanes' values do not depend on W.
+// The sinusoids of W lanes' disturbances advanced as phasors (heave/disturbance.hpp), one vector of
+// lanes per component, so that one rotation of a component is one SIMD operation over the lanes. Per
+// lane the arithmetic is DisturbanceModel's own, in the same order: the values do not depend on W.
+#include <array>
 #include <cmath>
 
 #include "heave/disturbance.hpp"
@@ -17,7 +18,7 @@ class DisturbanceLanes {
   explicit DisturbanceLanes(const std::array<const DisturbanceModel*, W>& models) : smooth_(*models[0]) {
     count_ = models[0]->count_;
     for (int i = 0; i < count_; ++i) {
-      HEAVE_LANES(W) {
+      for (int l = 0; l < W; ++l) {
         amplitude_[i][l] = models[l]->amplitude_[i];
         omega_[i][l] = models[l]->omega_[i];
         phase_[i][l] = models[l]->phase_[i];
@@ -40,23 +41,16 @@ class DisturbanceLanes {
     }
   }
 
-  // DisturbanceModel::advance(t) of every lane into `d`.
-  void advance(double t, Lanes<W>& d) {
-    const double smooth = smooth_.smooth(t);
-    HEAVE_LANES(W) d[l] = smooth;
+  // DisturbanceModel::advance(t) of every lane.
+  [[gnu::always_inline]] Lanes<W> advance(double t) {
+    Lanes<W> d = broadcast<W>(smooth_.smooth(t));
     for (int i = 0; i < count_; ++i) {
-      Lanes<W>& c = cos_[i];
-      Lanes<W>& s = sin_[i];
-      const Lanes<W>& rc = rot_cos_[i];
-      const Lanes<W>& rs = rot_sin_[i];
-      const Lanes<W>& a = amplitude_[i];
-      HEAVE_LANES(W) {
-        const double c0 = c[l], s0 = s[l];
-        c[l] = c0 * rc[l] - s0 * rs[l];
-        s[l] = s0 * rc[l] + c0 * rs[l];
-        d[l] += a[l] * s[l];
-      }
+      const Lanes<W> c = cos_[i], s = sin_[i];
+      cos_[i] = c * rot_cos_[i] - s * rot_sin_[i];
+      sin_[i] = s * rot_cos_[i] + c * rot_sin_[i];
+      d += amplitude_[i] * sin_[i];
     }
+    return d;
   }
 
  private:

@@ -34,34 +34,28 @@ class MetricsAccumulator {
     }
     steady_from_ = grid.horizon - config.metrics.steady_window;
     tolerance_ = config.metrics.arrival_tolerance;
-    inside_since_.fill(-1.0);
-    shallowest_.fill(kInfinity);
-    deepest_.fill(-kInfinity);
+    inside_since_ = broadcast<W>(-1.0);
+    shallowest_ = broadcast<W>(kInfinity);
+    deepest_ = broadcast<W>(-kInfinity);
   }
 
   // The sample at time t, the end of a plant step of length h (0 at the start), true depths z, the
   // reference depth zd.
-  void observe(double t, double h, const Lanes<W>& z, double zd) {
-    HEAVE_LANES(W) {
-      const double e = z[l] - zd;
-      max_error_[l] = std::max(max_error_[l], std::abs(e));
-      error_squared_[l] += e * e * h;
-      shallowest_[l] = std::min(shallowest_[l], z[l]);
-      deepest_[l] = std::max(deepest_[l], z[l]);
-    }
+  [[gnu::always_inline]] void observe(double t, double h, const Lanes<W>& z, double zd) {
+    const Lanes<W> e = z - zd;
+    max_error_ = larger<W>(max_error_, magnitude<W>(e));
+    error_squared_ += e * e * h;
+    shallowest_ = smaller<W>(shallowest_, z);
+    deepest_ = larger<W>(deepest_, z);
     while (t > legs_[leg_].until) ++leg_;
     const LegSpan& leg = legs_[leg_];
-    if (leg.sigma != 0) {
-      HEAVE_LANES(W) overshoot_[l] = std::max(overshoot_[l], leg.sigma * (z[l] - leg.target));
-    } else {
-      HEAVE_LANES(W) overshoot_[l] = std::max(overshoot_[l], std::abs(z[l] - leg.target));
-    }
-    HEAVE_LANES(W) {
-      const double dz = z[l] - target_;
-      inside_since_[l] = std::abs(dz) > tolerance_ ? -1.0 : inside_since_[l] < 0 ? t : inside_since_[l];
-    }
+    const Lanes<W> past = z - leg.target;
+    overshoot_ = larger<W>(overshoot_, leg.sigma != 0 ? leg.sigma * past : magnitude<W>(past));
+    const Lanes<W> dz = z - target_;
+    const Lanes<W> since = inside_since_ < broadcast<W>(0.0) ? broadcast<W>(t) : inside_since_;
+    inside_since_ = magnitude<W>(dz) > broadcast<W>(tolerance_) ? broadcast<W>(-1.0) : since;
     if (t > steady_from_) {
-      HEAVE_LANES(W) steady_sum_[l] += (z[l] - target_) * h;
+      steady_sum_ += dz * h;
       steady_time_ += h;
     }
   }
@@ -75,10 +69,10 @@ class MetricsAccumulator {
   }
   // A hold of `duration` [s] whose command lane l clipped.
   void saturated_for(int l, double duration) { time_saturated_[l] += duration; }
-  // The applied thrust's integrals over a part of a hold: int |T| dt and int T^2 dt.
-  void thrust(int l, double impulse, double squared) {
-    impulse_[l] += impulse;
-    squared_[l] += squared;
+  // The applied thrust's integrals over a part of a hold, every lane: int |T| dt and int T^2 dt.
+  [[gnu::always_inline]] void thrust(const Lanes<W>& impulse, const Lanes<W>& squared) {
+    impulse_ += impulse;
+    squared_ += squared;
   }
 
   // The metrics of lane l's run of `horizon` [s] ending at true depth z_end.

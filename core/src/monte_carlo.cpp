@@ -41,6 +41,53 @@ double percentile(std::span<const double> sorted, double p) {
   return sorted[lo] + frac * (sorted[hi] - sorted[lo]);
 }
 
+
+// The statistics, counts, bands and worst run of out.runs (run first_run + k at k), in index order:
+// independent of the thread count, the lane width and the sharding. Returns the worst's position k.
+std::size_t summarise(const MonteCarloConfig& config, MonteCarloResult& out) {
+  const std::size_t n = out.runs.size();
+  std::vector<double> values(n);
+  for (std::size_t m = 0; m < kMetricCount; ++m) {
+    const auto metric = static_cast<Metric>(m);
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      values[i] = value(out.runs[i].metrics, metric);
+      sum += values[i];
+    }
+    sort_values(values);
+    out.summary[m] = {metric, values.front(), sum / static_cast<double>(n), percentile(values, 0.5),
+                      percentile(values, 0.95), values.back()};
+  }
+  std::size_t worst = 0;
+  out.arrived = out.saturated = out.bound_held = out.guarantee_applies = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const MonteCarloRun& r = out.runs[i];
+    out.arrived += r.metrics.arrived ? 1 : 0;
+    out.saturated += r.metrics.time_saturated > 0 ? 1 : 0;
+    out.bound_held += r.bound_held ? 1 : 0;
+    out.guarantee_applies += r.guarantee_applies ? 1 : 0;
+    if (value(r.metrics, config.worst_by) > value(out.runs[worst].metrics, config.worst_by)) worst = i;
+  }
+  const std::size_t band_count = out.bands.time.size();
+  std::vector<double> at(n);
+  PercentileBand* bands[3] = {&out.bands.depth, &out.bands.error, &out.bands.thrust_applied};
+  for (std::size_t q = 0; q < 3; ++q) {
+    for (std::vector<double>* p : {&bands[q]->p5, &bands[q]->p50, &bands[q]->p95}) p->resize(band_count);
+    for (std::size_t j = 0; j < band_count; ++j) {
+      const auto row = out.band_samples.begin() + static_cast<std::ptrdiff_t>((q * band_count + j) * n);
+      std::copy(row, row + static_cast<std::ptrdiff_t>(n), at.begin());  // the samples stay unsorted
+      sort_values(at);
+      bands[q]->p5[j] = percentile(at, 0.05);
+      bands[q]->p50[j] = percentile(at, 0.5);
+      bands[q]->p95[j] = percentile(at, 0.95);
+    }
+  }
+  out.worst.index = out.runs[worst].inputs.index;
+  out.worst.inputs = out.runs[worst].inputs;
+  out.worst.config = run_config(config, out.worst.index);
+  out.worst.metrics = out.runs[worst].metrics;
+  return worst;
+}
 }  // namespace
 
 std::string_view name(Sampling s) {
@@ -55,7 +102,10 @@ ConfigCheck validate(const Reference& reference, const MonteCarloConfig& c) {
   const SimulationLimits& lim = kSimulationLimits;
   if (!(c.runs >= 1 && c.runs <= lim.max_monte_carlo_runs)) return fail(ReturnCode::RunsOutOfRange, "runs");
   if (!(c.threads >= 0 && c.threads <= lim.max_threads)) return fail(ReturnCode::ThreadsOutOfRange, "threads");
-  if (!(c.lanes == 0 || c.lanes == 1 || c.lanes == 2 || c.lanes == 4 || c.lanes == 8)) {
+  if (!(c.shard.count >= 1 && c.shard.count <= c.runs && c.shard.index >= 0 && c.shard.index < c.shard.count)) {
+    return fail(ReturnCode::RunsOutOfRange, "shard");
+  }
+  if (!(c.lanes == 0 || c.lanes == 1 || c.lanes == 2 || c.lanes == 4 || c.lanes == 8 || c.lanes == 16)) {
     return fail(ReturnCode::ThreadsOutOfRange, "lanes");
   }
   if (!(c.band_points >= 0 && c.band_points <= lim.max_band_points &&
@@ -86,7 +136,8 @@ ConfigCheck validate(const Reference& reference, const MonteCarloConfig& c) {
     if (m.validate() != ReturnCode::Ok) return fail(ReturnCode::SpreadOutOfRange, "spread");
   }
   const SimulationGrid g = grid(reference, base);
-  if (!(static_cast<double>(g.plant_steps) * static_cast<double>(c.runs) <=
+  const auto shard_runs = static_cast<double>(c.shard.end_run(c.runs) - c.shard.first_run(c.runs));
+  if (!(static_cast<double>(g.plant_steps) * shard_runs <=
         static_cast<double>(lim.max_monte_carlo_steps))) {
     return fail(ReturnCode::MonteCarloTooExpensive, "runs");
   }
@@ -135,15 +186,17 @@ MonteCarloResult run_monte_carlo(const Reference& reference, const MonteCarloCon
     out.field = k.field;
     return out;
   }
-  const auto n = static_cast<std::size_t>(config.runs);
+  out.shard = config.shard;
+  out.total_runs = config.runs;
+  out.first_run = config.shard.first_run(config.runs);
+  const auto first = static_cast<std::size_t>(out.first_run);
+  const auto n = static_cast<std::size_t>(config.shard.end_run(config.runs)) - first;
   out.runs.resize(n);
   std::vector<SlidingModeReport> reports(n);
   std::vector<ReturnCode> codes(n, ReturnCode::Ok);
   const SimulationGrid g = grid(reference, config.base);
-  // Band samples of run i at band time j for quantity q at (q * band_count + j) * n + i: each time's
-  // values over the runs are contiguous for the percentiles.
   const auto band_count = static_cast<std::size_t>(series_size(g, config.band_points));
-  std::vector<double> band_values(3 * band_count * n);
+  out.band_samples.resize(3 * band_count * n);
   out.bands.time.resize(band_count);
   // The reference on the plant-step grid, shared by every run (closed_loop.hpp), when it fits.
   const ReferenceTable table = config.base.sync_to_reference || g.plant_steps > kReferenceTableSteps
@@ -151,31 +204,31 @@ MonteCarloResult run_monte_carlo(const Reference& reference, const MonteCarloCon
                                    : ReferenceTable(reference, config.base, g);
   const int lanes = config.lanes > 0 ? config.lanes : kDefaultLanes;
   const auto batch = static_cast<std::size_t>(lanes);
-  // Run i's results, from its lane's.
-  const auto store = [&](std::size_t i, const SimulationResult& r) {
+  // Run first + k's results, from its lane's.
+  const auto store = [&](std::size_t k, const SimulationResult& r) {
     if (r.ok() && r.series.size() == band_count) {
       const std::vector<double>* columns[3] = {&r.series.depth, &r.series.error, &r.series.thrust_applied};
       for (std::size_t q = 0; q < 3; ++q) {
-        for (std::size_t j = 0; j < band_count; ++j) band_values[(q * band_count + j) * n + i] = (*columns[q])[j];
+        for (std::size_t j = 0; j < band_count; ++j) out.band_samples[(q * band_count + j) * n + k] = (*columns[q])[j];
       }
-      if (i == 0) std::copy(r.series.time.begin(), r.series.time.end(), out.bands.time.begin());
+      if (k == 0) std::copy(r.series.time.begin(), r.series.time.end(), out.bands.time.begin());
     } else if (r.ok()) {
-      codes[i] = ReturnCode::BandsOutOfRange;  // not reached: series_size() is the series' length
+      codes[k] = ReturnCode::BandsOutOfRange;  // not reached: series_size() is the series' length
     }
-    MonteCarloRun& run = out.runs[i];
-    run.inputs = run_inputs(config, static_cast<std::int64_t>(i));
+    MonteCarloRun& run = out.runs[k];
+    run.inputs = run_inputs(config, static_cast<std::int64_t>(first + k));
     run.metrics = r.metrics;
     run.bound_held = r.sliding_mode.valid && r.sliding_mode.bound_held;
     run.guarantee_applies = r.sliding_mode.valid && r.sliding_mode.guarantee_applies;
-    reports[i] = r.sliding_mode;
-    if (codes[i] == ReturnCode::Ok) codes[i] = r.code;
+    reports[k] = r.sliding_mode;
+    if (codes[k] == ReturnCode::Ok) codes[k] = r.code;
   };
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
-    for (std::size_t i = next.fetch_add(batch); i < n; i = next.fetch_add(batch)) {
-      fly_batch(reference, config, g, table, lanes, static_cast<std::int64_t>(i),
-                static_cast<std::int64_t>(std::min(batch, n - i)),
-                [&](std::int64_t index, const SimulationResult& r) { store(static_cast<std::size_t>(index), r); });
+    for (std::size_t k = next.fetch_add(batch); k < n; k = next.fetch_add(batch)) {
+      fly_batch(reference, config, g, table, lanes, static_cast<std::int64_t>(first + k),
+                static_cast<std::int64_t>(std::min(batch, n - k)),
+                [&](std::int64_t index, const SimulationResult& r) { store(static_cast<std::size_t>(index) - first, r); });
     }
   };
   unsigned wanted = config.threads > 0 ? static_cast<unsigned>(config.threads) : std::thread::hardware_concurrency();
@@ -194,51 +247,65 @@ MonteCarloResult run_monte_carlo(const Reference& reference, const MonteCarloCon
   for (std::thread& w : workers) w.join();
   out.threads = static_cast<int>(workers.size() + 1);
 
-  for (std::size_t i = 0; i < n; ++i) {
-    if (codes[i] != ReturnCode::Ok) {
-      out.code = codes[i];
-      out.field = codes[i] == ReturnCode::BandsOutOfRange ? "band_points" : "spread";
+  for (std::size_t k = 0; k < n; ++k) {
+    if (codes[k] != ReturnCode::Ok) {
+      out.code = codes[k];
+      out.field = codes[k] == ReturnCode::BandsOutOfRange ? "band_points" : "spread";
       return out;
     }
   }
-  // Statistics, in index order: independent of the thread count.
-  std::vector<double> values(n);
-  for (std::size_t m = 0; m < kMetricCount; ++m) {
-    const auto metric = static_cast<Metric>(m);
-    double sum = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      values[i] = value(out.runs[i].metrics, metric);
-      sum += values[i];
-    }
-    sort_values(values);
-    out.summary[m] = {metric, values.front(), sum / static_cast<double>(n), percentile(values, 0.5),
-                      percentile(values, 0.95), values.back()};
-  }
-  std::size_t worst = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const MonteCarloRun& r = out.runs[i];
-    out.arrived += r.metrics.arrived ? 1 : 0;
-    out.saturated += r.metrics.time_saturated > 0 ? 1 : 0;
-    out.bound_held += r.bound_held ? 1 : 0;
-    out.guarantee_applies += r.guarantee_applies ? 1 : 0;
-    if (value(r.metrics, config.worst_by) > value(out.runs[worst].metrics, config.worst_by)) worst = i;
-  }
-  PercentileBand* bands[3] = {&out.bands.depth, &out.bands.error, &out.bands.thrust_applied};
-  for (std::size_t q = 0; q < 3; ++q) {
-    for (std::vector<double>* p : {&bands[q]->p5, &bands[q]->p50, &bands[q]->p95}) p->resize(band_count);
-    for (std::size_t j = 0; j < band_count; ++j) {
-      const std::span<double> at(band_values.data() + (q * band_count + j) * n, n);
-      sort_values(at);
-      bands[q]->p5[j] = percentile(at, 0.05);
-      bands[q]->p50[j] = percentile(at, 0.5);
-      bands[q]->p95[j] = percentile(at, 0.95);
-    }
-  }
-  out.worst.index = static_cast<std::int64_t>(worst);
-  out.worst.inputs = out.runs[worst].inputs;
-  out.worst.config = run_config(config, out.worst.index);
-  out.worst.metrics = out.runs[worst].metrics;
+  const std::size_t worst = summarise(config, out);
   out.worst.sliding_mode = reports[worst];
+  return out;
+}
+
+MonteCarloResult merge_monte_carlo(const MonteCarloConfig& config, std::span<const MonteCarloResult> parts) {
+  MonteCarloResult out;
+  const auto refuse = [&] {
+    out = {};
+    out.code = ReturnCode::RunsOutOfRange;
+    out.field = "shard";
+    return out;
+  };
+  const auto count = static_cast<std::int64_t>(parts.size());
+  std::vector<const MonteCarloResult*> order(parts.size(), nullptr);
+  for (const MonteCarloResult& p : parts) {
+    if (!p.ok()) {
+      out.code = p.code;
+      out.field = p.field;
+      return out;
+    }
+    const MonteCarloShard& s = p.shard;
+    if (s.count != count || s.index < 0 || s.index >= count || p.total_runs != config.runs ||
+        p.first_run != s.first_run(config.runs) ||
+        static_cast<std::int64_t>(p.runs.size()) != s.end_run(config.runs) - p.first_run ||
+        order[static_cast<std::size_t>(s.index)] != nullptr || p.bands.time != parts.front().bands.time ||
+        p.band_samples.size() != 3 * p.bands.size() * p.runs.size()) {
+      return refuse();
+    }
+    order[static_cast<std::size_t>(s.index)] = &p;
+  }
+  if (parts.empty()) return refuse();
+  const auto n = static_cast<std::size_t>(config.runs);
+  const std::size_t band_count = parts.front().bands.size();
+  out.total_runs = config.runs;
+  out.bands.time = parts.front().bands.time;
+  out.band_samples.resize(3 * band_count * n);
+  for (const MonteCarloResult* p : order) {
+    const std::size_t m = p->runs.size(), first = static_cast<std::size_t>(p->first_run);
+    out.runs.insert(out.runs.end(), p->runs.begin(), p->runs.end());
+    for (std::size_t row = 0; row < 3 * band_count; ++row) {
+      std::copy_n(p->band_samples.begin() + static_cast<std::ptrdiff_t>(row * m), m,
+                  out.band_samples.begin() + static_cast<std::ptrdiff_t>(row * n + first));
+    }
+    out.threads += p->threads;
+  }
+  const std::size_t worst = summarise(config, out);
+  // The first run of the largest value lies in the first part that holds that value: its own worst.
+  for (const MonteCarloResult* p : order) {
+    if (p->worst.index == out.worst.index) out.worst.sliding_mode = p->worst.sliding_mode;
+  }
+  (void)worst;
   return out;
 }
 

@@ -59,13 +59,28 @@ void fly(const Batch& b) {
   }
 }
 
+// The widest batch, the default, built for the widest vectors the CPU has, chosen when the program
+// loads (GCC's target_clones): AVX-512, AVX2 or the baseline SSE2, with everything it calls inlined
+// into it (flatten). The numbers are the same on all three: element-wise IEEE operations without
+// contraction. The narrower batches (for tests and small campaigns) are built for the baseline only.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define HEAVE_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default"), flatten))
+#else
+#define HEAVE_SIMD_CLONES
+#endif
+
+HEAVE_SIMD_CLONES void fly_sliding_mode_16(const Batch& b) { fly<SlidingModeController, 16>(b); }
+HEAVE_SIMD_CLONES void fly_pid_16(const Batch& b) { fly<PidController, 16>(b); }
+HEAVE_SIMD_CLONES void fly_feedforward_16(const Batch& b) { fly<FeedforwardController, 16>(b); }
+
 template <class Controller>
-void fly_lanes(const Batch& b, int lanes) {
+void fly_lanes(const Batch& b, int lanes, void (*widest)(const Batch&)) {
   switch (lanes) {
     case 1: return fly<Controller, 1>(b);
     case 2: return fly<Controller, 2>(b);
     case 4: return fly<Controller, 4>(b);
-    default: return fly<Controller, 8>(b);
+    case 8: return fly<Controller, 8>(b);
+    default: return widest(b);
   }
 }
 
@@ -76,9 +91,9 @@ void fly_batch(const Reference& reference, const MonteCarloConfig& config, const
                const std::function<void(std::int64_t, const SimulationResult&)>& done) {
   const Batch b{reference, config, grid, table, first, count, done};
   switch (config.base.controller) {
-    case ControllerKind::SlidingMode: return fly_lanes<SlidingModeController>(b, lanes);
-    case ControllerKind::Pid: return fly_lanes<PidController>(b, lanes);
-    case ControllerKind::Feedforward: return fly_lanes<FeedforwardController>(b, lanes);
+    case ControllerKind::SlidingMode: return fly_lanes<SlidingModeController>(b, lanes, fly_sliding_mode_16);
+    case ControllerKind::Pid: return fly_lanes<PidController>(b, lanes, fly_pid_16);
+    case ControllerKind::Feedforward: return fly_lanes<FeedforwardController>(b, lanes, fly_feedforward_16);
   }
 }
 

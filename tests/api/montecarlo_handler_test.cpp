@@ -3,8 +3,11 @@
 // omitted; the defaults are the documented ones; every field is checked.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "heave/api/limits.hpp"
 #include "heave/api/monte_carlo_codec.hpp"
+#include "heave/api/monte_carlo_shards.hpp"
 #include "heave/monte_carlo.hpp"
 #include "support_simulation.hpp"
 
@@ -29,6 +32,69 @@ void expect_band(const json& j, const PercentileBand& b) {
   test::expect_column(j["p5"], b.p5, "p5");
   test::expect_column(j["p50"], b.p50, "p50");
   test::expect_column(j["p95"], b.p95, "p95");
+}
+
+// POST /montecarlo with "shard" answers a partial; merge_montecarlo() of the K partials (any order) is
+// the unsharded answer except "threads", for K = 1, 2, 5 and 24 (one run each); the shard's cost is
+// its own runs; bad shards are refused at their field.
+TEST(MonteCarloHandler, ShardsMergeIntoTheUnshardedAnswer) {
+  json whole = test::answer(handle_montecarlo, noisy_request());
+  whole.erase("threads");
+  for (const int k : {1, 2, 5, 24}) {
+    SCOPED_TRACE(std::to_string(k) + " shards");
+    std::vector<std::string> parts;
+    for (int i = k - 1; i >= 0; --i) {
+      json req = noisy_request();
+      req["monte_carlo"]["shard"] = {{"index", i}, {"count", k}};
+      const Response r = handle_montecarlo(req.dump());
+      ASSERT_EQ(r.status, 200) << r.body;
+      const json p = json::parse(r.body);
+      EXPECT_EQ(p["partial"]["first_run"], i * 24 / k);
+      EXPECT_FALSE(p["request"]["monte_carlo"].contains("shard"));
+      parts.push_back(r.body);
+    }
+    const Response merged = merge_montecarlo(parts);
+    ASSERT_EQ(merged.status, 200) << merged.body;
+    json m = json::parse(merged.body);
+    EXPECT_EQ(m["threads"].get<int>() >= k, true);
+    m.erase("threads");
+    EXPECT_EQ(m, whole);
+    if (k == 5) {
+      parts.pop_back();
+      EXPECT_EQ(merge_montecarlo(parts).status, 422);  // one shard missing
+      parts.push_back(parts.front());
+      EXPECT_EQ(merge_montecarlo(parts).status, 422);  // one twice
+    }
+  }
+  const auto field = [](const json& req) {
+    const json p = test::refusal(handle_montecarlo, req);
+    return p["errors"][0]["field"].get<std::string>();
+  };
+  json bad = noisy_request();
+  bad["monte_carlo"]["shard"] = {{"index", 3}, {"count", 3}};
+  EXPECT_EQ(field(bad), "/monte_carlo/shard/index");
+  bad["monte_carlo"]["shard"] = {{"index", 0}, {"count", 25}};
+  EXPECT_EQ(field(bad), "/monte_carlo/shard/count");
+  // One shard of all the runs costs the whole campaign: 10000 runs of 60 s, 6e8 plant steps.
+  json big = test::simulation_request();
+  big["monte_carlo"] = {{"runs", 10000}, {"band_points", 0}, {"shard", {{"index", 0}, {"count", 1}}}};
+  big["simulation"] = {{"horizon_s", 60}};
+  EXPECT_EQ(field(big), "/monte_carlo/runs");
+}
+
+// Back-calculation's tracking gain is echoed in the settings when it defaulted (sqrt(ki/kd) from the
+// tuned gains), so the settings replay the same controller; the Monte-Carlo echoes the same settings.
+TEST(MonteCarloHandler, BackCalculationEchoesTheTrackingGainItUsed) {
+  json req = noisy_request();
+  req["monte_carlo"] = {{"runs", 2}, {"band_points", 0}};
+  req["controller"] = {{"kind", "pid"}, {"pid", {{"anti_windup", "back_calculation"}}}};
+  const json res = test::answer(handle_montecarlo, req);
+  const json& pid = res["settings"]["controller"]["pid"];
+  ASSERT_TRUE(pid.contains("tracking_gain_per_s")) << pid.dump();
+  EXPECT_DOUBLE_EQ(pid["tracking_gain_per_s"].get<double>(),
+                   std::sqrt(pid["ki_n_per_m_s"].get<double>() / pid["kd_n_s_per_m"].get<double>()));
+  req["controller"]["pid"]["tracking_gain_per_s"] = 0.75;
+  EXPECT_EQ(test::answer(handle_montecarlo, req)["settings"]["controller"]["pid"]["tracking_gain_per_s"], 0.75);
 }
 
 TEST(MonteCarloHandler, AnswerEqualsRunMonteCarloBitForBit) {
@@ -195,15 +261,15 @@ INSTANTIATE_TEST_SUITE_P(
                  "too_expensive", "2000 x 1001 = 2002000 band samples; the limit is 2000000"},
         BadField{"threads_are_not_a_request_field", j(R"({"monte_carlo": {"threads": 8}})"), "/monte_carlo/threads",
                  "unknown_field"},
-        BadField{"too_expensive", j(R"({"monte_carlo": {"runs": 10000}, "simulation": {"horizon_s": 40}})"),
+        BadField{"too_expensive", j(R"({"monte_carlo": {"runs": 10000}, "simulation": {"horizon_s": 60}})"),
                  "/monte_carlo/runs", "monte_carlo_too_expensive",
-                 "needs 4e8 plant steps (runs x horizon / plant step: 10000 runs x 4e4 steps, horizon 40 s / plant step "
-                 "0.001 s); the limit is 5e7"},
-        BadField{"too_expensive_weighted", j(R"({"monte_carlo": {"runs": 100}, "simulation": {"horizon_s": 40},
+                 "needs 6e8 plant steps (runs x horizon / plant step: 10000 runs x 6e4 steps, horizon 60 s / plant step "
+                 "0.001 s); the limit is 5e8"},
+        BadField{"too_expensive_weighted", j(R"({"monte_carlo": {"runs": 1000}, "simulation": {"horizon_s": 40},
                  "disturbance": {"random": {"rms_n": 1, "components": 64}}})"),
                  "/monte_carlo/runs", "monte_carlo_too_expensive",
-                 "needs 6.8e7 plant steps (runs x horizon / plant step: 100 runs x 4e4 steps, horizon 40 s / plant step "
-                 "0.001 s, each step weighted x17 for the disturbance's 64 sinusoids); the limit is 5e7"},
+                 "needs 6.8e8 plant steps (runs x horizon / plant step: 1000 runs x 4e4 steps, horizon 40 s / plant step "
+                 "0.001 s, each step weighted x17 for the disturbance's 64 sinusoids); the limit is 5e8"},
         BadField{"one_run_too_long", j(R"({"simulation": {"horizon_s": 30000}})"), "/simulation/horizon_s",
                  "too_many_plant_steps", "2e7 per simulation"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });

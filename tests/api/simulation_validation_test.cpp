@@ -173,7 +173,7 @@ TEST(SimulationFields, EveryCoreConfigCheckFieldHasAPointer) {
 TEST(SimulationLimits, TheRequestBoundsAreTheCoresOrTighter) {
   const SimulationLimits& core = kSimulationLimits;
   EXPECT_EQ(kMaxPlantStepsPerRun, core.max_plant_steps);  // the core's own, in every build the tests run in
-  EXPECT_EQ(kMaxMonteCarloPlantSteps, 50'000'000);
+  EXPECT_EQ(kMaxMonteCarloPlantSteps, 500'000'000);
   EXPECT_LE(kMaxMonteCarloPlantSteps, core.max_monte_carlo_steps);
   EXPECT_LE(kMaxMonteCarloRuns, core.max_monte_carlo_runs);
   EXPECT_LE(kMaxSeriesPoints, core.max_series_points);

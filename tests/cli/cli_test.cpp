@@ -182,6 +182,38 @@ TEST(Cli, SimulateCompareAndMonteCarloFromAFileAndFromStandardInput) {
   EXPECT_EQ(json::parse(replay.out)["metrics"], mc["worst"]["metrics"]);
 }
 
+// A campaign as three processes: montecarlo --shard i/3 each, montecarlo-merge of the three partials in
+// any order is the unsharded answer except "threads"; bad shards and incomplete sets are refused.
+TEST(Cli, ShardedMonteCarloMergesToTheUnshardedAnswer) {
+  json req = json::parse(kSimulation);
+  req["monte_carlo"] = {{"runs", 23}, {"band_points", 6}, {"seed", 5}};
+  const std::string file = write_temp("campaign.json", req.dump());
+  const CliRun whole = heave("montecarlo " + file);
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  std::vector<std::string> parts;
+  for (int i = 0; i < 3; ++i) {
+    const CliRun part = heave("montecarlo " + file + " --shard " + std::to_string(i) + "/3");
+    ASSERT_EQ(part.exit_code, 0) << part.err;
+    EXPECT_EQ(json::parse(part.out)["partial"]["runs"], i == 0 ? 7 : 8);  // floor(i 23 / 3) ..
+    parts.push_back(write_temp("part" + std::to_string(i) + ".json", part.out));
+  }
+  const CliRun merged = heave("montecarlo-merge " + parts[2] + " " + parts[0] + " " + parts[1]);
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  json a = json::parse(whole.out), b = json::parse(merged.out);
+  a.erase("threads");
+  b.erase("threads");
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(heave("montecarlo " + file + " --shard 3/3").exit_code, 106) << "CLI11's validation error";
+  const CliRun missing = heave("montecarlo-merge " + parts[0] + " " + parts[1]);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("shards of one campaign"), std::string::npos) << missing.err;
+  const CliRun twice = heave("montecarlo-merge " + parts[0] + " " + parts[0] + " " + parts[1]);
+  EXPECT_EQ(twice.exit_code, 2);
+  const CliRun other = heave("montecarlo-merge " + parts[0] + " " + write_temp("not.json", whole.out));
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("not a partial"), std::string::npos) << other.err;
+}
+
 TEST(Cli, RefusedSimulationRequestsExitTwoWithTheFieldOnStderr) {
   const auto patched = [](const json& patch) {
     json j = json::parse(kSimulation);

@@ -63,6 +63,58 @@ TEST(MonteCarloBands, BitIdenticalOnOneTwoAndThreeThreadsAndAnyLaneWidth) {
   }
 }
 
+// A campaign computed as K shards (contiguous runs floor(i N / K) ..) and merged is the campaign
+// computed at once: statistics, bands, counts, the worst run and its report, bit for bit.
+TEST(MonteCarloBands, ShardsMergeIntoTheWholeCampaignBitForBit) {
+  const Reference ref(test::remus_plan(2.0, 20.0));
+  MonteCarloConfig mc = band_config(13, 9);
+  const MonteCarloResult whole = run_monte_carlo(ref, mc);
+  ASSERT_TRUE(whole.ok());
+  for (const std::int64_t k : {1, 2, 3, 13}) {
+    SCOPED_TRACE(std::to_string(k) + " shards");
+    std::vector<MonteCarloResult> parts;
+    for (std::int64_t i = k - 1; i >= 0; --i) {  // any order
+      MonteCarloConfig s = mc;
+      s.shard = {i, k};
+      parts.push_back(run_monte_carlo(ref, s));
+      ASSERT_TRUE(parts.back().ok());
+      EXPECT_EQ(parts.back().first_run, i * 13 / k);
+      EXPECT_EQ(static_cast<std::int64_t>(parts.back().runs.size()), (i + 1) * 13 / k - i * 13 / k);
+    }
+    const MonteCarloResult merged = merge_monte_carlo(mc, parts);
+    ASSERT_TRUE(merged.ok());
+    ASSERT_EQ(merged.runs.size(), whole.runs.size());
+    for (std::size_t i = 0; i < whole.runs.size(); ++i) {
+      test::expect_same_metrics(merged.runs[i].metrics, whole.runs[i].metrics);
+      EXPECT_EQ(merged.runs[i].inputs.index, static_cast<std::int64_t>(i));
+    }
+    for (std::size_t m = 0; m < kMetricCount; ++m) {
+      EXPECT_EQ(merged.summary[m].mean, whole.summary[m].mean);
+      EXPECT_EQ(merged.summary[m].p50, whole.summary[m].p50);
+      EXPECT_EQ(merged.summary[m].p95, whole.summary[m].p95);
+      EXPECT_EQ(merged.summary[m].max, whole.summary[m].max);
+    }
+    for (int q = 0; q < 3; ++q) {
+      EXPECT_EQ(band(merged.bands, q).p5, band(whole.bands, q).p5);
+      EXPECT_EQ(band(merged.bands, q).p95, band(whole.bands, q).p95);
+    }
+    EXPECT_EQ(merged.worst.index, whole.worst.index);
+    EXPECT_EQ(merged.worst.sliding_mode.gain_max, whole.worst.sliding_mode.gain_max);
+    EXPECT_EQ(merged.arrived, whole.arrived);
+    EXPECT_EQ(merged.bound_held, whole.bound_held);
+    if (k == 3) {
+      parts.pop_back();
+      EXPECT_EQ(merge_monte_carlo(mc, parts).code, ReturnCode::RunsOutOfRange);  // a shard missing
+      parts.push_back(parts.front());
+      EXPECT_EQ(merge_monte_carlo(mc, parts).field, "shard");  // one twice
+    }
+  }
+  mc.shard = {2, 2};
+  EXPECT_EQ(run_monte_carlo(ref, mc).field, "shard");
+  mc.shard = {0, 14};  // more shards than runs
+  EXPECT_EQ(run_monte_carlo(ref, mc).field, "shard");
+}
+
 TEST(MonteCarloBands, BracketEveryRunsSeriesAndTheMedianIsTheMiddleRun) {
   // 21 runs: P5, P50 and P95 sit at the whole ranks 1, 10 and 19.
   const Reference ref(test::remus_plan(2.0, 20.0));

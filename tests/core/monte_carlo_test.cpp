@@ -61,7 +61,7 @@ TEST(MonteCarlo, TheSameSeedGivesTheSameNumbersOnAnyThreadCountAndLaneWidth) {
   const MonteCarloResult one = run_monte_carlo(ref, mc);
   ASSERT_TRUE(one.ok()) << message(one.code) << " " << one.field;
   EXPECT_EQ(one.threads, 1);
-  for (const int lanes : {1, 2, 4, 8}) {
+  for (const int lanes : {1, 2, 4, 8, 16}) {
     for (const int threads : {1, 2, 4}) {
       mc.lanes = lanes;
       mc.threads = threads;

@@ -29,6 +29,7 @@
 // memory is 3 doubles per run and band time, bounded by max_band_samples.
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -49,6 +50,16 @@ struct ParameterSpread {
 };
 
 enum class Sampling : unsigned char { Uniform, Corners };
+
+// Shard `index` of `count` (0 <= index < count <= runs) computes the contiguous runs
+// floor(index N / count) .. floor((index + 1) N / count) - 1 of a campaign of N runs; merge_monte_carlo()
+// combines the count partial results into the whole campaign's, bit for bit.
+struct MonteCarloShard {
+  std::int64_t index = 0;
+  std::int64_t count = 1;
+  std::int64_t first_run(std::int64_t runs) const { return index * runs / count; }
+  std::int64_t end_run(std::int64_t runs) const { return (index + 1) * runs / count; }
+};
 std::string_view name(Sampling s);  // "uniform", "corners"
 
 struct MonteCarloConfig {
@@ -62,8 +73,9 @@ struct MonteCarloConfig {
   bool vary_noise = true;        // a new sensor noise seed per run
   Metric worst_by = Metric::MaxError;  // which run is reported as the worst (largest value; first on ties)
   int threads = 0;           // 0: std::thread::hardware_concurrency()
-  int lanes = 0;             // runs flown in lock-step by one thread: 1, 2, 4 or 8; 0: 8 (no number depends on it)
+  int lanes = 0;             // runs flown in lock-step by one thread: 1, 2, 4, 8 or 16; 0: 16 (no number depends on it)
   std::int64_t band_points = 0;  // times of the percentile bands (see above); 0: no bands
+  MonteCarloShard shard;         // the share of the runs to compute (default: all)
 };
 
 // Everything that differs between run i and the base configuration.
@@ -118,6 +130,12 @@ struct MonteCarloResult : Status {
   } worst;
   MonteCarloBands bands;  // empty unless config.band_points > 0
   int threads = 0;  // used
+  // The shard computed: runs[k] is run first_run + k of the campaign's total_runs, and every statistic
+  // above is over these runs. band_samples keeps each run's band values (run k, quantity q = depth,
+  // error, thrust, band time j at (q * bands.size() + j) * runs.size() + k), which merging needs.
+  MonteCarloShard shard;
+  std::int64_t first_run = 0, total_runs = 0;
+  std::vector<double> band_samples;
 };
 
 ConfigCheck validate(const Reference& reference, const MonteCarloConfig& config);
@@ -127,5 +145,11 @@ RunInputs run_inputs(const MonteCarloConfig& config, std::int64_t index);
 SimulationConfig run_config(const MonteCarloConfig& config, std::int64_t index);
 
 MonteCarloResult run_monte_carlo(const Reference& reference, const MonteCarloConfig& config);
+
+// The whole campaign from the partial results of its config.shard.count shards (any order, each once,
+// each from run_monte_carlo with that shard): what run_monte_carlo() gives without a shard, bit for bit
+// (the statistics and bands are recomputed from every run's values; threads is the parts' sum).
+// RunsOutOfRange with field "shard" when the parts are not the shards of one campaign.
+MonteCarloResult merge_monte_carlo(const MonteCarloConfig& config, std::span<const MonteCarloResult> parts);
 
 }  // namespace heave

@@ -13,6 +13,7 @@ namespace heave::api {
 struct MonteCarloRequest {
   SimulationRequest simulation;
   MonteCarloConfig config;  // base = simulation.config once read
+  bool sharded = false;     // "monte_carlo.shard" given: the answer is the shard's partial result
 };
 
 // The response's name of a metric, with its unit: "max_error_m", "abs_steady_state_error_m", ...

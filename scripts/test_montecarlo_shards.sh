@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# A campaign as K parallel processes (scripts/montecarlo_shards.sh) and as K requests to a running
+# `heave serve` (POST /api/v1/montecarlo with "shard"), each merged with `heave montecarlo-merge`,
+# against the single-process answer: identical except "threads" (run by scripts/test.sh).
+source "$(dirname "$0")/lib.sh"
+[ -x "$HEAVE_BUILD/server/heave" ] || heave_configure_and_build
+apt_ensure "${HEAVE_SERVICE_TEST_PACKAGES[@]}"
+heave="$HEAVE_BUILD/server/heave"
+work="$(mktemp -d)" log="$(mktemp)"
+trap 'heave_serve_stop "${HEAVE_SERVE_PID:-}"; rm -rf "$work" "$log"' EXIT
+fail() { echo "heave: montecarlo shards: $*" >&2; exit 1; }
+
+# Section 5's campaign, 300 runs with bands.
+cat > "$work/campaign.json" <<'END'
+{"vehicle": {"preset": "remus-like"}, "thrust": {"min_n": -20, "max_n": 20}, "target_depth_m": 10,
+ "actuator": {"min_n": -40, "max_n": 40},
+ "disturbance": {"sine": {"amplitude_n": 2, "frequency_hz": 0.1}, "random": {"rms_n": 0.5}},
+ "sensor": {"noise_m": 0.002}, "estimator": {"kind": "observer", "bandwidth_rad_s": 8},
+ "simulation": {"controller_rate_hz": 100},
+ "monte_carlo": {"runs": 300, "seed": 1, "band_points": 20}, "series_points": 0}
+END
+same() {  # same JSON except "threads"
+  python3 - "$1" "$2" <<'END'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for d in (a, b):
+    d.pop("threads", None)
+sys.exit(0 if a == b else 1)
+END
+}
+"$heave" montecarlo "$work/campaign.json" > "$work/whole.json" || fail "the campaign was refused"
+for k in 3 4; do
+  "$HEAVE_ROOT/scripts/montecarlo_shards.sh" "$work/campaign.json" "$k" "$work/cli-$k" > "$work/merged-$k.json" ||
+    fail "$k processes did not merge"
+  same "$work/whole.json" "$work/merged-$k.json" || fail "$k processes merged to another answer"
+  echo "heave: montecarlo shards: $k parallel processes merge to the single-process answer" >&2
+done
+
+heave_serve "$log"
+for i in 0 1 2; do
+  python3 - "$work/campaign.json" "$i" > "$work/request-$i.json" <<'END'
+import json, sys
+r = json.load(open(sys.argv[1]))
+r["monte_carlo"]["shard"] = {"index": int(sys.argv[2]), "count": 3}
+print(json.dumps(r))
+END
+  curl -sf -H 'Content-Type: application/json' --data-binary "@$work/request-$i.json" \
+    "$HEAVE_SERVE_URL/api/v1/montecarlo" > "$work/http-$i.json" &
+done
+wait || true
+"$heave" montecarlo-merge "$work"/http-{2,0,1}.json > "$work/merged-http.json" || fail "the HTTP shards did not merge"
+same "$work/whole.json" "$work/merged-http.json" || fail "the HTTP shards merged to another answer"
+echo "heave: montecarlo shards: 3 POST /api/v1/montecarlo shards merge to the single-process answer" >&2
+"$heave" montecarlo-merge "$work"/http-{0,1}.json > /dev/null 2>&1 && fail "two of three shards merged"
+echo "heave: montecarlo shards: an incomplete set of shards is refused" >&2
