@@ -153,15 +153,7 @@ void write_controller(JsonWriter& w, const SimulationConfig& c, const SettingsFo
     w.key("pid").begin_object();
     w.field("kp_n_per_m", p.kp).field("ki_n_per_m_s", p.ki).field("kd_n_s_per_m", p.kd);
     w.field("anti_windup", name(p.anti_windup));
-    // With back-calculation the tracking gain used, given or defaulted as PidController's constructor
-    // does (core/src/pid.cpp): sqrt(ki/kd), or ki/kp without kd; echoed when a request may give it.
-    if (p.anti_windup == PidController::AntiWindup::BackCalculation) {
-      const double kt = p.tracking_gain > 0            ? p.tracking_gain
-                        : p.kd > 0 && p.ki > 0         ? std::sqrt(p.ki / p.kd)
-                        : p.kp > 0                     ? p.ki / p.kp
-                                                       : 0.0;
-      if (kt > 0 && kt <= 1e6) w.field("tracking_gain_per_s", kt);
-    }
+    if (f.tracking_gain) w.field("tracking_gain_per_s", p.tracking_gain);
     w.field("hover_feedforward", p.hover_feedforward).field("trajectory_feedforward", p.trajectory_feedforward);
     w.end_object();
   }

@@ -59,19 +59,19 @@ void fly(const Batch& b) {
   }
 }
 
-// The widest batch, the default, built for the widest vectors the CPU has, chosen when the program
+// The default batch of 8 lanes (one AVX-512 register; 16 measured slower), built for the widest vectors the CPU has, chosen when the program
 // loads (GCC's target_clones): AVX-512, AVX2 or the baseline SSE2, with everything it calls inlined
 // into it (flatten). The numbers are the same on all three: element-wise IEEE operations without
-// contraction. The narrower batches (for tests and small campaigns) are built for the baseline only.
+// contraction. The other widths (for tests) are built for the baseline only.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define HEAVE_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default"), flatten))
 #else
 #define HEAVE_SIMD_CLONES
 #endif
 
-HEAVE_SIMD_CLONES void fly_sliding_mode_16(const Batch& b) { fly<SlidingModeController, 16>(b); }
-HEAVE_SIMD_CLONES void fly_pid_16(const Batch& b) { fly<PidController, 16>(b); }
-HEAVE_SIMD_CLONES void fly_feedforward_16(const Batch& b) { fly<FeedforwardController, 16>(b); }
+HEAVE_SIMD_CLONES void fly_sliding_mode_8(const Batch& b) { fly<SlidingModeController, 8>(b); }
+HEAVE_SIMD_CLONES void fly_pid_8(const Batch& b) { fly<PidController, 8>(b); }
+HEAVE_SIMD_CLONES void fly_feedforward_8(const Batch& b) { fly<FeedforwardController, 8>(b); }
 
 template <class Controller>
 void fly_lanes(const Batch& b, int lanes, void (*widest)(const Batch&)) {
@@ -79,7 +79,7 @@ void fly_lanes(const Batch& b, int lanes, void (*widest)(const Batch&)) {
     case 1: return fly<Controller, 1>(b);
     case 2: return fly<Controller, 2>(b);
     case 4: return fly<Controller, 4>(b);
-    case 8: return fly<Controller, 8>(b);
+    case 16: return fly<Controller, 16>(b);
     default: return widest(b);
   }
 }
@@ -91,9 +91,9 @@ void fly_batch(const Reference& reference, const MonteCarloConfig& config, const
                const std::function<void(std::int64_t, const SimulationResult&)>& done) {
   const Batch b{reference, config, grid, table, first, count, done};
   switch (config.base.controller) {
-    case ControllerKind::SlidingMode: return fly_lanes<SlidingModeController>(b, lanes, fly_sliding_mode_16);
-    case ControllerKind::Pid: return fly_lanes<PidController>(b, lanes, fly_pid_16);
-    case ControllerKind::Feedforward: return fly_lanes<FeedforwardController>(b, lanes, fly_feedforward_16);
+    case ControllerKind::SlidingMode: return fly_lanes<SlidingModeController>(b, lanes, fly_sliding_mode_8);
+    case ControllerKind::Pid: return fly_lanes<PidController>(b, lanes, fly_pid_8);
+    case ControllerKind::Feedforward: return fly_lanes<FeedforwardController>(b, lanes, fly_feedforward_8);
   }
 }
 

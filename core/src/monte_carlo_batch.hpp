@@ -10,7 +10,7 @@ namespace heave {
 struct ReferenceTable;
 
 // The widest batch, and the longest grid whose reference a campaign tabulates (24 bytes a step).
-inline constexpr int kDefaultLanes = 16;
+inline constexpr int kDefaultLanes = 8;
 inline constexpr std::int64_t kReferenceTableSteps = 1'000'000;
 
 // Runs first .. first + count - 1 (count <= lanes) of `config`, on `lanes` lanes (1, 2, 4, 8 or 16), each

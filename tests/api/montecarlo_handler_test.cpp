@@ -82,21 +82,6 @@ TEST(MonteCarloHandler, ShardsMergeIntoTheUnshardedAnswer) {
   EXPECT_EQ(field(big), "/monte_carlo/runs");
 }
 
-// Back-calculation's tracking gain is echoed in the settings when it defaulted (sqrt(ki/kd) from the
-// tuned gains), so the settings replay the same controller; the Monte-Carlo echoes the same settings.
-TEST(MonteCarloHandler, BackCalculationEchoesTheTrackingGainItUsed) {
-  json req = noisy_request();
-  req["monte_carlo"] = {{"runs", 2}, {"band_points", 0}};
-  req["controller"] = {{"kind", "pid"}, {"pid", {{"anti_windup", "back_calculation"}}}};
-  const json res = test::answer(handle_montecarlo, req);
-  const json& pid = res["settings"]["controller"]["pid"];
-  ASSERT_TRUE(pid.contains("tracking_gain_per_s")) << pid.dump();
-  EXPECT_DOUBLE_EQ(pid["tracking_gain_per_s"].get<double>(),
-                   std::sqrt(pid["ki_n_per_m_s"].get<double>() / pid["kd_n_s_per_m"].get<double>()));
-  req["controller"]["pid"]["tracking_gain_per_s"] = 0.75;
-  EXPECT_EQ(test::answer(handle_montecarlo, req)["settings"]["controller"]["pid"]["tracking_gain_per_s"], 0.75);
-}
-
 TEST(MonteCarloHandler, AnswerEqualsRunMonteCarloBitForBit) {
   const json res = test::answer(handle_montecarlo, noisy_request());
   MonteCarloConfig mc;

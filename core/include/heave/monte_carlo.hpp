@@ -73,7 +73,7 @@ struct MonteCarloConfig {
   bool vary_noise = true;        // a new sensor noise seed per run
   Metric worst_by = Metric::MaxError;  // which run is reported as the worst (largest value; first on ties)
   int threads = 0;           // 0: std::thread::hardware_concurrency()
-  int lanes = 0;             // runs flown in lock-step by one thread: 1, 2, 4, 8 or 16; 0: 16 (no number depends on it)
+  int lanes = 0;             // runs flown in lock-step by one thread: 1, 2, 4, 8 or 16; 0: 8 (no number depends on it)
   std::int64_t band_points = 0;  // times of the percentile bands (see above); 0: no bands
   MonteCarloShard shard;         // the share of the runs to compute (default: all)
 };
