@@ -37,6 +37,7 @@ for k in 3 4; do
 done
 
 heave_serve "$log"
+curls=()
 for i in 0 1 2; do
   python3 - "$work/campaign.json" "$i" > "$work/request-$i.json" <<'END'
 import json, sys
@@ -46,8 +47,9 @@ print(json.dumps(r))
 END
   curl -sf -H 'Content-Type: application/json' --data-binary "@$work/request-$i.json" \
     "$HEAVE_SERVE_URL/api/v1/montecarlo" > "$work/http-$i.json" &
+  curls+=($!)
 done
-wait || true
+for pid in "${curls[@]}"; do wait "$pid" || fail "a shard request to $HEAVE_SERVE_URL failed"; done
 "$heave" montecarlo-merge "$work"/http-{2,0,1}.json > "$work/merged-http.json" || fail "the HTTP shards did not merge"
 same "$work/whole.json" "$work/merged-http.json" || fail "the HTTP shards merged to another answer"
 echo "heave: montecarlo shards: 3 POST /api/v1/montecarlo shards merge to the single-process answer" >&2

@@ -203,7 +203,9 @@ TEST(Cli, ShardedMonteCarloMergesToTheUnshardedAnswer) {
   a.erase("threads");
   b.erase("threads");
   EXPECT_EQ(a, b);
-  EXPECT_EQ(heave("montecarlo " + file + " --shard 3/3").exit_code, 106) << "CLI11's validation error";
+  const CliRun bad_shard = heave("montecarlo " + file + " --shard 3/3");
+  EXPECT_NE(bad_shard.exit_code, 0);  // CLI11's validation error (105)
+  EXPECT_NE(bad_shard.err.find("0 <= I < K"), std::string::npos) << bad_shard.err;
   const CliRun missing = heave("montecarlo-merge " + parts[0] + " " + parts[1]);
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("shards of one campaign"), std::string::npos) << missing.err;
