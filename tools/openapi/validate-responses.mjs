@@ -281,7 +281,7 @@ cases.push(
   { name: 'montecarlo of a step for the PID', method: 'POST', path: MC, status: 200,
     ...json({ ...dive, reference: 'step', controller: { kind: 'pid' }, monte_carlo: { runs: 3, sampling: 'corners', band_points: 0 } }) },
   refused('montecarlo over the run limit', MC, { ...dive, monte_carlo: { runs: limits.max_monte_carlo_runs + 1 } }, '/monte_carlo/runs', 'range', true),
-  refused('montecarlo over the plant-step bound', MC, { ...dive, monte_carlo: { runs: 5000 } }, '/monte_carlo/runs', 'monte_carlo_too_expensive', false),
+  refused('montecarlo over the plant-step bound', MC, { ...dive, simulation: { horizon_s: 60 }, monte_carlo: { runs: 10000, band_points: 0 } }, '/monte_carlo/runs', 'monte_carlo_too_expensive', false),
   refused('montecarlo over the band-sample bound', MC, { ...dive, monte_carlo: { runs: 1001, band_points: 2000 } }, '/monte_carlo/band_points', 'too_expensive', false),
   refused('montecarlo over the band-point limit', MC, { ...dive, monte_carlo: { runs: 2, band_points: limits.max_band_points + 1 } }, '/monte_carlo/band_points', 'range', true),
   refused('montecarlo one band point', MC, { ...dive, monte_carlo: { band_points: 1 } }, '/monte_carlo/band_points', 'range', true),
