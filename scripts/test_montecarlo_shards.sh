@@ -17,6 +17,7 @@ cat > "$work/campaign.json" <<'END'
  "disturbance": {"sine": {"amplitude_n": 2, "frequency_hz": 0.1}, "random": {"rms_n": 0.5}},
  "sensor": {"noise_m": 0.002}, "estimator": {"kind": "observer", "bandwidth_rad_s": 8},
  "simulation": {"controller_rate_hz": 100},
+ "envelope": {"max_depth_m": 10.015, "max_breach_probability": 0.05},
  "monte_carlo": {"runs": 300, "seed": 1, "band_points": 20}, "series_points": 0}
 END
 same() {  # same JSON except "threads"

@@ -56,7 +56,8 @@ std::optional<Metrics> read_metrics(const Json& j) {
         num("steady_state_error_m", m.steady_state_error) && num("max_sliding_m_s", m.max_sliding) &&
         num("time_saturated_s", m.time_saturated) && num("chattering_n_per_s", m.chattering) &&
         num("thrust_impulse_n_s", m.thrust_impulse) && num("thrust_squared_n2_s", m.thrust_squared) &&
-        num("max_velocity_estimate_error_m_s", m.max_velocity_estimate_error))) {
+        num("max_velocity_estimate_error_m_s", m.max_velocity_estimate_error) &&
+        num("shallowest_depth_m", m.shallowest_depth) && num("deepest_depth_m", m.deepest_depth))) {
     return std::nullopt;
   }
   return m;

@@ -35,16 +35,24 @@ void expect_band(const json& j, const PercentileBand& b) {
 }
 
 // POST /montecarlo with "shard" answers a partial; merge_montecarlo() of the K partials (any order) is
-// the unsharded answer except "threads", for K = 1, 2, 5 and 24 (one run each); the shard's cost is
-// its own runs; bad shards are refused at their field.
+// the unsharded answer except "threads", for K = 1, 2, 5 and 24 (one run each), envelope statistics
+// included (breaches and depth percentiles come from every run's metrics); the shard's cost is its own
+// runs; bad shards are refused at their field.
 TEST(MonteCarloHandler, ShardsMergeIntoTheUnshardedAnswer) {
-  json whole = test::answer(handle_montecarlo, noisy_request());
+  json campaign = noisy_request();
+  campaign["envelope"] = {{"max_depth_m", 2.004}, {"max_breach_probability", 0.5}};
+  json whole = test::answer(handle_montecarlo, campaign);
   whole.erase("threads");
+  ASSERT_TRUE(whole.contains("envelope"));
+  const json& breached = whole["envelope"]["breached_runs"];
+  ASSERT_TRUE(breached.is_number_integer());
+  EXPECT_GT(breached.get<int>(), 0);  // some runs breach and some do not: the merge must count them
+  EXPECT_LT(breached.get<int>(), 24);
   for (const int k : {1, 2, 5, 24}) {
     SCOPED_TRACE(std::to_string(k) + " shards");
     std::vector<std::string> parts;
     for (int i = k - 1; i >= 0; --i) {
-      json req = noisy_request();
+      json req = campaign;
       req["monte_carlo"]["shard"] = {{"index", i}, {"count", k}};
       const Response r = handle_montecarlo(req.dump());
       ASSERT_EQ(r.status, 200) << r.body;
