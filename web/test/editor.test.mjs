@@ -238,6 +238,17 @@ test('units: feet and mm:ss are typed, converted to SI in the request, shown in 
   await edit(() => page.selectOption('#depthUnit', 'm'));
   await edit(() => page.selectOption('#timeUnit', 's'));
   assert.deepEqual(legFields(await legsOf()), [['30.48', '125.5', '', ''], ['20', '0', '0.3048', '300']]);
+  // A value whose 10-digit conversion does not convert back to its text (50 m -> 164.0419948 ft ->
+  // 50.00000002 m) comes back as typed; an edit made in feet is converted, not replaced by the old text.
+  await page.fill('#leg-0-depth', '50');
+  await page.fill('#leg-1-depth', '89.7089424');
+  await edit(() => page.selectOption('#depthUnit', 'ft'));
+  assert.deepEqual((await legsOf()).map((l) => l.depth), ['164.0419948', '294.3206772']);
+  await page.fill('#leg-1-depth', '100');
+  await edit(() => page.selectOption('#depthUnit', 'm'));
+  assert.deepEqual((await legsOf()).map((l) => l.depth), ['50', '30.48']);
+  await page.fill('#leg-0-depth', '30.48');
+  await page.fill('#leg-1-depth', '20');
   // The clock: arrivals from 09:30 in the legs table.
   await page.fill('#missionStart', '09:30');
   await edit(() => page.press('#missionStart', 'Tab'));

@@ -61,8 +61,9 @@ export function readTime(text, unit = 's') {
 // ---- showing SI values ----------------------------------------------------------------------------
 
 // The text of an SI value in a display unit, for an input (a unit switch rewrites the typed values
-// with it): 10 significant digits, so that converting back and forth (m -> ft -> m) gives the text it
-// started from; the value moves by less than 5e-10 of itself.
+// with it): 10 significant digits; the value moves by at most 5e-10 of itself. Converting back does
+// not always give the text it started from (50 m -> 164.0419948 ft -> 50.00000002 m), so the editor's
+// unit switch (editor.js changeUnits) restores the text as typed when the field was not edited.
 export function depthText(metres, unit = 'm') {
   if (!Number.isFinite(metres)) return '';
   return String(Number((metres / DEPTH_UNITS[unit].toSI).toPrecision(10)));
