@@ -427,18 +427,30 @@ export { LEG_KEYS };
 // Switching a unit rewrites every typed value that has one (start, legs, limits, arrive-by) in the
 // new unit (depthText/timeText: 10 significant digits), then re-plans; a value that does not read as a
 // number is left as typed, for its field to refuse.
+// Ten digits move a value by up to 5e-10 of itself, so converting back would not always give the
+// text typed (50 m -> 164.0419948 ft -> 50.00000002 m). The text as typed is therefore remembered
+// with its unit: switching back to that unit restores it, as long as the field still holds exactly
+// the converted text (any edit forgets it).
+const typedBeforeSwitch = new Map(); // field -> { unit, text, shown }
 export function changeUnits() {
   const { state: next } = readForm();
   const before = unitsOf(app.state), after = unitsOf(next);
-  const convert = (text, kind) => {
+  const unitOf = (kind, u) => (kind === 'time' ? u.time : u.depth);
+  const convert = (field, text, kind) => {
     const r = readQuantity(text, kind, before);
-    if (r.value === undefined) return text;
-    return kind === 'time' ? timeText(r.value, after.time) : depthText(r.value, after.depth);
+    if (r.value === undefined) { typedBeforeSwitch.delete(field); return text; }
+    const remembered = typedBeforeSwitch.get(field);
+    const typed = remembered && remembered.shown === text ? remembered : { unit: unitOf(kind, before), text };
+    const shown = typed.unit === unitOf(kind, after) ? typed.text
+      : kind === 'time' ? timeText(r.value, after.time) : depthText(r.value, after.depth);
+    typedBeforeSwitch.set(field, { unit: typed.unit, text: typed.text, shown });
+    return shown;
   };
-  for (const [key, kind] of [['z0', 'depth'], ['v0', 'speed'], ['maxSpeed', 'speed'], ['arriveBy', 'time']]) next[key] = convert(next[key], kind);
-  for (const [id, kind] of [['yoyoTop', 'depth'], ['yoyoBottom', 'depth'], ['yoyoDwell', 'time'], ['yoyoVmax', 'speed']]) $(id).value = convert($(id).value, kind);
-  next.legs = next.legs.map((l) => ({
-    depth: convert(l.depth, 'depth'), dwell: convert(l.dwell, 'time'), vmax: convert(l.vmax, 'speed'), by: convert(l.by, 'time'),
+  for (const [key, kind] of [['z0', 'depth'], ['v0', 'speed'], ['maxSpeed', 'speed'], ['arriveBy', 'time']]) next[key] = convert(key, next[key], kind);
+  for (const [id, kind] of [['yoyoTop', 'depth'], ['yoyoBottom', 'depth'], ['yoyoDwell', 'time'], ['yoyoVmax', 'speed']]) $(id).value = convert(id, $(id).value, kind);
+  next.legs = next.legs.map((l, i) => ({
+    depth: convert(`leg${i}.depth`, l.depth, 'depth'), dwell: convert(`leg${i}.dwell`, l.dwell, 'time'),
+    vmax: convert(`leg${i}.vmax`, l.vmax, 'speed'), by: convert(`leg${i}.by`, l.by, 'time'),
   }));
   app.state = next;
   writeForm(next);
