@@ -1,7 +1,14 @@
 find_package(benchmark REQUIRED)
 
+# The planner before issue 17 (commit 22a8129), frozen under namespace heave_v1: the side-by-side
+# reference of heave_bench_planner's "_before" benchmarks (docs/performance.md). Not installed.
+add_library(heave_planner_v1 STATIC
+  reference/v1/arc.cpp reference/v1/approach.cpp reference/v1/plan.cpp reference/v1/planner.cpp)
+target_include_directories(heave_planner_v1 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference/v1)
+target_link_libraries(heave_planner_v1 PUBLIC heave_core PRIVATE heave_warnings)
+
 add_executable(heave_bench_planner bench_planner.cpp)
-target_link_libraries(heave_bench_planner PRIVATE heave_core heave_warnings benchmark::benchmark_main)
+target_link_libraries(heave_bench_planner PRIVATE heave_core heave_planner_v1 heave_warnings benchmark::benchmark_main)
 
 # update() of the online planner: median and worst over a million random updates (docs/performance.md).
 add_executable(heave_bench_online_planner bench_online_planner.cpp)

@@ -14,6 +14,7 @@ add_executable(heave_core_tests
   core/planner_replay_test.cpp
   core/planner_optimality_test.cpp
   core/planner_precision_test.cpp
+  core/plan_evaluation_test.cpp
   core/planner_cases_test.cpp
   core/planner_random_test.cpp
   core/pathological_test.cpp

@@ -5,15 +5,10 @@
 namespace heave::detail {
 
 // The final approach: from the builder's state, moving towards the target at speed w0 >= 0 with room
-// to stop within `distance` [m] (up to rounding), to rest at `target` [m]. Appends the phases and
-// returns the plan kind. See approach.cpp.
-PlanKind approach(PlanBuilder& builder, const HeaveModel& model, const Direction& d, double distance,
-                  double w0, double target, double max_speed);
-
-// Distance [m] to stop from speed w [m/s] under a braking net force g [N].
-inline double stopping_distance(const HeaveModel& m, double g, double w) {
-  const double r = w / terminal_speed(m, g);
-  return m.length_scale() * 0.5 * std::log1p(r * r);
-}
+// to stop within `distance` [m] (up to rounding), to rest at `target` [m], under the speed limit
+// max_speed (kInfinity for none) whose binding part in this direction is `cruise` (speed 0 when it
+// cannot bind). Appends the phases and returns the plan kind. See approach.cpp.
+PlanKind approach(PlanBuilder& builder, const HeaveModel& model, const Direction& d, const Cruise& cruise,
+                  double max_speed, double distance, double w0, double target);
 
 }  // namespace heave::detail

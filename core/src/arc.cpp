@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "arc_state.hpp"
+
 namespace heave::arc {
 
 double push_distance(double r0, double x) {
@@ -67,30 +69,10 @@ double oppose_distance(double r0, double r1) {
 namespace heave {
 
 void Arc::evaluate(double tau, double& depth, double& velocity, double& acceleration) const {
-  tau = std::clamp(tau, 0.0, duration);
-  switch (type) {
-    case Type::Cruise:
-      depth = anchor_depth + direction * speed_scale * tau;
-      velocity = direction * speed_scale;
-      acceleration = 0.0;
-      return;
-    case Type::Push: {
-      const double x = rate * tau;
-      const double r = arc::push_ratio(ratio, x);
-      depth = anchor_depth + direction * length * arc::push_distance(ratio, x);
-      velocity = direction * speed_scale * r;
-      acceleration = direction * accel_scale * (1.0 - r) * (1.0 + r);
-      return;
-    }
-    case Type::Oppose: {
-      const double x = rate * (duration - tau);
-      const double r = std::max(0.0, arc::oppose_ratio_left(ratio, x));
-      depth = anchor_depth - direction * length * arc::oppose_distance_left(ratio, x);
-      velocity = direction * speed_scale * r;
-      acceleration = -direction * accel_scale * (1.0 + r * r);
-      return;
-    }
-  }
+  const detail::ArcState x = detail::evaluate(*this, tau);
+  depth = x.depth;
+  velocity = x.velocity;
+  acceleration = x.acceleration;
 }
 
 }  // namespace heave

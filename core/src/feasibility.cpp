@@ -1,28 +1,25 @@
 #include <cmath>
 
 #include "direction.hpp"
-#include "heave/arc.hpp"
 #include "heave/planner.hpp"
 
 namespace heave {
 namespace {
 
 DirectionCapability capability(const HeaveModel& m, const Constraints& c, double sign) {
-  const detail::Direction d = detail::direction(m, c.thrust, sign);
+  const detail::Direction d = detail::direction(m, c.thrust, sign, c.max_speed);
   DirectionCapability cap;
-  cap.net_force = d.push;
-  cap.braking_force = d.brake;
-  cap.terminal_speed = detail::terminal_speed(m, d.push);
+  cap.net_force = d.push.net;
+  cap.braking_force = d.brake.net;
+  cap.terminal_speed = d.push.speed;
   cap.cruise_speed = kInfinity;
   cap.cruise_thrust = m.net_buoyancy;
   cap.cruise_threshold = kInfinity;
-  if (c.max_speed < cap.terminal_speed) {
-    const double vm = c.max_speed;
-    const double rb = vm / detail::terminal_speed(m, d.brake);
-    cap.cruise_speed = vm;
-    cap.cruise_thrust = m.net_buoyancy + sign * m.drag * vm * vm;
-    cap.cruise_threshold =
-        m.length_scale() * (arc::push_distance_between(0.0, vm / cap.terminal_speed) + 0.5 * std::log1p(rb * rb));
+  if (d.cruise.speed > 0) {
+    cap.cruise_speed = d.cruise.speed;
+    cap.cruise_thrust = d.cruise.thrust;
+    // The planner's own test: a rest-to-rest move cruises iff its distance exceeds y1 + y3.
+    cap.cruise_threshold = d.cruise.accelerate + d.cruise.brake;
   }
   return cap;
 }

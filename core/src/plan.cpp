@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "arc_state.hpp"
+#include "heave/limits.hpp"
+
 namespace heave {
 
 std::string_view name(PhaseKind kind) {
@@ -25,16 +28,17 @@ std::string_view name(PlanKind kind) {
   return "unknown";
 }
 
-void Plan::append(const Phase& phase) {
-  if (count_ > 0 && phases_[count_ - 1].thrust != phase.thrust) {
-    switches_[switch_count_++] = phase.start_time;
-  }
-  phases_[count_++] = phase;
+Phase& Plan::append(double thrust, double start_time) {
+  if (count_ > 0 && phases_.items[count_ - 1].thrust != thrust) switches_[switch_count_++] = start_time;
+  Phase& p = phases_.items[count_++];
+  p.thrust = thrust;
+  p.start_time = start_time;
+  return p;
 }
 
 void Plan::finish(PlanKind kind) {
   kind_ = kind;
-  duration_ = count_ == 0 ? 0.0 : phases_[count_ - 1].end_time;
+  duration_ = count_ == 0 ? 0.0 : phases_.items[count_ - 1].end_time;
 }
 
 double Plan::peak_speed() const {
@@ -53,22 +57,36 @@ Energy Plan::energy() const {
   return e;
 }
 
+Sample Plan::hover(double t) const {
+  return {t, count_ == 0 ? start_.depth : target_, 0.0, 0.0, model_.net_buoyancy};
+}
+
 Sample Plan::at(double t) const {
-  Sample s;
-  s.time = t;
-  if (count_ == 0 || t >= duration_) {
-    s.depth = count_ == 0 ? start_.depth : target_;
-    s.velocity = 0.0;
-    s.acceleration = 0.0;
-    s.thrust = model_.net_buoyancy;
-    return s;
-  }
+  if (count_ == 0 || t >= duration_) return hover(t);
   std::size_t i = 0;
-  while (i + 1 < count_ && t >= phases_[i].end_time) ++i;
-  const Phase& p = phases_[i];
-  p.arc.evaluate(t - p.start_time, s.depth, s.velocity, s.acceleration);
-  s.thrust = p.thrust;
-  return s;
+  while (i + 1 < count_ && t >= phases_.items[i].end_time) ++i;
+  const Phase& p = phases_.items[i];
+  const detail::ArcState x = detail::evaluate(p.arc, t - p.start_time);
+  return {t, x.depth, x.velocity, x.acceleration, p.thrust};
+}
+
+void Plan::sample(std::span<const double> times, std::span<Sample> out) const {
+  const std::size_t n = std::min(times.size(), out.size());
+  std::size_t i = 0;  // the phase of the previous sample: the walk only moves forward
+  double previous = -kInfinity;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double t = times[j];
+    if (count_ == 0 || t >= duration_) {
+      out[j] = hover(t);
+      continue;
+    }
+    if (!(t >= previous)) i = 0;  // out of order (or NaN): search from the first phase, as at() does
+    previous = t;
+    while (i + 1 < count_ && t >= phases_.items[i].end_time) ++i;
+    const Phase& p = phases_.items[i];
+    const detail::ArcState x = detail::evaluate(p.arc, t - p.start_time);
+    out[j] = {t, x.depth, x.velocity, x.acceleration, p.thrust};
+  }
 }
 
 }  // namespace heave

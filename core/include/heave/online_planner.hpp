@@ -23,8 +23,9 @@
 //
 // Cost. No allocation, no exception (every member is noexcept; the planner returns codes), no loop
 // whose length depends on the input: a tick without a re-plan is one closed-form evaluation (at most
-// kMaxPhases comparisons and one arc, a few transcendental functions); a re-plan adds one plan(), a
-// fixed sequence of about 30 transcendental functions (no iteration: planner.hpp's closed form). The
+// kMaxPhases comparisons and one arc, two transcendental functions); a re-plan adds one plan(), a
+// fixed sequence of at most about ten transcendental functions (no iteration: planner.hpp's closed
+// form, heave-model.md sections 4.1 and 5.1). The
 // worst case is therefore a constant; bench/bench_online_planner.cpp measures it (median and maximum
 // over a million random updates, docs/performance.md).
 //

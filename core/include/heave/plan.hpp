@@ -47,7 +47,7 @@ class Plan {
 
   double duration() const { return duration_; }  // [s]
   PlanKind kind() const { return kind_; }
-  std::span<const Phase> phases() const { return {phases_.data(), count_}; }
+  std::span<const Phase> phases() const { return {phases_.items, count_}; }
   const HeaveModel& model() const { return model_; }
   const State& start() const { return start_; }
   double target_depth() const { return target_; }      // [m]
@@ -62,16 +62,20 @@ class Plan {
   // u = N; t < 0 gives the start state with the first phase's thrust.
   Sample at(double t) const;
 
+  // out[i] = at(times[i]) for i < min(times.size(), out.size()). Times in non-decreasing order are
+  // sampled in one walk over the phases (no search per sample); a time earlier than the one before
+  // it starts the walk again, so any order gives the same answers as at().
+  void sample(std::span<const double> times, std::span<Sample> out) const;
+
   // An empty plan (duration 0, at(t) answers the start state, here 0 m at rest); plans come from
   // TimeOptimalPlanner.
   Plan() = default;
 
  private:
   friend struct detail::PlanAccess;
-  Plan(const HeaveModel& model, const State& start, double target, double speed_limit)
-      : model_(model), start_(start), target_(target), speed_limit_(speed_limit) {}
-  void append(const Phase& phase);
+  Phase& append(double thrust, double start_time);
   void finish(PlanKind kind);
+  Sample hover(double t) const;
 
   HeaveModel model_;
   State start_;
@@ -79,7 +83,12 @@ class Plan {
   double speed_limit_ = 0;
   double duration_ = 0;
   PlanKind kind_ = PlanKind::AtTarget;
-  std::array<Phase, kMaxPhases> phases_{};
+  // The first count_ phases are set. The union leaves the storage uninitialised (zeroing its 544
+  // bytes was a tenth of a plan's cost) and keeps Plan trivially copyable.
+  union Phases {
+    Phases() {}  // NOLINT(modernize-use-equals-default): = default would value-initialise
+    Phase items[kMaxPhases];
+  } phases_;
   std::size_t count_ = 0;
   std::array<double, kMaxPhases> switches_{};
   std::size_t switch_count_ = 0;

@@ -10,6 +10,7 @@
 //   - faster than the speed limit: brake to the limit first.
 // The thrust keeps its value through a stop-and-reverse, so it still switches once (twice with a
 // cruise).
+#include "heave/detail/direction.hpp"
 #include "heave/limits.hpp"
 #include "heave/model.hpp"
 #include "heave/plan.hpp"
@@ -70,6 +71,7 @@ class TimeOptimalPlanner {
   HeaveModel model_;
   Constraints constraints_;
   ReturnCode status_;
+  detail::Direction down_, up_;  // the frames of descent and ascent, computed once (direction.hpp)
 };
 
 }  // namespace heave
