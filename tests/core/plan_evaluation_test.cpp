@@ -81,6 +81,7 @@ TEST(PlanEvaluation, SampleGivesWhatAtGivesInAnyOrder) {
     if (!r.ok()) continue;
     const double d = r.plan.duration();
     std::vector<double> times;
+    times.reserve(50 + Plan::kMaxPhases + 20);
     for (int j = 0; j < 50; ++j) times.push_back(d * (-0.1 + 1.2 * j / 49.0));  // before, through, after
     for (const Phase& p : r.plan.phases()) times.push_back(p.end_time);         // the phase ends exactly
     std::sort(times.begin(), times.end());
