@@ -58,11 +58,11 @@ int print_response(const api::Response& r, bool pretty) {
 int run_document_command(const Handler& handler, const std::string& path, bool pretty) {
   std::string body, error;
   if (!read_all(path, body, error)) {
-    std::cerr << api::Problem::of(400, "unreadable-input", "The request could not be read", error).to_json() << '\n';
+    std::cerr << api::Problem::of(400, api::ProblemType::UnreadableInput, "The request could not be read", error).to_json() << '\n';
     return kIoError;
   }
   if (body.size() > api::kMaxBodyBytes) {
-    std::cerr << api::Problem::of(413, "payload-too-large", "The request is too large",
+    std::cerr << api::Problem::of(413, api::ProblemType::PayloadTooLarge, "The request is too large",
                                   "the request has " + std::to_string(body.size()) + " bytes; the limit is " +
                                       std::to_string(api::kMaxBodyBytes) + " bytes")
                      .to_json()

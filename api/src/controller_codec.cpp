@@ -61,7 +61,7 @@ void read_pid(ObjectReader& r, SimulationRequest& req) {
   f.pid_kd = r.number("kd_n_s_per_m", Need::Optional, {0}, {kMaxPidGain}, "N s/m");
   if (r.has("bandwidth_rad_s") && (r.has("kp_n_per_m") || r.has("ki_n_per_m_s") || r.has("kd_n_s_per_m"))) {
     r.error("bandwidth_rad_s", "give either bandwidth_rad_s (a triple pole on the nominal model) or the gains "
-                               "kp_n_per_m, ki_n_per_m_s, kd_n_s_per_m, not both", "not_applicable");
+                               "kp_n_per_m, ki_n_per_m_s, kd_n_s_per_m, not both", InputCode::NotApplicable);
   }
   using A = PidController::AntiWindup;
   if (const auto aw = r.choice("anti_windup", Need::Optional, {"none", "clamping", "back_calculation"})) {

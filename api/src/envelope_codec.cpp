@@ -23,7 +23,7 @@ FieldError violated(const Envelope& env, const EnvelopeBreach& b, std::string fi
   const std::string side = b.deep ? "deeper than the envelope's deepest allowed depth " + metres(b.limit) + " (" +
                                         deep_limit_name(env) + ")"
                                   : "shallower than the envelope's min_depth_m " + metres(b.limit);
-  FieldError e{std::move(field), what + " " + metres(b.depth) + ", " + side, std::string(name(ReturnCode::EnvelopeViolated))};
+  FieldError e{std::move(field), what + " " + metres(b.depth) + ", " + side, ReturnCode::EnvelopeViolated};
   e.depth_m = b.depth;
   e.limit_m = b.limit;
   return e;
@@ -76,14 +76,14 @@ std::optional<EnvelopeRequest> read_envelope(ObjectReader& root, bool monte_carl
   r->no_other_fields();
   if (r->errors().size() != before) return std::nullopt;
   if (!lo && !hi && !seabed) {
-    r->error("", "give at least one of min_depth_m, max_depth_m and seabed_depth_m", "required");
+    r->error("", "give at least one of min_depth_m, max_depth_m and seabed_depth_m", InputCode::Required);
     return std::nullopt;
   }
   e.min_depth = lo.value_or(-kInfinity);
   e.max_depth = hi.value_or(kInfinity);
   e.seabed_depth = seabed.value_or(kInfinity);
   e.min_altitude = altitude.value_or(0.0);
-  const std::string code(name(ReturnCode::EnvelopeInvalid));
+  const ErrorCode code = ReturnCode::EnvelopeInvalid;
   if (lo && hi && !(*hi > *lo)) {
     r->error("max_depth_m", "must be deeper than min_depth_m " + metres(*lo) + " (got " + metres(*hi) + ")", code);
     return std::nullopt;

@@ -42,7 +42,7 @@ std::optional<HeaveModel> read_vehicle(ObjectReader& parent, VehicleForm& form) 
     if (!v->has("inertia_kg") && !v->has("drag_kg_per_m") && !v->has("net_buoyancy_n")) {
       v->error("", "give inertia_kg, drag_kg_per_m and net_buoyancy_n; or mass_kg, added_mass_kg, "
                    "drag_kg_per_m, weight_n and buoyancy_n; or a preset",
-               "required");
+               InputCode::Required);
       return std::nullopt;
     }
     const auto a = v->number("inertia_kg", Need::Required, {R.inertia_min}, {R.inertia_max}, "kg");
@@ -70,7 +70,7 @@ std::optional<ThrustLimits> read_thrust(ObjectReader& parent, ThrustForm& form) 
       if (!(*lo < *hi)) {  // before the margin: inverted limits are not the margin's fault
         t->error("actuator_min_n", "the actuator's minimum thrust must be below its maximum (got [" +
                                        format_number(*lo) + ", " + format_number(*hi) + "] N)",
-                 std::string(name(ReturnCode::ThrustBoundsInverted)));
+                 ReturnCode::ThrustBoundsInverted);
       } else if (margin && 2 * *margin >= *hi - *lo) {
         t->error("margin_n", "a margin of " + format_number(*margin) + " N on each side leaves no thrust range inside "
                              "the actuator limits [" + format_number(*lo) + ", " + format_number(*hi) + "] N");
@@ -121,7 +121,7 @@ FieldError field_error(ReturnCode code, const VehicleForm& vehicle, const Thrust
   range += format_number(c.thrust.max);
   range += "] N";
   const std::string designed = thrust.actuator ? "the designed thrust range (actuator limits less the margin) " : "the thrust range ";
-  const std::string id(name(code));
+  const ErrorCode id = code;
   switch (code) {
     case ReturnCode::InertiaOutOfRange:
       return {vfield("inertia_kg", "mass_kg"), "inertia (mass plus added mass) " + format_number(m.inertia) +
@@ -143,7 +143,7 @@ FieldError field_error(ReturnCode code, const VehicleForm& vehicle, const Thrust
                                " against the net buoyancy " + format_number(m.net_buoyancy) + " N (below " +
                                format_number(kValidRange.min_net_force_ratio) + " of the thrust scale)", id};
     }
-    default: return {request_field, message(code), std::string(name(code))};
+    default: return {request_field, message(code), code};
   }
 }
 

@@ -130,7 +130,7 @@ void read_monte_carlo(ObjectReader& root, MonteCarloRequest& req) {
     r->error("band_points", "runs x band_points = " + std::to_string(mc.runs) + " x " + std::to_string(mc.band_points) +
                                 " = " + std::to_string(mc.runs * mc.band_points) + " band samples; the limit is " +
                                 std::to_string(kMaxBandSamples) + ": fewer band points or fewer runs",
-             "too_expensive");
+             InputCode::TooExpensive);
   }
   r->no_other_fields();
 }

@@ -97,7 +97,7 @@ std::variant<ScheduleRequest, Problem> read_schedule_request(const Json& doc) {
 std::vector<Leg> read_legs(ObjectReader& root) {
   std::vector<Leg> out;
   if (const Json* legs = root.array("legs", Need::Required, static_cast<std::size_t>(R.max_legs))) {
-    if (legs->empty()) root.error("legs", "needs at least one leg", "size");
+    if (legs->empty()) root.error("legs", "needs at least one leg", InputCode::Size);
     for (std::size_t i = 0; i < legs->size(); ++i) {
       ObjectReader leg(&(*legs)[i], json_pointer(root.pointer_of("legs"), i), root.errors());
       if (!leg.is_object()) continue;

@@ -4,14 +4,68 @@
 
 namespace heave::api {
 
+std::string_view slug(ProblemType type) {
+  switch (type) {
+    case ProblemType::BadRequest: return "bad-request";
+    case ProblemType::MalformedJson: return "malformed-json";
+    case ProblemType::UnreadableInput: return "unreadable-input";
+    case ProblemType::NotFound: return "not-found";
+    case ProblemType::MethodNotAllowed: return "method-not-allowed";
+    case ProblemType::RequestTimeout: return "request-timeout";
+    case ProblemType::PayloadTooLarge: return "payload-too-large";
+    case ProblemType::UriTooLong: return "uri-too-long";
+    case ProblemType::UnsupportedMediaType: return "unsupported-media-type";
+    case ProblemType::RangeNotSatisfiable: return "range-not-satisfiable";
+    case ProblemType::InvalidRequest: return "invalid-request";
+    case ProblemType::RequestHeaderFieldsTooLarge: return "request-header-fields-too-large";
+    case ProblemType::InternalError: return "internal-error";
+    case ProblemType::NotImplemented: return "not-implemented";
+    case ProblemType::ServiceUnavailable: return "service-unavailable";
+    case ProblemType::HttpVersionNotSupported: return "http-version-not-supported";
+    case ProblemType::HttpError: return "http-error";
+  }
+  return "";  // not a ProblemType (the table's test relies on this)
+}
+
+std::string type_uri(ProblemType type) { return "urn:heave:problem:" + std::string(slug(type)); }
+
+std::vector<std::string> problem_types() {
+  std::vector<std::string> out;
+  for (int t = 0; t <= static_cast<int>(kLastProblemType); ++t) out.push_back(type_uri(static_cast<ProblemType>(t)));
+  return out;
+}
+
+std::string_view name(InputCode code) {
+  switch (code) {
+    case InputCode::Required: return "required";
+    case InputCode::Type: return "type";
+    case InputCode::Range: return "range";
+    case InputCode::UnknownField: return "unknown_field";
+    case InputCode::Choice: return "choice";
+    case InputCode::Size: return "size";
+    case InputCode::NotApplicable: return "not_applicable";
+    case InputCode::TooExpensive: return "too_expensive";
+    case InputCode::SimulationDiverged: return "simulation_diverged";
+  }
+  return "";  // not an InputCode (the table's test relies on this)
+}
+
+std::vector<std::string_view> error_codes() {
+  std::vector<std::string_view> out;
+  for (int c = 0; c <= static_cast<int>(kLastInputCode); ++c) out.push_back(name(static_cast<InputCode>(c)));
+  for (int c = static_cast<int>(ReturnCode::Ok) + 1; c <= static_cast<int>(kLastReturnCode); ++c) {
+    out.push_back(heave::name(static_cast<ReturnCode>(c)));
+  }
+  return out;
+}
+
 std::string Problem::to_json() const {
   JsonWriter w;
   w.begin_object();
   w.field("type", type).field("title", title).field("status", status).field("detail", detail);
   w.key("errors").begin_array();
   for (const FieldError& e : errors) {
-    w.begin_object().field("field", e.field).field("message", e.message);
-    if (!e.code.empty()) w.field("code", e.code);
+    w.begin_object().field("field", e.field).field("message", e.message).field("code", e.code.name());
     if (e.leg) w.field("leg", *e.leg);
     if (e.depth_m) w.field("depth_m", *e.depth_m);
     if (e.limit_m) w.field("limit_m", *e.limit_m);
@@ -22,18 +76,18 @@ std::string Problem::to_json() const {
   return w.take();
 }
 
-Problem Problem::of(int status, std::string slug, std::string title, std::string detail) {
-  return Problem{status, "urn:heave:problem:" + slug, std::move(title), std::move(detail), {}};
+Problem Problem::of(int status, ProblemType type, std::string title, std::string detail) {
+  return Problem{status, type_uri(type), std::move(title), std::move(detail), {}};
 }
 
 Problem Problem::malformed_json(std::string detail) {
-  return of(400, "malformed-json", "The request body is not valid JSON", std::move(detail));
+  return of(400, ProblemType::MalformedJson, "The request body is not valid JSON", std::move(detail));
 }
 
 Problem Problem::invalid(std::vector<FieldError> errors) {
   std::string detail = errors.size() == 1 ? errors.front().field + ": " + errors.front().message
                                           : std::to_string(errors.size()) + " fields are invalid; see errors";
-  Problem p = of(422, "invalid-request", "The request has invalid values", std::move(detail));
+  Problem p = of(422, ProblemType::InvalidRequest, "The request has invalid values", std::move(detail));
   p.errors = std::move(errors);
   return p;
 }

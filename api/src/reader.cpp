@@ -81,14 +81,14 @@ std::optional<long long> integral_value(const Json& j) {
 ObjectReader::ObjectReader(const Json* value, std::string pointer, std::vector<FieldError>& errors)
     : obj_(value), pointer_(std::move(pointer)), errors_(&errors) {
   if (obj_ != nullptr && !obj_->is_object()) {
-    errors_->push_back({pointer_, "must be an object, not " + type_name(*obj_), "type"});
+    errors_->push_back({pointer_, "must be an object, not " + type_name(*obj_), InputCode::Type});
   }
 }
 
 bool ObjectReader::has(std::string_view key) const { return is_object() && obj_->contains(key); }
 
-void ObjectReader::error(std::string_view key, std::string message, std::string code) const {
-  errors_->push_back({key.empty() ? pointer_ : pointer_of(key), std::move(message), std::move(code)});
+void ObjectReader::error(std::string_view key, std::string message, ErrorCode code) const {
+  errors_->push_back({key.empty() ? pointer_ : pointer_of(key), std::move(message), code});
 }
 
 const Json* ObjectReader::get(std::string_view key, Need need) {
@@ -96,7 +96,7 @@ const Json* ObjectReader::get(std::string_view key, Need need) {
   read_.emplace(key);
   const auto it = obj_->find(key);
   if (it == obj_->end()) {
-    if (need == Need::Required) error(key, "is required", "required");
+    if (need == Need::Required) error(key, "is required", InputCode::Required);
     return nullptr;
   }
   return &*it;
@@ -106,22 +106,22 @@ std::optional<double> ObjectReader::number(std::string_view key, Need need, Boun
   const Json* j = get(key, need);
   if (j == nullptr) return std::nullopt;
   if (!j->is_number()) {
-    error(key, "must be a number" + (unit.empty() ? std::string() : " in " + std::string(unit)) + ", not " + type_name(*j), "type");
+    error(key, "must be a number" + (unit.empty() ? std::string() : " in " + std::string(unit)) + ", not " + type_name(*j), InputCode::Type);
     return std::nullopt;
   }
   const double v = j->get<double>();
   if (overflowed(v)) {
-    error(key, kTooLarge, "range");
+    error(key, kTooLarge, InputCode::Range);
     return std::nullopt;
   }
   if (!std::isfinite(v)) {
-    error(key, "must be a finite number", "range");
+    error(key, "must be a finite number", InputCode::Range);
     return std::nullopt;
   }
   const bool ok_lo = lo.inclusive ? v >= lo.value : v > lo.value;
   const bool ok_hi = hi.inclusive ? v <= hi.value : v < hi.value;
   if (!ok_lo || !ok_hi) {
-    error(key, "must be " + range_text(lo, hi, unit) + " (got " + format_number(v) + ")", "range");
+    error(key, "must be " + range_text(lo, hi, unit) + " (got " + format_number(v) + ")", InputCode::Range);
     return std::nullopt;
   }
   return v;
@@ -132,34 +132,34 @@ std::optional<long long> ObjectReader::integer(std::string_view key, Need need, 
   if (j == nullptr) return std::nullopt;
   const std::string range = "between " + std::to_string(lo) + " and " + std::to_string(hi);
   if (!j->is_number()) {
-    error(key, "must be an integer, not " + type_name(*j), "type");
+    error(key, "must be an integer, not " + type_name(*j), InputCode::Type);
     return std::nullopt;
   }
   if (j->is_number_float()) {
     const double d = j->get<double>();
     if (overflowed(d) || (std::isfinite(d) && std::trunc(d) == d && !integral_value(*j))) {
       error(key, "must be " + range + " (got " + (overflowed(d) ? std::string("a number beyond the range of a double") : format_number(d)) + ")",
-            "range");
+            InputCode::Range);
       return std::nullopt;
     }
     const std::optional<long long> v = integral_value(*j);
     if (!v) {
-      error(key, "must be an integer, not a number with a fraction (got " + format_number(d) + ")", "type");
+      error(key, "must be an integer, not a number with a fraction (got " + format_number(d) + ")", InputCode::Type);
       return std::nullopt;
     }
     if (*v < lo || *v > hi) {
-      error(key, "must be " + range + " (got " + std::to_string(*v) + ")", "range");
+      error(key, "must be " + range + " (got " + std::to_string(*v) + ")", InputCode::Range);
       return std::nullopt;
     }
     return v;
   }
   if (j->is_number_unsigned() && j->get<unsigned long long>() > static_cast<unsigned long long>(hi)) {
-    error(key, "must be " + range, "range");
+    error(key, "must be " + range, InputCode::Range);
     return std::nullopt;
   }
   const long long v = j->get<long long>();
   if (v < lo || v > hi) {
-    error(key, "must be " + range + " (got " + std::to_string(v) + ")", "range");
+    error(key, "must be " + range + " (got " + std::to_string(v) + ")", InputCode::Range);
     return std::nullopt;
   }
   return v;
@@ -171,38 +171,38 @@ std::optional<std::uint64_t> ObjectReader::seed(std::string_view key, Need need)
   const Json* j = get(key, need);
   if (j == nullptr) return std::nullopt;
   if (!j->is_number()) {
-    error(key, "must be an integer " + range + ", not " + type_name(*j), "type");
+    error(key, "must be an integer " + range + ", not " + type_name(*j), InputCode::Type);
     return std::nullopt;
   }
   if (j->is_number_float()) {
     const double d = j->get<double>();
     if (std::isfinite(d) && std::trunc(d) != d) {
-      error(key, "must be an integer " + range + ", not a number with a fraction (got " + format_number(d) + ")", "type");
+      error(key, "must be an integer " + range + ", not a number with a fraction (got " + format_number(d) + ")", InputCode::Type);
       return std::nullopt;
     }
     if (overflowed(d) || d < 0 || d > static_cast<double>(kMaxSeed)) {
       error(key, "must be " + range + " (got " + (overflowed(d) ? std::string("a number beyond the range of a double") : format_number(d)) + ")",
-            "range");
+            InputCode::Range);
       return std::nullopt;
     }
     return static_cast<std::uint64_t>(d);
   }
   if (!j->is_number_unsigned() || j->get<std::uint64_t>() > kMaxSeed) {
-    error(key, "must be " + range + " (got " + j->dump() + ")", "range");
+    error(key, "must be " + range + " (got " + j->dump() + ")", InputCode::Range);
     return std::nullopt;
   }
   return j->get<std::uint64_t>();
 }
 
 void ObjectReader::not_applicable(std::string_view key, const std::string& reason) {
-  if (get(key, Need::Optional) != nullptr) error(key, reason, "not_applicable");
+  if (get(key, Need::Optional) != nullptr) error(key, reason, InputCode::NotApplicable);
 }
 
 std::optional<bool> ObjectReader::boolean(std::string_view key, Need need) {
   const Json* j = get(key, need);
   if (j == nullptr) return std::nullopt;
   if (!j->is_boolean()) {
-    error(key, "must be true or false, not " + type_name(*j), "type");
+    error(key, "must be true or false, not " + type_name(*j), InputCode::Type);
     return std::nullopt;
   }
   return j->get<bool>();
@@ -215,14 +215,14 @@ std::optional<std::string> ObjectReader::choice(std::string_view key, Need need,
   std::string list;
   for (const std::string_view o : options) list += (list.empty() ? "" : ", ") + std::string(o);
   if (!j->is_string()) {
-    error(key, "must be one of " + list + ", not " + type_name(*j), "type");
+    error(key, "must be one of " + list + ", not " + type_name(*j), InputCode::Type);
     return std::nullopt;
   }
   const std::string v = j->get<std::string>();
   for (const std::string_view o : options) {
     if (o == v) return v;
   }
-  error(key, "must be one of " + list + " (got \"" + v.substr(0, 64) + "\")", "choice");
+  error(key, "must be one of " + list + " (got \"" + v.substr(0, 64) + "\")", InputCode::Choice);
   return std::nullopt;
 }
 
@@ -238,11 +238,11 @@ const Json* ObjectReader::array(std::string_view key, Need need, std::size_t max
   const Json* j = get(key, need);
   if (j == nullptr) return nullptr;
   if (!j->is_array()) {
-    error(key, "must be an array, not " + type_name(*j), "type");
+    error(key, "must be an array, not " + type_name(*j), InputCode::Type);
     return nullptr;
   }
   if (j->size() > max_items) {
-    error(key, "may have at most " + std::to_string(max_items) + " items (got " + std::to_string(j->size()) + ")", "size");
+    error(key, "may have at most " + std::to_string(max_items) + " items (got " + std::to_string(j->size()) + ")", InputCode::Size);
     return nullptr;
   }
   return j;
@@ -255,7 +255,7 @@ void ObjectReader::no_other_fields() {
       std::string allowed;
       for (const std::string& k : read_) allowed += (allowed.empty() ? "" : ", ") + k;
       error(it.key(), "is not a known field" + (allowed.empty() ? std::string() : " (known here: " + allowed + ")"),
-            "unknown_field");
+            InputCode::UnknownField);
     }
   }
 }
@@ -342,7 +342,7 @@ Parsed parse_request(std::string_view body) {
     return out;
   }
   if (!out.doc.is_object()) {
-    out.problem = Problem::invalid({{"", "the request must be a JSON object", "type"}});
+    out.problem = Problem::invalid({{"", "the request must be a JSON object", InputCode::Type}});
   }
   return out;
 }

@@ -62,13 +62,13 @@ FieldError cost_error(const SimulationRequest& req, const Reference& ref, std::i
             " runs x " + count_text(static_cast<double>(g.plant_steps)) + " steps, " + why + "); the limit is " +
             count_text(static_cast<double>(limit)) + ": fewer runs, a shorter horizon, a longer plant_step_s or "
             "fewer random components";
-    return {"/monte_carlo/runs", text, std::string(name(ReturnCode::MonteCarloTooExpensive))};
+    return {"/monte_carlo/runs", text, ReturnCode::MonteCarloTooExpensive};
   }
   text += " needs " + count_text(total, digits) + " plant steps (" + why + "); the limit is " +
           count_text(static_cast<double>(limit)) + " per simulation: a shorter horizon, a longer plant_step_s, a "
           "lower controller_rate_hz or fewer random components";
   return {req.form.horizon ? "/simulation/horizon_s" : "/simulation/plant_step_s", text,
-          std::string(name(ReturnCode::TooManyPlantSteps))};
+          ReturnCode::TooManyPlantSteps};
 }
 
 std::optional<FieldError> check_run(const SimulationRequest& req, const Reference& ref, const std::string& run) {
@@ -129,7 +129,7 @@ FieldError diverged_error(const SimulationRequest& req) {
               "below 1.4 a/(b v) = " + format_number(1.4 / rate) + " s (the observer's prediction likewise needs "
               "the controller period below it): shorten plant_step_s, raise controller_rate_hz, or choose another "
               "estimator",
-          "simulation_diverged"};
+          InputCode::SimulationDiverged};
 }
 
 }  // namespace heave::api

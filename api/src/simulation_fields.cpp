@@ -167,7 +167,7 @@ FieldError config_error(std::string_view field, ReturnCode code, const Simulatio
     return field_error(code, m.vehicle_form, m.thrust_form, m.model, m.constraints, m.thrust_form.pointer);
   }
   const std::string pointer = config_pointer(field, code, req);
-  return {pointer, reason(field, code, req, ref), std::string(name(code))};
+  return {pointer, reason(field, code, req, ref), code};
 }
 
 }  // namespace heave::api

@@ -52,15 +52,15 @@ void read_mission_part(ObjectReader& root, Endpoint endpoint, SimulationRequest&
   // The baselines are rest-to-rest designs of one depth change at the designed thrust.
   if (m.reference != ReferenceChoice::TimeOptimal) {
     const std::string what = reference_phrase(m.reference);
-    if (root.has("legs")) root.error("legs", what + " is one depth change: give target_depth_m, not legs", "not_applicable");
-    if (root.has("max_speed_m_s")) root.error("max_speed_m_s", "applies to the time_optimal reference only", "not_applicable");
-    if (root.has("arrive_by_s")) root.error("arrive_by_s", "applies to the time_optimal reference only", "not_applicable");
+    if (root.has("legs")) root.error("legs", what + " is one depth change: give target_depth_m, not legs", InputCode::NotApplicable);
+    if (root.has("max_speed_m_s")) root.error("max_speed_m_s", "applies to the time_optimal reference only", InputCode::NotApplicable);
+    if (root.has("arrive_by_s")) root.error("arrive_by_s", "applies to the time_optimal reference only", InputCode::NotApplicable);
   }
   if ((compare || m.reference != ReferenceChoice::TimeOptimal) && m.start.velocity != 0) {
     root.errors().push_back({"/start/velocity_m_s",
                              (compare ? std::string("compare") : reference_phrase(m.reference)) +
                                  " starts at rest: must be 0 (got " + format_number(m.start.velocity) + " m/s)",
-                             "range"});
+                             InputCode::Range});
   }
   m.envelope = read_envelope(root, endpoint == Endpoint::MonteCarlo);
   if (root.errors().empty()) check_mission(mission, root.errors());

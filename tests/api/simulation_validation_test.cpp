@@ -199,7 +199,7 @@ TEST(SimulationLimits, ARunJustInsideTheBoundIsAccepted) {
   EXPECT_FALSE(check_run(sim, ref).has_value());
   sim.config.horizon = 2000.001;
   ASSERT_TRUE(check_run(sim, ref).has_value());
-  EXPECT_EQ(check_run(sim, ref)->code, "too_many_plant_steps");
+  EXPECT_EQ(check_run(sim, ref)->code.name(), "too_many_plant_steps");
   // The disturbance's sinusoids weigh each step: a sine alone makes the same run 25 % too expensive.
   sim.config.horizon = 2000.0;
   sim.config.disturbance.sine = {1.0, 0.1, 0.0};

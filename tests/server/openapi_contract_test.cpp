@@ -11,6 +11,7 @@
 #include "heave/api/handlers.hpp"
 #include "heave/api/limits.hpp"
 #include "heave/api/monte_carlo_codec.hpp"
+#include "heave/api/problem.hpp"
 #include "heave/api/simulation_codec.hpp"
 #include "heave/limits.hpp"
 #include "heave/monte_carlo.hpp"
@@ -426,6 +427,37 @@ TEST_F(OpenApi, PostOperationsDocumentEveryRefusal) {
       EXPECT_TRUE(responses.contains(status)) << r.path << " " << status;
     }
   }
+}
+
+// The problem types and field codes are closed sets in the code (ProblemType, InputCode + ReturnCode):
+// the document's enums are those lists, in their order, so a code added to the server fails here until
+// api/openapi.json lists it.
+TEST_F(OpenApi, ProblemTypesAreTheServers) {
+  EXPECT_EQ(schema("ProblemType").at("enum").get<std::vector<std::string>>(), api::problem_types())
+      << "api/openapi.json components/schemas/ProblemType/enum should be " << json(api::problem_types()).dump();
+  EXPECT_EQ(prop("Problem", "type").at("$ref"), "#/components/schemas/ProblemType");
+}
+
+TEST_F(OpenApi, ErrorCodesAreTheServers) {
+  std::vector<std::string> codes;
+  for (const std::string_view c : api::error_codes()) codes.emplace_back(c);
+  EXPECT_EQ(schema("ErrorCode").at("enum").get<std::vector<std::string>>(), codes)
+      << "api/openapi.json components/schemas/ErrorCode/enum should be " << json(codes).dump();
+  EXPECT_EQ(prop("FieldError", "code").at("$ref"), "#/components/schemas/ErrorCode");
+  EXPECT_EQ(std::set<std::string>(codes.begin(), codes.end()).size(), codes.size()) << "a code twice";
+}
+
+// The lists end at their enums' last values: a value added after the last one (the compiler makes its
+// name a case of the switch) without moving kLast* would be missing from the lists, and from the document.
+TEST_F(OpenApi, CodeListsEndAtTheirEnumsLastValues) {
+  EXPECT_EQ(api::slug(static_cast<api::ProblemType>(static_cast<int>(api::kLastProblemType) + 1)), "")
+      << "move api::kLastProblemType to the new last ProblemType";
+  EXPECT_EQ(api::name(static_cast<api::InputCode>(static_cast<int>(api::kLastInputCode) + 1)), "")
+      << "move api::kLastInputCode to the new last InputCode";
+  EXPECT_EQ(heave::name(static_cast<ReturnCode>(static_cast<int>(kLastReturnCode) + 1)), "unknown")
+      << "move heave::kLastReturnCode to the new last ReturnCode";
+  for (const std::string& t : api::problem_types()) EXPECT_NE(t, "urn:heave:problem:");
+  for (const std::string_view c : api::error_codes()) EXPECT_FALSE(c.empty() || c == "unknown" || c == "ok") << c;
 }
 
 // Every answer of every operation is documented: the operation's own, 414 and 500 (which any request

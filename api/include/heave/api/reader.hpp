@@ -43,7 +43,7 @@ class ObjectReader {
   std::string pointer_of(std::string_view key) const { return json_pointer(pointer_, key); }
   bool has(std::string_view key) const;
   std::vector<FieldError>& errors() const { return *errors_; }
-  void error(std::string_view key, std::string message, std::string code = "range") const;
+  void error(std::string_view key, std::string message, ErrorCode code = InputCode::Range) const;
 
   std::optional<double> number(std::string_view key, Need need, Bound lo, Bound hi, std::string_view unit);
   std::optional<long long> integer(std::string_view key, Need need, long long lo, long long hi);
