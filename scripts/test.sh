@@ -9,6 +9,7 @@ heave_configure_and_build
 "$HEAVE_ROOT/scripts/test_robustness.sh"
 "$HEAVE_ROOT/scripts/test_deploy.sh"
 "$HEAVE_ROOT/scripts/test_openapi.sh"
+"$HEAVE_ROOT/scripts/test_client.sh"
 "$HEAVE_ROOT/scripts/test_service.sh"
 "$HEAVE_ROOT/scripts/test_package.sh"
 "$HEAVE_ROOT/scripts/test_montecarlo_shards.sh"

@@ -10,6 +10,7 @@ find_package(spdlog REQUIRED)
 add_library(heave_http STATIC
   buffered_sink.cpp
   connection_front.cpp
+  cors.cpp
   listener.cpp
   http_headers.cpp
   http_server.cpp

@@ -626,6 +626,10 @@ void HttpServer::Impl::send_and_close(const httplib::Request& req, httplib::Resp
 void HttpServer::Impl::before_write(const httplib::Request& req, httplib::Response& res) {
   if (!t_request.active) begin_request(req);  // refused by httplib before routing (400, 414)
   res.set_header("X-Request-Id", t_request.request_id);
+  const bool preflight = req.method == "OPTIONS" && req.has_header("Access-Control-Request-Method");
+  for (const auto& [name, value] : config.cors.headers(req.get_header_value("Origin"), preflight, res.get_header_value("Allow"))) {
+    res.set_header(name, value);
+  }
 }
 
 void HttpServer::Impl::after_write(const httplib::Request& req, const httplib::Response& res) {
@@ -730,7 +734,8 @@ void HttpServer::log_startup() const {
       .field("max_json_depth", api::kMaxJsonDepth)
       .field("max_samples", api::kMaxSamples)
       .field("max_legs", kValidRange.max_legs)
-      .field("keep_alive_max_requests", m.config.keep_alive_max_requests);
+      .field("keep_alive_max_requests", m.config.keep_alive_max_requests)
+      .field("cors_origins", m.config.cors.describe());
   m.log.logger->info(line.str());
   m.log.logger->flush();  // whoever waits for the server to listen reads this line
 }

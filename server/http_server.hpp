@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cors.hpp"
 #include "log.hpp"
 #include "route.hpp"
 
@@ -24,6 +25,7 @@ struct ServerConfig {
   int keep_alive_timeout_s = 5;        // idle time before a keep-alive connection is closed
   double request_timeout_s = 10;       // a whole request (head and body) from its first byte: 408 beyond
   int max_connections = 2048;          // open connections: 503 at once beyond
+  CorsPolicy cors;                     // the other origins whose pages may call the API (none)
 };
 
 struct ServiceLog {

@@ -30,6 +30,7 @@ struct ServeOptions {
   std::string log_level = "info";
   std::string log_format = "text";
   double drain_delay_s = 0;  // /readyz answers 503 this long before the listener closes
+  std::string cors_origins;  // parsed into server.cors (checked by the option)
 };
 
 // Serves until SIGTERM or SIGINT, which a dedicated thread receives with sigwait: the shutdown then
@@ -52,6 +53,8 @@ int serve(ServeOptions options) {
   const LogFormat format = parse_log_format(options.log_format).value_or(LogFormat::Text);
   const ServiceLog log{make_logger(format, parse_log_level(options.log_level).value_or(spdlog::level::info)), format};
   options.server.version = HEAVE_VERSION;
+  std::string cors_error;
+  options.server.cors = CorsPolicy::parse(options.cors_origins, cors_error).value_or(CorsPolicy{});
   HttpServer server(options.server, api_routes(), log);
   if (!server.bind()) {
     log.logger->error(LogLine(format, "bind_failed")
@@ -198,6 +201,14 @@ int main(int argc, char** argv) {
   serve_cmd->add_option("--drain-delay", serve_options.drain_delay_s,
                         "Seconds between SIGTERM and closing the listener, while /readyz answers 503")
       ->envname("HEAVE_DRAIN_DELAY")->check(CLI::Range(0.0, 300.0))->capture_default_str();
+  serve_cmd->add_option("--cors-origins", serve_options.cors_origins,
+                        "Comma-separated origins (scheme://host[:port]) whose pages may call the API from a "
+                        "browser, or *; none by default (the page heave serves itself needs none)")
+      ->envname("HEAVE_CORS_ORIGINS")
+      ->check([](const std::string& list) {
+        std::string error;
+        return heave::server::CorsPolicy::parse(list, error) ? std::string() : error;
+      });
   serve_cmd->footer("Every option can also be given by the environment variable shown (Env:...). "
                     "Limits: request body " + std::to_string(heave::api::kMaxBodyBytes) + " bytes, JSON nesting " +
                     std::to_string(heave::api::kMaxJsonDepth) + ", " + std::to_string(heave::api::kMaxSamples) +

@@ -6,6 +6,7 @@ target_link_libraries(heave_test_http_client PRIVATE PkgConfig::CPPHTTPLIB heave
 
 add_executable(heave_server_tests
   concurrency_test.cpp
+  cors_test.cpp
   endpoints_test.cpp
   errors_test.cpp
   headers_test.cpp

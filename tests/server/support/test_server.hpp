@@ -43,6 +43,7 @@ struct TestServerOptions {
   int threads = 16;
   double request_timeout_s = 10;
   int max_connections = 2048;
+  CorsPolicy cors;
 };
 
 class TestServer {
@@ -56,6 +57,7 @@ class TestServer {
     config.max_connections = options.max_connections;
     config.web_root = options.web_root;
     config.version = "test";
+    config.cors = options.cors;
     server_ = std::make_unique<HttpServer>(config, std::move(options.routes),
                                            ServiceLog{make_logger(options.log_format, spdlog::level::info, sink_),
                                                       options.log_format});
