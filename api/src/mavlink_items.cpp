@@ -53,7 +53,7 @@ std::optional<Problem> read_seconds(const MavlinkItem& it, int param, double& ou
   out = std::isnan(v) ? 0.0 : v;
   if (out < 0 || out > kValidRange.duration) {
     return invalid_mission(it.at, command_name(it.command) + ": param" + std::to_string(param + 1) + " " + format_number(v) +
-                                      " s must be between 0 and " + format_number(kValidRange.duration) + " s", "range");
+                                      " s must be between 0 and " + format_number(kValidRange.duration) + " s", InputCode::Range);
   }
   return std::nullopt;
 }
@@ -82,7 +82,7 @@ std::optional<Problem> read_mavlink_items(std::span<const MavlinkItem> items, Im
       const LatLon where{std::isnan(it.param[4]) ? 0.0 : it.param[4], std::isnan(it.param[5]) ? 0.0 : it.param[5]};
       double target = 0;
       if (depth_nav) {
-        if (std::isnan(alt)) return invalid_mission(it.at, what + ": the altitude is missing (null)", "required");
+        if (std::isnan(alt)) return invalid_mission(it.at, what + ": the altitude is missing (null)", InputCode::Required);
         if (alt > 0) {
           m.skipped.push_back({it.at, what, "altitude " + format_number(alt) +
                                                 " m is above the surface: ArduSub refuses a positive altitude (BAD NAV ALT)"});
@@ -105,7 +105,7 @@ std::optional<Problem> read_mavlink_items(std::span<const MavlinkItem> items, Im
         target = -alt;
         if (target > kValidRange.depth) {
           return invalid_mission(it.at, what + ": altitude " + format_number(alt) + " m is deeper than heave's range of " +
-                                            format_number(kValidRange.depth) + " m", "range");
+                                            format_number(kValidRange.depth) + " m", InputCode::Range);
         }
       }
       ImportedLeg leg;
@@ -117,7 +117,7 @@ std::optional<Problem> read_mavlink_items(std::span<const MavlinkItem> items, Im
         if (auto e = read_seconds(it, 0, leg.dwell)) return e;
       }
       if (m.legs.size() >= static_cast<std::size_t>(kValidRange.max_legs)) {
-        return invalid_mission(it.at, "more than " + std::to_string(kValidRange.max_legs) + " depth changes, the limit of a schedule's legs", "too_many_legs");
+        return invalid_mission(it.at, "more than " + std::to_string(kValidRange.max_legs) + " depth changes, the limit of a schedule's legs", InputCode::TooManyLegs);
       }
       m.legs.push_back(leg);
       if (c == 18) {
@@ -156,7 +156,7 @@ std::optional<Problem> read_mavlink_items(std::span<const MavlinkItem> items, Im
                                               format_number(it.param[0]) + "; heave has one limit on the heave speed, both ways)"});
       } else {
         return invalid_mission(it.at, what + ": speed (param2) " + format_number(v) + " m/s must be above 0 and at most " +
-                                          format_number(kValidRange.velocity) + " m/s, or -1 / -2", "range");
+                                          format_number(kValidRange.velocity) + " m/s, or -1 / -2", InputCode::Range);
       }
     } else if (c == 22) {
       m.skipped.push_back({it.at, what, "ArduSub does not run a takeoff"});

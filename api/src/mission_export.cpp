@@ -19,7 +19,7 @@ std::optional<double> query_number(const std::string& key, const std::string& va
   const auto v = parse_number(value);
   if (!v || (lo_open ? *v <= lo : *v < lo) || *v > hi) {
     errors.push_back({key, "must be a number " + std::string(lo_open ? "above " : "from ") + format_number(lo) + " to " +
-                               format_number(hi) + " " + unit + " (got " + quote(value) + ")", v ? "range" : "type"});
+                               format_number(hi) + " " + unit + " (got " + quote(value) + ")", v ? InputCode::Range : InputCode::Type});
     return std::nullopt;
   }
   return v;
@@ -33,7 +33,7 @@ std::variant<ExportOptions, Problem> read_options(const QueryParams& query) {
     if (key == "format") {
       format = true;
       if (value != "moos" && value != "qgc-plan" && value != "qgc-wpl" && value != "csv") {
-        errors.push_back({"format", "must be one of moos, qgc-plan, qgc-wpl, csv (got " + quote(value) + ")", "choice"});
+        errors.push_back({"format", "must be one of moos, qgc-plan, qgc-wpl, csv (got " + quote(value) + ")", InputCode::Choice});
       }
       o.format = value;
     } else if (key == "rate_hz") {
@@ -46,20 +46,20 @@ std::variant<ExportOptions, Problem> read_options(const QueryParams& query) {
       if (auto v = query_number(key, value, 0, 1000, false, "m", errors)) o.capture_delta_m = *v;
     } else if (key == "comments") {
       if (value != "true" && value != "false") {
-        errors.push_back({"comments", "must be true or false (got " + quote(value) + ")", "choice"});
+        errors.push_back({"comments", "must be true or false (got " + quote(value) + ")", InputCode::Choice});
       }
       o.comments = value == "true";
     } else if (key == "moos_part") {
       if (value != "both" && value != "bhv" && value != "timer") {
-        errors.push_back({"moos_part", "must be one of both, bhv, timer (got " + quote(value) + ")", "choice"});
+        errors.push_back({"moos_part", "must be one of both, bhv, timer (got " + quote(value) + ")", InputCode::Choice});
       }
       o.moos_part = value;
     } else {
       errors.push_back({key, "is not a known parameter (known here: format, rate_hz, home_latitude_deg, home_longitude_deg, "
-                             "moos_part, capture_delta_m, comments)", "unknown_field"});
+                             "moos_part, capture_delta_m, comments)", InputCode::UnknownField});
     }
   }
-  if (!format) errors.push_back({"format", "is required: moos, qgc-plan, qgc-wpl or csv", "required"});
+  if (!format) errors.push_back({"format", "is required: moos, qgc-plan, qgc-wpl or csv", InputCode::Required});
   if (!errors.empty()) return Problem::invalid(std::move(errors));
   return o;
 }
@@ -72,11 +72,11 @@ std::optional<std::vector<LatLon>> take_horizontal(Json& doc, std::vector<FieldE
   doc.erase("horizontal");
   std::vector<LatLon> out;
   if (!h.is_array()) {
-    errors.push_back({"/horizontal", "must be an array of {latitude_deg, longitude_deg}, one per leg", "type"});
+    errors.push_back({"/horizontal", "must be an array of {latitude_deg, longitude_deg}, one per leg", InputCode::Type});
     return std::nullopt;
   }
   if (h.size() > static_cast<std::size_t>(kValidRange.max_legs)) {
-    errors.push_back({"/horizontal", "may have at most " + std::to_string(kValidRange.max_legs) + " items", "size"});
+    errors.push_back({"/horizontal", "may have at most " + std::to_string(kValidRange.max_legs) + " items", InputCode::Size});
     return std::nullopt;
   }
   for (std::size_t i = 0; i < h.size(); ++i) {
@@ -102,7 +102,7 @@ std::optional<FieldError> add_setpoints(PlannedMission& m, const ExportOptions& 
   if (count > static_cast<double>(kMaxExportSetpoints)) {
     return FieldError{"rate_hz", format_number(m.duration) + " s at " + format_number(o.rate_hz) + " Hz gives " + format_number(count) +
                                      " set-points, more than the limit of " + std::to_string(kMaxExportSetpoints) + " in one export",
-                      "too_many_setpoints"};
+                      InputCode::TooManySetpoints};
   }
   std::vector<double> times;
   times.reserve(static_cast<std::size_t>(count));
@@ -176,7 +176,7 @@ Response handle_export(std::string_view body, const QueryParams& query) {
   if (horizontal) {
     if (horizontal->size() != m.legs.size()) {
       return problem_response(Problem::invalid({{"/horizontal", "has " + std::to_string(horizontal->size()) + " positions for " +
-                                                                    std::to_string(m.legs.size()) + " legs", "size"}}));
+                                                                    std::to_string(m.legs.size()) + " legs", InputCode::Size}}));
     }
     for (std::size_t i = 0; i < m.legs.size(); ++i) m.legs[i].horizontal = (*horizontal)[i];
   }
@@ -186,7 +186,7 @@ Response handle_export(std::string_view body, const QueryParams& query) {
       if (m.legs[i].target_depth < 0) {
         const std::string field = schedule ? json_pointer("/legs", i) + "/target_depth_m" : "/target_depth_m";
         errors.push_back({field, "depth " + format_number(m.legs[i].target_depth) + " m is above the surface, which is depth 0 in the " +
-                                     o.format + " format (use csv for any reference level)", "above_surface"});
+                                     o.format + " format (use csv for any reference level)", InputCode::AboveSurface});
       }
     }
     if (!errors.empty()) return problem_response(Problem::invalid(std::move(errors)));

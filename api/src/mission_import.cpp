@@ -101,11 +101,11 @@ std::string import_response(const ImportedMission& m) {
 
 Response import_as(std::string_view file, std::string format) {
   if (file.size() > kMaxMissionFileBytes) {
-    return problem_response(Problem::of(413, "payload-too-large", "The mission file is too large",
+    return problem_response(Problem::of(413, ProblemType::PayloadTooLarge, "The mission file is too large",
                                         "the file has " + std::to_string(file.size()) + " bytes; the limit is " +
                                             std::to_string(kMaxMissionFileBytes) + " bytes"));
   }
-  if (trim(file).empty()) return problem_response(invalid_mission(Place{}, "the file is empty", "required"));
+  if (trim(file).empty()) return problem_response(invalid_mission(Place{}, "the file is empty", InputCode::Required));
   if (auto p = check_text(file)) return problem_response(*p);
   if (format.empty()) format = detect(file);
   ImportResult r;
@@ -115,7 +115,7 @@ Response import_as(std::string_view file, std::string format) {
   else {
     return problem_response(invalid_mission(
         Place{}, "not a mission format heave reads: not a QGroundControl .plan (a JSON object), a QGC WPL 110 list (its first "
-                 "line) or a MOOS-IvP .bhv (a \"Behavior =\" line); give the format to force one", "unknown_format"));
+                 "line) or a MOOS-IvP .bhv (a \"Behavior =\" line); give the format to force one", InputCode::UnknownFormat));
   }
   if (const auto* p = std::get_if<Problem>(&r)) return problem_response(*p);
   return {200, "application/json", import_response(std::get<ImportedMission>(r))};
@@ -130,11 +130,11 @@ Response handle_import(std::string_view file, const QueryParams& query) {
   for (const auto& [key, value] : query) {
     if (key == "format") {
       if (value != "moos" && value != "qgc-plan" && value != "qgc-wpl") {
-        return problem_response(Problem::invalid({{"format", "must be one of moos, qgc-plan, qgc-wpl (got " + quote(value) + ")", "choice"}}));
+        return problem_response(Problem::invalid({{"format", "must be one of moos, qgc-plan, qgc-wpl (got " + quote(value) + ")", InputCode::Choice}}));
       }
       format = value;
     } else {
-      return problem_response(Problem::invalid({{key, "is not a known parameter (known here: format)", "unknown_field"}}));
+      return problem_response(Problem::invalid({{key, "is not a known parameter (known here: format)", InputCode::UnknownField}}));
     }
   }
   return import_as(file, format);

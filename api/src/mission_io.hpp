@@ -65,7 +65,7 @@ struct ImportedMission {
 using ImportResult = std::variant<ImportedMission, Problem>;
 
 Problem invalid_mission(std::vector<FieldError> errors);
-Problem invalid_mission(const Place& at, std::string message, std::string code = "invalid");
+Problem invalid_mission(const Place& at, std::string message, ErrorCode code);
 
 ImportResult read_moos(std::string_view text);
 ImportResult read_qgc_plan(std::string_view text);

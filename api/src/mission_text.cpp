@@ -21,13 +21,13 @@ Problem invalid_mission(std::vector<FieldError> errors) {
   } else {
     detail = errors.front().message + "; see errors (" + std::to_string(errors.size() - 1) + " more)";
   }
-  Problem p = Problem::of(422, "invalid-mission", "The file is not a mission heave can read", std::move(detail));
+  Problem p = Problem::of(422, ProblemType::InvalidMission, "The file is not a mission heave can read", std::move(detail));
   p.errors = std::move(errors);
   return p;
 }
 
-Problem invalid_mission(const Place& at, std::string message, std::string code) {
-  return invalid_mission({{at.field(), std::move(message), std::move(code)}});
+Problem invalid_mission(const Place& at, std::string message, ErrorCode code) {
+  return invalid_mission({{at.field(), std::move(message), code}});
 }
 
 std::string_view trim(std::string_view s) {
@@ -43,7 +43,7 @@ std::optional<Problem> check_text(std::string_view text) {
     if (c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v') {
       return invalid_mission(Place{}, "the file is not text: byte " + std::to_string(i) + " is the control character " +
                                           std::to_string(c) + (c == 0 ? " (NUL)" : ""),
-                             "not_text");
+                             InputCode::NotText);
     }
   }
   return std::nullopt;
@@ -62,7 +62,7 @@ std::variant<TextLines, Problem> split_lines(std::string_view text) {
     out.lines.push_back(line);
     if (out.lines.size() > kMaxMissionLines) {
       return invalid_mission(Place{}, "the file has more than " + std::to_string(kMaxMissionLines) +
-                                          " lines, the limit of a mission file", "too_many_lines");
+                                          " lines, the limit of a mission file", InputCode::TooManyLines);
     }
     start = end + 1;
   }

@@ -70,19 +70,19 @@ std::variant<Parsed, Problem> parse_blocks(const TextLines& text) {
     if (line.empty()) continue;
     if (open) {
       if (line.front() == '}') {
-        if (!open->opened) return invalid_mission(Place{open->index, ln, ""}, "a '}' before the '{' of the block on line " + std::to_string(open->line), "syntax");
+        if (!open->opened) return invalid_mission(Place{open->index, ln, ""}, "a '}' before the '{' of the block on line " + std::to_string(open->line), InputCode::Syntax);
         out.blocks.push_back(std::move(*open));
         open.reset();
         continue;
       }
       if (line.front() == '{') {
-        if (open->opened) return invalid_mission(Place{open->index, ln, ""}, "a second '{' inside the block opened on line " + std::to_string(open->line), "syntax");
+        if (open->opened) return invalid_mission(Place{open->index, ln, ""}, "a second '{' inside the block opened on line " + std::to_string(open->line), InputCode::Syntax);
         open->opened = true;
         line = trim(line.substr(1));
         if (line.empty()) continue;
       }
       if (!open->opened) {
-        return invalid_mission(Place{open->index, ln, ""}, "expected '{' to open the block of line " + std::to_string(open->line) + ", got " + quote(line), "syntax");
+        return invalid_mission(Place{open->index, ln, ""}, "expected '{' to open the block of line " + std::to_string(open->line) + ", got " + quote(line), InputCode::Syntax);
       }
       if (const auto kv = assignment(line)) open->params.push_back({lower(kv->first), kv->second, ln});
       continue;
@@ -108,7 +108,7 @@ std::variant<Parsed, Problem> parse_blocks(const TextLines& text) {
     b.line = ln;
     b.index = out.blocks.size();
     if (b.index >= kMaxMissionItems) {
-      return invalid_mission(Place{b.index, ln, ""}, "more than " + std::to_string(kMaxMissionItems) + " blocks, the limit of a mission file", "too_many_items");
+      return invalid_mission(Place{b.index, ln, ""}, "more than " + std::to_string(kMaxMissionItems) + " blocks, the limit of a mission file", InputCode::TooManyItems);
     }
     std::string_view name = b.kind == Block::Kind::Mode ? line : kv->second;
     if (const std::size_t brace = name.find('{'); brace != std::string_view::npos) {
@@ -125,7 +125,7 @@ std::variant<Parsed, Problem> parse_blocks(const TextLines& text) {
   }
   if (open) {
     return invalid_mission(Place{open->index, open->line, ""},
-                           "the block " + quote(open->name) + " opened here is not closed before the end of the file", "syntax");
+                           "the block " + quote(open->name) + " opened here is not closed before the end of the file", InputCode::Syntax);
   }
   return out;
 }
@@ -134,7 +134,7 @@ std::variant<Parsed, Problem> parse_blocks(const TextLines& text) {
 std::optional<Problem> macro_check(const Param& p) {
   if (p.value.find("$(") != std::string_view::npos || p.value.find("<$") != std::string_view::npos) {
     return invalid_mission(Place{0, p.line, ""}, p.key + " = " + quote(p.value) +
-                                                     " holds an nsplug macro: expand the file with nsplug first", "macro");
+                                                     " holds an nsplug macro: expand the file with nsplug first", InputCode::Macro);
   }
   return std::nullopt;
 }
@@ -184,8 +184,8 @@ ImportResult read_moos(std::string_view text) {
   for (ItemNote& d : blocks.directives) m.notes.push_back(std::move(d));
   if (gtd == nullptr) {
     std::vector<FieldError> errors{{"", "no BHV_GoToDepth block: the file has no depth sequence heave can read (" +
-                                            std::to_string(blocks.blocks.size()) + " blocks)", "no_depth_change"}};
-    for (const ItemNote& s : m.skipped) errors.push_back({s.at.field(), s.item + ": " + s.text, "skipped"});
+                                            std::to_string(blocks.blocks.size()) + " blocks)", InputCode::NoDepthChange}};
+    for (const ItemNote& s : m.skipped) errors.push_back({s.at.field(), s.item + ": " + s.text, InputCode::Skipped});
     return invalid_mission(std::move(errors));
   }
 
@@ -214,20 +214,20 @@ ImportResult read_moos(std::string_view text) {
         const auto dv = parse_number(d), tv = parse_number(t);
         if (pair.empty() || !dv || !tv || t.find(',') != std::string_view::npos) {
           return invalid_mission(at, "depth pair " + std::to_string(k) + " " + quote(pair) +
-                                         " is not 'depth' or 'depth,time' with numbers (as BHV_GoToDepth reads it)", "syntax");
+                                         " is not 'depth' or 'depth,time' with numbers (as BHV_GoToDepth reads it)", InputCode::Syntax);
         }
         if (*dv < 0 || *tv < 0) {
           return invalid_mission(at, "depth pair " + std::to_string(k) + " " + quote(pair) +
-                                         ": BHV_GoToDepth refuses a negative depth or time", "range");
+                                         ": BHV_GoToDepth refuses a negative depth or time", InputCode::Range);
         }
         if (*dv > kValidRange.depth || *tv > kValidRange.duration) {
           return invalid_mission(at, "depth pair " + std::to_string(k) + " " + quote(pair) + ": depths are at most " +
                                          format_number(kValidRange.depth) + " m and holds at most " +
-                                         format_number(kValidRange.duration) + " s", "range");
+                                         format_number(kValidRange.duration) + " s", InputCode::Range);
         }
         pairs.push_back({*dv, *tv, p.line});
         if (pairs.size() > static_cast<std::size_t>(kValidRange.max_legs)) {
-          return invalid_mission(at, "more than " + std::to_string(kValidRange.max_legs) + " depth pairs, the limit of a schedule's legs", "too_many_legs");
+          return invalid_mission(at, "more than " + std::to_string(kValidRange.max_legs) + " depth pairs, the limit of a schedule's legs", InputCode::TooManyLegs);
         }
         if (colon == std::string_view::npos) break;
         rest = rest.substr(colon + 1);
@@ -235,32 +235,32 @@ ImportResult read_moos(std::string_view text) {
     } else if (p.key == "repeat") {
       const auto v = parse_number(p.value);
       if (!v || *v < 0 || *v != std::floor(*v)) {
-        return invalid_mission(at, "repeat = " + quote(p.value) + " must be a whole number >= 0", "range");
+        return invalid_mission(at, "repeat = " + quote(p.value) + " must be a whole number >= 0", InputCode::Range);
       }
       if (*v > kValidRange.max_legs) {
-        return invalid_mission(at, "repeat = " + quote(p.value) + " would give more than " + std::to_string(kValidRange.max_legs) + " legs", "too_many_legs");
+        return invalid_mission(at, "repeat = " + quote(p.value) + " would give more than " + std::to_string(kValidRange.max_legs) + " legs", InputCode::TooManyLegs);
       }
       repeat = static_cast<long long>(*v);
     } else if (p.key == "perpetual") {
       const std::string v = lower(trim(p.value));
-      if (v != "true" && v != "false") return invalid_mission(at, "perpetual = " + quote(p.value) + " must be true or false", "choice");
+      if (v != "true" && v != "false") return invalid_mission(at, "perpetual = " + quote(p.value) + " must be true or false", InputCode::Choice);
       perpetual = v == "true";
     } else if (p.key == "capture_delta" || p.key == "arrival_delta") {
       const auto v = parse_number(p.value);
-      if (!v || *v < 0) return invalid_mission(at, p.key + " = " + quote(p.value) + " must be a number of metres >= 0", "range");
+      if (!v || *v < 0) return invalid_mission(at, p.key + " = " + quote(p.value) + " must be a number of metres >= 0", InputCode::Range);
       capture = *v;
     } else if (p.key == "duration") {
       if (const auto v = parse_number(p.value)) duration = *v;
     }
   }
   if (pairs.empty()) {
-    return invalid_mission(Place{gtd->index, gtd->line, ""}, "the BHV_GoToDepth block has no depth = ... parameter", "no_depth_change");
+    return invalid_mission(Place{gtd->index, gtd->line, ""}, "the BHV_GoToDepth block has no depth = ... parameter", InputCode::NoDepthChange);
   }
   const std::size_t passes = static_cast<std::size_t>(repeat) + 1;
   if (pairs.size() * passes > static_cast<std::size_t>(kValidRange.max_legs)) {
     return invalid_mission(Place{gtd->index, depth_line, ""}, std::to_string(pairs.size()) + " depth pairs flown " + std::to_string(passes) +
                                                             " times (repeat = " + std::to_string(repeat) + ") give more than " +
-                                                            std::to_string(kValidRange.max_legs) + " legs", "too_many_legs");
+                                                            std::to_string(kValidRange.max_legs) + " legs", InputCode::TooManyLegs);
   }
   for (std::size_t pass = 0; pass < passes; ++pass) {
     for (std::size_t k = 0; k < pairs.size(); ++k) {

@@ -17,6 +17,7 @@ std::string_view slug(ProblemType type) {
     case ProblemType::UnsupportedMediaType: return "unsupported-media-type";
     case ProblemType::RangeNotSatisfiable: return "range-not-satisfiable";
     case ProblemType::InvalidRequest: return "invalid-request";
+    case ProblemType::InvalidMission: return "invalid-mission";
     case ProblemType::RequestHeaderFieldsTooLarge: return "request-header-fields-too-large";
     case ProblemType::InternalError: return "internal-error";
     case ProblemType::NotImplemented: return "not-implemented";
@@ -46,6 +47,17 @@ std::string_view name(InputCode code) {
     case InputCode::NotApplicable: return "not_applicable";
     case InputCode::TooExpensive: return "too_expensive";
     case InputCode::SimulationDiverged: return "simulation_diverged";
+    case InputCode::NotText: return "not_text";
+    case InputCode::UnknownFormat: return "unknown_format";
+    case InputCode::Syntax: return "syntax";
+    case InputCode::Macro: return "macro";
+    case InputCode::TooManyLines: return "too_many_lines";
+    case InputCode::TooManyItems: return "too_many_items";
+    case InputCode::TooManyLegs: return "too_many_legs";
+    case InputCode::NoDepthChange: return "no_depth_change";
+    case InputCode::Skipped: return "skipped";
+    case InputCode::AboveSurface: return "above_surface";
+    case InputCode::TooManySetpoints: return "too_many_setpoints";
   }
   return "";  // not an InputCode (the table's test relies on this)
 }

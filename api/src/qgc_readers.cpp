@@ -23,8 +23,8 @@ ImportedMission qgc_mission(std::string format) {
 
 std::optional<Problem> no_legs(const ImportedMission& m, std::size_t items) {
   if (!m.legs.empty()) return std::nullopt;
-  std::vector<FieldError> errors{{"", "no item changes depth (" + std::to_string(items) + " items)", "no_depth_change"}};
-  for (const ItemNote& s : m.skipped) errors.push_back({s.at.field(), s.item + ": " + s.text, "skipped"});
+  std::vector<FieldError> errors{{"", "no item changes depth (" + std::to_string(items) + " items)", InputCode::NoDepthChange}};
+  for (const ItemNote& s : m.skipped) errors.push_back({s.at.field(), s.item + ": " + s.text, InputCode::Skipped});
   return invalid_mission(std::move(errors));
 }
 
@@ -43,26 +43,26 @@ ImportResult read_qgc_plan(std::string_view text) {
   const Json& doc = parsed.doc;
   const Place root{0, 0, "/fileType"};
   if (!doc.contains("fileType") || doc["fileType"] != "Plan") {
-    return invalid_mission(root, "a QGroundControl plan has \"fileType\": \"Plan\"", doc.contains("fileType") ? "choice" : "required");
+    return invalid_mission(root, "a QGroundControl plan has \"fileType\": \"Plan\"", doc.contains("fileType") ? InputCode::Choice : InputCode::Required);
   }
   if (!doc.contains("mission") || !doc["mission"].is_object()) {
-    return invalid_mission(Place{0, 0, "/mission"}, "the plan has no mission object", "required");
+    return invalid_mission(Place{0, 0, "/mission"}, "the plan has no mission object", InputCode::Required);
   }
   const Json& mission = doc["mission"];
   if (!mission.contains("items") || !mission["items"].is_array()) {
-    return invalid_mission(Place{0, 0, "/mission/items"}, "the mission has no items array", "required");
+    return invalid_mission(Place{0, 0, "/mission/items"}, "the mission has no items array", InputCode::Required);
   }
   const Json& items = mission["items"];
-  if (items.empty()) return invalid_mission(Place{0, 0, "/mission/items"}, "the mission has no items", "no_depth_change");
+  if (items.empty()) return invalid_mission(Place{0, 0, "/mission/items"}, "the mission has no items", InputCode::NoDepthChange);
   if (items.size() > kMaxMissionItems) {
     return invalid_mission(Place{0, 0, "/mission/items"}, "more than " + std::to_string(kMaxMissionItems) +
-                                                              " items, the limit of a mission file (got " + std::to_string(items.size()) + ")", "too_many_items");
+                                                              " items, the limit of a mission file (got " + std::to_string(items.size()) + ")", InputCode::TooManyItems);
   }
   ImportedMission m = qgc_mission("qgc-plan");
   if (mission.contains("plannedHomePosition")) {
     const Json& h = mission["plannedHomePosition"];
     if (!h.is_array() || h.size() != 3 || !h[0].is_number() || !h[1].is_number()) {
-      return invalid_mission(Place{0, 0, "/mission/plannedHomePosition"}, "must be [latitude, longitude, altitude]", "type");
+      return invalid_mission(Place{0, 0, "/mission/plannedHomePosition"}, "must be [latitude, longitude, altitude]", InputCode::Type);
     }
     m.home = LatLon{h[0].get<double>(), h[1].get<double>()};
     if (h[2].is_number()) m.home_altitude_m = h[2].get<double>();
@@ -80,7 +80,7 @@ ImportResult read_qgc_plan(std::string_view text) {
     const std::string ptr = json_pointer("/mission/items", i);
     const Json& item = items[i];
     const Place at{i, 0, ptr};
-    if (!item.is_object()) return invalid_mission(at, "a mission item must be an object", "type");
+    if (!item.is_object()) return invalid_mission(at, "a mission item must be an object", InputCode::Type);
     const std::string type = item.contains("type") && item["type"].is_string() ? item["type"].get<std::string>() : "";
     if (type == "ComplexItem") {
       const std::string kind = item.contains("complexItemType") && item["complexItemType"].is_string()
@@ -88,36 +88,36 @@ ImportResult read_qgc_plan(std::string_view text) {
       m.skipped.push_back({at, "ComplexItem " + kind, "QGroundControl generates its waypoints when it uploads the plan; the file holds only their pattern"});
       continue;
     }
-    if (type != "SimpleItem") return invalid_mission(Place{i, 0, ptr + "/type"}, "must be \"SimpleItem\" or \"ComplexItem\"", "choice");
+    if (type != "SimpleItem") return invalid_mission(Place{i, 0, ptr + "/type"}, "must be \"SimpleItem\" or \"ComplexItem\"", InputCode::Choice);
     MavlinkItem mi;
     mi.at = at;
     for (const char* key : {"command", "frame"}) {
       if (!item.contains(key) || !item[key].is_number_integer()) {
-        return invalid_mission(Place{i, 0, ptr + "/" + key}, std::string(key) + " must be an integer", item.contains(key) ? "type" : "required");
+        return invalid_mission(Place{i, 0, ptr + "/" + key}, std::string(key) + " must be an integer", item.contains(key) ? InputCode::Type : InputCode::Required);
       }
     }
     mi.command = item["command"].get<long long>();
     mi.frame = item["frame"].get<long long>();
-    if (!item.contains("params") || !item["params"].is_array()) return invalid_mission(Place{i, 0, ptr + "/params"}, "params must be an array", "required");
+    if (!item.contains("params") || !item["params"].is_array()) return invalid_mission(Place{i, 0, ptr + "/params"}, "params must be an array", InputCode::Required);
     const Json& params = item["params"];
     // Version 2 items carry all seven params; older ones four params and a "coordinate" [lat, lon, alt].
     const bool coordinate = item.contains("coordinate");
     const std::size_t want = coordinate ? 4 : 7;
     if (params.size() != want) {
       return invalid_mission(Place{i, 0, ptr + "/params"}, "must hold " + std::to_string(want) + " values" +
-                                                               (coordinate ? " beside a coordinate" : "") + " (got " + std::to_string(params.size()) + ")", "size");
+                                                               (coordinate ? " beside a coordinate" : "") + " (got " + std::to_string(params.size()) + ")", InputCode::Size);
     }
     for (std::size_t k = 0; k < want; ++k) {
       const auto v = plan_number(params[k]);
-      if (!v) return invalid_mission(Place{i, 0, json_pointer(ptr + "/params", k)}, "must be a number or null", "type");
+      if (!v) return invalid_mission(Place{i, 0, json_pointer(ptr + "/params", k)}, "must be a number or null", InputCode::Type);
       mi.param[k] = *v;
     }
     if (coordinate) {
       const Json& c = item["coordinate"];
-      if (!c.is_array() || c.size() != 3) return invalid_mission(Place{i, 0, ptr + "/coordinate"}, "must be [latitude, longitude, altitude]", "type");
+      if (!c.is_array() || c.size() != 3) return invalid_mission(Place{i, 0, ptr + "/coordinate"}, "must be [latitude, longitude, altitude]", InputCode::Type);
       for (std::size_t k = 0; k < 3; ++k) {
         const auto v = plan_number(c[k]);
-        if (!v) return invalid_mission(Place{i, 0, json_pointer(ptr + "/coordinate", k)}, "must be a number", "type");
+        if (!v) return invalid_mission(Place{i, 0, json_pointer(ptr + "/coordinate", k)}, "must be a number", InputCode::Type);
         mi.param[4 + k] = *v;
       }
     }
@@ -134,10 +134,10 @@ ImportResult read_qgc_wpl(std::string_view text) {
   const std::vector<std::string_view>& lines = std::get<TextLines>(split).lines;
   const std::string_view header = lines.empty() ? std::string_view() : trim(lines[0]);
   if (!header.starts_with("QGC WPL")) {
-    return invalid_mission(Place{0, 1, ""}, "a waypoint list starts with the line \"QGC WPL 110\" (got " + quote(header) + ")", "syntax");
+    return invalid_mission(Place{0, 1, ""}, "a waypoint list starts with the line \"QGC WPL 110\" (got " + quote(header) + ")", InputCode::Syntax);
   }
   if (trim(header.substr(7)) != "110") {
-    return invalid_mission(Place{0, 1, ""}, "only version 110 (item 0 is the home position, as QGroundControl and ArduPilot write it) is read, not " + quote(header), "choice");
+    return invalid_mission(Place{0, 1, ""}, "only version 110 (item 0 is the home position, as QGroundControl and ArduPilot write it) is read, not " + quote(header), InputCode::Choice);
   }
   ImportedMission m = qgc_mission("qgc-wpl");
   std::vector<MavlinkItem> list;
@@ -162,7 +162,7 @@ ImportResult read_qgc_wpl(std::string_view text) {
     const Place at{count, ln, ""};
     if (f.size() != 12) {
       return invalid_mission(at, "an item has 12 fields: INDEX CURRENT FRAME COMMAND PARAM1..PARAM4 LAT LON ALT AUTOCONTINUE (got " +
-                                     (f.size() > 12 ? std::string("more") : std::to_string(f.size())) + ")", "syntax");
+                                     (f.size() > 12 ? std::string("more") : std::to_string(f.size())) + ")", InputCode::Syntax);
     }
     static const char* const names[12] = {"INDEX", "CURRENT", "FRAME", "COMMAND", "PARAM1", "PARAM2", "PARAM3",
                                           "PARAM4", "LATITUDE", "LONGITUDE", "ALTITUDE", "AUTOCONTINUE"};
@@ -172,12 +172,12 @@ ImportResult read_qgc_wpl(std::string_view text) {
       const bool integral = k < 4 || k == 11;
       if (!n || (integral && (*n != std::floor(*n) || std::fabs(*n) > 1e9))) {
         return invalid_mission(at, "field " + std::to_string(k + 1) + " (" + names[k] + ") " + quote(f[k]) + " is not " +
-                                       (integral ? "an integer" : "a number"), "type");
+                                       (integral ? "an integer" : "a number"), InputCode::Type);
       }
       v[k] = *n;
     }
     if (++count > kMaxMissionItems) {
-      return invalid_mission(at, "more than " + std::to_string(kMaxMissionItems) + " items, the limit of a mission file", "too_many_items");
+      return invalid_mission(at, "more than " + std::to_string(kMaxMissionItems) + " items, the limit of a mission file", InputCode::TooManyItems);
     }
     const auto index = static_cast<long long>(v[0]);
     MavlinkItem mi;
@@ -200,7 +200,7 @@ ImportResult read_qgc_wpl(std::string_view text) {
     }
     list.push_back(mi);
   }
-  if (count == 0) return invalid_mission(Place{0, 1, ""}, "the list has no items", "no_depth_change");
+  if (count == 0) return invalid_mission(Place{0, 1, ""}, "the list has no items", InputCode::NoDepthChange);
   m.source.push_back({"items", static_cast<long long>(count)});
   if (auto e = read_mavlink_items(list, m)) return *e;
   if (auto e = no_legs(m, count)) return *e;

@@ -26,6 +26,7 @@ enum class ProblemType {
   UnsupportedMediaType,  // 415: not application/json (UTF-8), or compressed
   RangeNotSatisfiable,   // 416: a static file's Range
   InvalidRequest,        // 422: valid JSON with invalid values
+  InvalidMission,        // 422: a mission file heave cannot read (heave import, docs/missions.md)
   RequestHeaderFieldsTooLarge,  // 431
   InternalError,         // 500
   NotImplemented,        // 501: a transfer coding the server does not know
@@ -49,8 +50,20 @@ enum class InputCode {
   NotApplicable,       // a field that does not apply to this request
   TooExpensive,        // Monte-Carlo band samples over their bound
   SimulationDiverged,  // the simulated state left the valid ranges
+  // The mission files (heave import and export, docs/missions.md).
+  NotText,             // a control byte: the file is not text
+  UnknownFormat,       // neither MOOS-IvP .bhv, QGroundControl .plan nor QGC WPL 110
+  Syntax,              // a line or block the format does not allow
+  Macro,               // an nsplug macro left in a .bhv file
+  TooManyLines,        // more lines than a mission file may have
+  TooManyItems,        // more items or blocks than a mission file may have
+  TooManyLegs,         // more legs than a schedule may have
+  NoDepthChange,       // nothing in the file changes depth
+  Skipped,             // an item heave does not fly, listed beside no_depth_change
+  AboveSurface,        // a depth above the surface, which the export format cannot write
+  TooManySetpoints,    // an export rate that gives more set-points than the limit
 };
-inline constexpr InputCode kLastInputCode = InputCode::SimulationDiverged;
+inline constexpr InputCode kLastInputCode = InputCode::TooManySetpoints;
 std::string_view name(InputCode code);  // "not_applicable"
 
 // The machine-readable code of a field error: one of the readers' or a core ReturnCode (not Ok). It
