@@ -154,6 +154,9 @@ client.use({
 // @ts-expect-error /api/v1/plan has no GET (the server answers 405)
 void (() => client.GET('/api/v1/plan'));
 
+// The import body is a file: sent as it is (openapi-fetch would JSON-encode a string).
+const asText = (b: unknown): string => (typeof b === 'string' ? b : JSON.stringify(b));
+
 function readmeExamples(): Map<string, unknown[]> {
   const here = dirname(fileURLToPath(import.meta.url));
   const readme = readFileSync(resolve(here, '../../../README.md'), 'utf8');
@@ -219,6 +222,29 @@ async function main(): Promise<void> {
   const replay = await client.POST('/api/v1/simulate', { body: mc.data.worst.replay });
   assert.ok(replay.data, JSON.stringify(replay.error));
   assert.deepEqual(replay.data.metrics, mc.data.worst.metrics);
+
+  // Missions in and out: README's file as text/plain, and README's export of the schedule example.
+  const here = dirname(fileURLToPath(import.meta.url));
+  const file = readFileSync(resolve(here, '../../../tests/data/missions/ardusub_sub_mission.txt'), 'utf8');
+  const imported = await client.POST('/api/v1/import', {
+    body: file, bodySerializer: asText, headers: { 'Content-Type': 'text/plain' },
+  });
+  assert.ok(imported.data, JSON.stringify(imported.error));
+  assert.deepEqual(imported.data.legs.map((l) => l.target_depth_m), [50, 50, 50, 25, 0]); // README's answer
+  const notMission = await client.POST('/api/v1/import', {
+    body: 'hello', bodySerializer: asText, headers: { 'Content-Type': 'text/plain' },
+  });
+  assert.equal(notMission.response.status, 422);
+  assert.ok(notMission.error, 'a file that is no mission is refused');
+  assert.equal(notMission.error.type, 'urn:heave:problem:invalid-mission');
+  assert.equal(notMission.error.errors[0]?.code, 'unknown_format');
+  const exported = await client.POST('/api/v1/export', {
+    params: { query: { format: 'csv', rate_hz: 2 } }, body: examples.schedule, parseAs: 'text',
+  });
+  assert.equal(exported.response.status, 200, String(exported.error));
+  assert.match(exported.data ?? '', /^time_s,depth_m,velocity_m_s,acceleration_m_s2,thrust_n\n0,0,0,/);
+  // @ts-expect-error an export needs its format
+  void (() => client.POST('/api/v1/export', { params: { query: {} }, body: examples.schedule }));
 
   const vehicles = await client.GET('/api/v1/vehicles');
   assert.ok(vehicles.data);
