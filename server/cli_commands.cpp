@@ -97,7 +97,7 @@ int run_merge_command(const std::vector<std::string>& paths, bool pretty) {
   for (std::size_t i = 0; i < paths.size(); ++i) {
     std::string error;
     if (!read_all(paths[i], parts[i], error)) {
-      std::cerr << api::Problem::of(400, "unreadable-input", "A partial result could not be read", error).to_json() << '\n';
+      std::cerr << api::Problem::of(400, api::ProblemType::UnreadableInput, "A partial result could not be read", error).to_json() << '\n';
       return kIoError;
     }
   }
