@@ -66,7 +66,7 @@ std::optional<Metrics> read_metrics(const Json& j) {
 constexpr const char* kBandKeys[3] = {"depth_m", "error_m", "thrust_applied_n"};
 
 Response refuse(const std::string& field, const std::string& message) {
-  return problem_response(Problem::invalid({FieldError{field, message, "invalid_partial"}}));
+  return problem_response(Problem::invalid({FieldError{field, message, InputCode::InvalidPartial}}));
 }
 
 }  // namespace

@@ -58,6 +58,7 @@ std::string_view name(InputCode code) {
     case InputCode::Skipped: return "skipped";
     case InputCode::AboveSurface: return "above_surface";
     case InputCode::TooManySetpoints: return "too_many_setpoints";
+    case InputCode::InvalidPartial: return "invalid_partial";
   }
   return "";  // not an InputCode (the table's test relies on this)
 }

@@ -62,8 +62,10 @@ enum class InputCode {
   Skipped,             // an item heave does not fly, listed beside no_depth_change
   AboveSurface,        // a depth above the surface, which the export format cannot write
   TooManySetpoints,    // an export rate that gives more set-points than the limit
+  // The Monte-Carlo shards (heave montecarlo-merge, docs/simulation.md).
+  InvalidPartial,      // not the partials of one campaign, or a partial that is not one heave wrote
 };
-inline constexpr InputCode kLastInputCode = InputCode::TooManySetpoints;
+inline constexpr InputCode kLastInputCode = InputCode::InvalidPartial;
 std::string_view name(InputCode code);  // "not_applicable"
 
 // The machine-readable code of a field error: one of the readers' or a core ReturnCode (not Ok). It
