@@ -216,6 +216,8 @@ async function main(): Promise<void> {
 
   const mc = await client.POST('/api/v1/montecarlo', { body: examples.montecarlo });
   assert.ok(mc.data, JSON.stringify(mc.error));
+  // Without monte_carlo.shard the answer is the campaign's, not a shard's partial: narrowed by the tag.
+  assert.ok(!('partial' in mc.data), 'a whole campaign, not a partial');
   assert.equal(mc.data.runs, 20);
   assert.equal(mc.data.bands, undefined); // band_points: 0
   // The worst run's replay is a /simulate request as it is: no cast.
