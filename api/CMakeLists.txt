@@ -6,6 +6,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 add_library(heave_api
   src/controller_codec.cpp
   src/envelope_codec.cpp
+  src/power_codec.cpp
   src/handlers.cpp
   src/json_writer.cpp
   src/mavlink_items.cpp
