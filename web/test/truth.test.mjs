@@ -67,6 +67,7 @@ async function checkAction(action, legs) {
   for (const [p, v] of Object.entries(expected)) {
     if (p.startsWith('/truth/')) continue;
     if (p === '/reference' && v === 'time_optimal') continue; // the default reference is left out
+    if (p === '/objective' && v === 'time') continue; // the default objective is left out
     if (p === '/simulation/sync_to_reference' && v === false) continue; // sent only when on
     const want = /^\/monte_carlo\/spread\/(inertia|drag)_fraction$/.test(p) ? v / 100 : v;
     assert.equal(sent[p], want, `${action}: ${p} is shown as ${v}, sent as ${sent[p]}`);

@@ -6,6 +6,7 @@ import { buildRequest } from './request.js';
 import { api, ApiProblem, clearProblems, showProblem, hideBanner } from './api.js';
 import { createPlotGroup, trajectoryCharts, trackingCharts, comparisonCharts, monteCarloCharts } from './plots.js';
 import { renderEnvelopeNote, withEnvelope } from './envelope.js';
+import { renderEnergyNote, withEnergy } from './energy.js';
 import { normalize, renderSummary, renderLegs, renderFeasibility } from './results.js';
 import { legColumns } from './times.js';
 import { withVariant, showVariantNote } from './variant.js';
@@ -92,6 +93,7 @@ function renderSimulatePanel(res) {
   }
   renderSimulationSummary($('simulate-summary'), r);
   renderEnvelopeNote($('simulate-summary'), r.envelope);
+  renderEnergyNote($('simulate-summary'), r);
   renderPlots('simulate', withEnvelope(trackingCharts(r), r.envelope), 'No series was requested (series points = 0): nothing to plot.');
   $('simulate-guarantee-section').hidden = false;
   renderGuarantee($('simulate-guarantee'), r.sliding_mode);
@@ -113,6 +115,7 @@ function renderMonteCarloPanel(res) {
   $('montecarlo-endpoint').textContent = `POST ${res.endpoint}`;
   renderMonteCarloSummary($('montecarlo-summary'), r);
   renderEnvelopeNote($('montecarlo-summary'), r.envelope);
+  renderEnergyNote($('montecarlo-summary'), r);
   renderPlots('montecarlo', withEnvelope(monteCarloCharts(r), r.envelope), 'No bands were requested (band points = 0): nothing to plot.');
   renderMonteCarloTable($('montecarlo-table'), r);
   renderWorst($('montecarlo-worst'), r, nominalVehicle(res.state, app.vehicles));
@@ -126,7 +129,8 @@ function renderPlanPanel(res) {
   $('plan-endpoint').textContent = `POST ${res.endpoint}`;
   renderSummary($('summary'), r);
   renderEnvelopeNote($('summary'), res.response.envelope);
-  const specs = withEnvelope(withVariant(trajectoryCharts(r, { actuator: actuatorLimits(res.state) })), res.response.envelope);
+  renderEnergyNote($('summary'), res.response);
+  const specs = withEnergy(withEnvelope(withVariant(trajectoryCharts(r, { actuator: actuatorLimits(res.state) })), res.response.envelope), res.response);
   showVariantNote(res);
   if (specs.length > 0) {
     // The same plots with new data while the profile is edited (cheap); otherwise new plots.
