@@ -222,6 +222,7 @@ class Loop {
         ref_now_ = observe(te, h, z, reference_at(j, te));
       }
       for (int l = 0; l < W; ++l) metrics_.thrust(l, (tb - ta) * std::abs(c[l]), (tb - ta) * c[l] * c[l]);
+      if (metrics_.has_power()) for (int l = 0; l < W; ++l) metrics_.power_hold(l, tb - ta, c[l]);
       thrust_ = c;
     } else {
       // A thruster without lag or rate limit jumps to the new command at the start of the hold.
@@ -242,6 +243,7 @@ class Loop {
         }
         disturbance_.advance(ts + half, dm);
         disturbance_.advance(te, d1);
+        if (metrics_.has_power()) for (int l = 0; l < W; ++l) metrics_.power_step(l, h6, thrust[l], tm[l], t1[l]);
         HEAVE_LANES(W) {
           rk4_step(z[l], v[l], h, thrust[l] + d[l], tm[l] + dm[l], t1[l] + d1[l], inv_a[l], b[l], nb[l]);
           // Simpson's rule on the stage values of the applied thrust.

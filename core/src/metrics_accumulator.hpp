@@ -4,10 +4,12 @@
 // and over the holds (saturated_for, thrust). Per lane the arithmetic is that of a single run.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "heave/limits.hpp"
 #include "heave/metrics.hpp"
+#include "heave/power.hpp"
 #include "heave/reference.hpp"
 #include "heave/simulation.hpp"
 #include "lanes.hpp"
@@ -35,6 +37,7 @@ class MetricsAccumulator {
     steady_from_ = grid.horizon - config.metrics.steady_window;
     tolerance_ = config.metrics.arrival_tolerance;
     inside_since_.fill(-1.0);
+    power_ = config.power;
     shallowest_.fill(kInfinity);
     deepest_.fill(-kInfinity);
   }
@@ -81,6 +84,14 @@ class MetricsAccumulator {
     squared_[l] += squared;
   }
 
+  bool has_power() const { return power_.has_value(); }
+  // With a power model: the applied thrust's electrical energy over a plant step of h = 6 h6 with stage
+  // thrusts t0, tm, t1 (Simpson's rule), or over `duration` at a constant thrust t.
+  void power_step(int l, double h6, double t0, double tm, double t1) {
+    thruster_energy_[l] += h6 * (power_->thruster_power(t0) + 4.0 * power_->thruster_power(tm) + power_->thruster_power(t1));
+  }
+  void power_hold(int l, double duration, double t) { thruster_energy_[l] += duration * power_->thruster_power(t); }
+
   // The metrics of lane l's run of `horizon` [s] ending at true depth z_end.
   void finish(int l, const Reference& reference, double horizon, double z_end, Metrics& m) const {
     m.arrived = inside_since_[l] >= 0;
@@ -98,6 +109,7 @@ class MetricsAccumulator {
     m.max_velocity_estimate_error = max_velocity_error_[l];
     m.shallowest_depth = shallowest_[l];
     m.deepest_depth = deepest_[l];
+    if (power_) m.energy_wh = (power_->hotel * horizon + thruster_energy_[l]) / kJoulesPerWattHour;
   }
 
  private:
@@ -113,6 +125,8 @@ class MetricsAccumulator {
   Lanes<W> max_error_{}, error_squared_{}, overshoot_{}, inside_since_{}, steady_sum_{};
   Lanes<W> max_sliding_{}, time_saturated_{}, variation_{}, impulse_{}, squared_{}, max_velocity_error_{};
   Lanes<W> shallowest_{}, deepest_{};  // true depth extremes [m]
+  std::optional<PowerModel> power_;
+  Lanes<W> thruster_energy_{};         // [J]
 };
 
 }  // namespace heave
