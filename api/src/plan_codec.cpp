@@ -122,7 +122,8 @@ std::variant<Plan, FieldError> make_plan(const PlanRequest& r) {
   PlanResult res;
   if (r.energy.objective == Objective::Energy && r.energy.power) {
     LeastEnergyResult least = plan_least_energy(planner, *r.energy.power, r.start, r.target_depth, r.arrive_by);
-    res = {least.code, std::move(least.plan)};
+    res.code = least.code;
+    res.plan = std::move(least.plan);
   } else {
     res = r.arrive_by ? planner.plan_arrive_by(r.start, r.target_depth, *r.arrive_by) : planner.plan(r.start, r.target_depth);
   }

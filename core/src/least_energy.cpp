@@ -61,7 +61,6 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
   // Scan in log v.
   const double lo = std::log(v_lo), hi = std::log(v_hi);
   Candidate best{kInfinity, out.energy_wh};
-  int best_i = -1;
   std::vector<double> speeds(kEnergyScanPoints);
   for (int i = 0; i < kEnergyScanPoints; ++i) {
     const double v = i == 0 ? v_lo : i + 1 == kEnergyScanPoints ? v_hi
@@ -70,14 +69,20 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
     const double e = energy_at(v);
     if (e < best.energy) {
       best = {v, e};
-      best_i = i;
     }
   }
-  if (best_i >= 0) {
-    // Golden-section search in the bracket around the best scanned speed.
-    double a = speeds[static_cast<std::size_t>(std::max(0, best_i - 1))];
-    double b = speeds[static_cast<std::size_t>(std::min(kEnergyScanPoints - 1, best_i + 1))];
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  // Golden-section search in the bracket around every local minimum of the scan: E(v) has a kink where
+  // the cruise appears (v = the peak speed of the unlimited plan) and, with a table, one at each table
+  // point the cruise thrust crosses, so it need not be unimodal over the whole range.
+  std::vector<double> scanned(speeds.size());
+  for (std::size_t i = 0; i < speeds.size(); ++i) scanned[i] = energy_at(speeds[i]);
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    const bool left = i == 0 || scanned[i] <= scanned[i - 1];
+    const bool right = i + 1 == speeds.size() || scanned[i] <= scanned[i + 1];
+    if (!left || !right || !std::isfinite(scanned[i])) continue;
+    double a = speeds[i == 0 ? 0 : i - 1];
+    double b = speeds[std::min(speeds.size() - 1, i + 1)];
     double c = b - g * (b - a), d = a + g * (b - a);
     double fc = energy_at(c), fd = energy_at(d);
     for (int k = 0; k < 200 && (b - a) > 1e-12 * b; ++k) {

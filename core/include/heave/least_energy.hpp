@@ -10,8 +10,8 @@
 // (above it the limit does not bind) or the request's limit, v_lo the lowest limit that still arrives by
 // the deadline (plan_arrive_by) or, without one, the lowest whose plan lasts at most kValidRange.duration.
 // A scan of kEnergyScanPoints speeds spaced evenly in log v, then golden-section search in the bracket
-// around the best point to 1e-12 relative in v; the time-optimal plan itself is a candidate too.
-// Not in the planner's hot path: about 200 plans, tens of microseconds.
+// around every local minimum of the scan to 1e-12 relative in v; the time-optimal plan itself is a
+// candidate too. Not in the planner's hot path: about 700 plans, a few hundred microseconds.
 #include <optional>
 
 #include "heave/planner.hpp"
@@ -19,7 +19,7 @@
 
 namespace heave {
 
-inline constexpr int kEnergyScanPoints = 96;
+inline constexpr int kEnergyScanPoints = 512;
 
 struct LeastEnergyResult {
   ReturnCode code = ReturnCode::Ok;
