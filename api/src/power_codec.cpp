@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "heave/api/limits.hpp"
 #include "heave/limits.hpp"
 
 namespace heave::api {
@@ -9,8 +10,6 @@ namespace {
 
 using Need = ObjectReader::Need;
 const ValidRange& R = kValidRange;
-
-constexpr std::size_t kMaxTablePoints = 1000;
 
 std::optional<PowerModel> read_power(ObjectReader& root) {
   std::optional<ObjectReader> p = root.object("power", Need::Optional);
@@ -26,7 +25,7 @@ std::optional<PowerModel> read_power(ObjectReader& root) {
       t->not_applicable("efficiency", "give a table or momentum theory (disk_area_m2, efficiency), not both");
       t->not_applicable("water_density_kg_m3", "applies to momentum theory, not to a table");
       const std::string at = t->pointer_of("table");
-      if (const Json* table = t->array("table", Need::Required, kMaxTablePoints)) {
+      if (const Json* table = t->array("table", Need::Required, kMaxPowerTablePoints)) {
         if (table->size() < 2) t->error("table", "needs at least two points [thrust_n, electrical_w]", "size");
         for (std::size_t i = 0; i < table->size(); ++i) {
           const Json& row = (*table)[i];
@@ -51,9 +50,9 @@ std::optional<PowerModel> read_power(ObjectReader& root) {
       }
     } else {
       m.kind = PowerModel::Thrusters::MomentumTheory;
-      if (const auto a = t->number("disk_area_m2", Need::Required, Bound::above(0), {1e4}, "m^2")) m.disk_area = *a;
+      if (const auto a = t->number("disk_area_m2", Need::Required, Bound::above(0), {R.disk_area}, "m^2")) m.disk_area = *a;
       if (const auto e = t->number("efficiency", Need::Required, Bound::above(0), {1}, "")) m.efficiency = *e;
-      m.water_density = t->number("water_density_kg_m3", Need::Optional, Bound::above(0), {2e4}, "kg/m^3").value_or(m.water_density);
+      m.water_density = t->number("water_density_kg_m3", Need::Optional, Bound::above(0), {R.water_density}, "kg/m^3").value_or(m.water_density);
     }
     t->no_other_fields();
   }

@@ -36,7 +36,10 @@ ReturnCode PowerModel::validate(const ThrustLimits& range) const {
     for (const double x : {disk_area, efficiency, water_density}) {
       if (!std::isfinite(x)) return ReturnCode::NonFiniteInput;
     }
-    if (!(disk_area > 0 && water_density > 0 && efficiency > 0 && efficiency <= 1)) return ReturnCode::PowerModelInvalid;
+    if (!(disk_area > 0 && disk_area <= kValidRange.disk_area && water_density > 0 &&
+          water_density <= kValidRange.water_density && efficiency > 0 && efficiency <= 1)) {
+      return ReturnCode::PowerModelInvalid;
+    }
     return ReturnCode::Ok;
   }
   if (table.size() < 2) return ReturnCode::PowerModelInvalid;

@@ -47,6 +47,12 @@ TEST(Power, MomentumTheoryIsTheIdealDiskFormula) {
   EXPECT_EQ(p.validate({-30, 30}), ReturnCode::Ok);
   p.efficiency = 1.5;
   EXPECT_EQ(p.validate({-30, 30}), ReturnCode::PowerModelInvalid);
+  p.efficiency = 0.5;
+  p.disk_area = kValidRange.disk_area * 1.5;
+  EXPECT_EQ(p.validate({-30, 30}), ReturnCode::PowerModelInvalid);
+  p.disk_area = 0.01;
+  p.water_density = kValidRange.water_density * 1.5;
+  EXPECT_EQ(p.validate({-30, 30}), ReturnCode::PowerModelInvalid);
 }
 
 TEST(Power, TablesAreValidatedAndMustCoverTheRange) {

@@ -1,5 +1,5 @@
 #pragma once
-// The energy objective (heave-model.md section 11): among the accelerate / cruise / brake plans of the
+// The energy objective (heave-model.md section 12): among the accelerate / cruise / brake plans of the
 // time-optimal planner with a speed limit v, the one of least energy under a power model, optionally
 // arriving by a deadline. The designed thrust accelerates and brakes; only the cruise speed is free:
 //

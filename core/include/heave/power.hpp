@@ -1,6 +1,6 @@
 #pragma once
 // Electrical power as a function of thrust, and the energy of plans and schedules in watt-hours
-// (heave-model.md section 10). As in LSTS DUNE's power model: a constant hotel load (electronics,
+// (heave-model.md section 12). As in LSTS DUNE's power model: a constant hotel load (electronics,
 // sensors) plus the thrusters' electrical power, either from a table or from momentum theory:
 //
 //     P(u) = hotel + P_thr(u)

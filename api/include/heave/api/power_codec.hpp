@@ -1,5 +1,5 @@
 #pragma once
-// JSON mapping of the energy fields (heave-model.md section 11): "power" {hotel_w, thrusters: {table} or
+// JSON mapping of the energy fields (heave-model.md section 12): "power" {hotel_w, thrusters: {table} or
 // {disk_area_m2, efficiency, water_density_kg_m3}}, "battery_wh" with "battery_reserve_fraction", and
 // "objective" ("time" or "energy"); the battery report of the feasibility answer.
 #include <optional>
