@@ -138,7 +138,7 @@ TEST(LeastEnergy, BruteForceOverSpeedLimitsFindsNothingBetter) {
     const double peak = r.time_optimal.peak_speed();
     const double brute = brute_force_energy(m, t, p, start, target, peak * 1e-4, peak, kInfinity);
     EXPECT_LE(r.energy_wh, brute * (1 + 1e-9)) << i;
-    if (std::isfinite(r.plan.speed_limit()) && r.plan.speed_limit() < 0.999 * peak) ++interior;
+    if (r.plan.peak_speed() < 0.999 * peak) ++interior;
   }
   EXPECT_GT(interior, 5);  // the family has interior optima: the hotel load makes slow cruising costly
 }
@@ -159,6 +159,55 @@ TEST(LeastEnergy, WithADeadlineItArrivesInTimeAndBruteForceFindsNothingBetter) {
     EXPECT_LE(r.energy_wh, brute * (1 + 1e-9)) << slack;
   }
   EXPECT_EQ(plan_least_energy(planner, p, {0, 0}, 20, 0.5 * t_min).code, ReturnCode::DeadlineTooShort);
+}
+
+// The family with partial thrusts (least_energy.hpp): a brute force over the accelerate and brake
+// thrusts and the cruise speed (the planner's plans on a log grid of each) finds nothing lower, and on a
+// short move a gentle brake beats the designed thrust's family clearly.
+constexpr double kMinThrustFraction = 0.01;  // least_energy.cpp's lower bound on the thrust fractions
+
+double brute_force_partial(const HeaveModel& m, const ThrustLimits& t, const PowerModel& p, const State& s, double target) {
+  double best = kInfinity;
+  const double n = m.net_buoyancy;
+  for (int i = 0; i <= 14; ++i) {
+    for (int j = 0; j <= 14; ++j) {
+      const double x_lo = std::pow(kMinThrustFraction, i / 14.0), x_hi = std::pow(kMinThrustFraction, j / 14.0);
+      const ThrustLimits r{n - x_lo * (n - t.min), n + x_hi * (t.max - n)};
+      const PlanResult fastest = TimeOptimalPlanner(m, Constraints{r}).plan(s, target);
+      if (!fastest.ok()) continue;
+      best = std::min(best, energy_wh(p, fastest.plan));
+      const double peak = fastest.plan.peak_speed();
+      for (int k = 0; k <= 300; ++k) {
+        const PlanResult q = TimeOptimalPlanner(m, Constraints{r, peak * std::pow(1e-3, k / 300.0)}).plan(s, target);
+        if (q.ok()) best = std::min(best, energy_wh(p, q.plan));
+      }
+    }
+  }
+  return best;
+}
+
+TEST(LeastEnergy, PartialThrustsBruteForceFindsNothingBetter) {
+  PowerModel p;
+  p.hotel = 40;
+  p.disk_area = 0.01;
+  p.efficiency = 0.5;
+  const TimeOptimalPlanner planner(kRemus, Constraints{{-30, 30}});
+  for (const double target : {2.0, 10.0, -6.0}) {
+    const LeastEnergyResult r = plan_least_energy(planner, p, {0, 0}, target);
+    ASSERT_TRUE(r.ok());
+    EXPECT_NEAR(r.energy_wh, energy_wh(p, r.plan), 1e-12 * r.energy_wh);
+    for (const Phase& ph : r.plan.phases()) {
+      EXPECT_GE(ph.thrust, -30.0 - 1e-12);
+      EXPECT_LE(ph.thrust, 30.0 + 1e-12);
+    }
+    EXPECT_LE(r.energy_wh, brute_force_partial(kRemus, {-30, 30}, p, {0, 0}, target) * (1 + 1e-9)) << target;
+  }
+  // A 2 m dive: braking gently (buoyancy and drag brake for free) saves more than 2 % against the designed
+  // thrusts' best cruise speed.
+  const LeastEnergyResult r = plan_least_energy(planner, p, {0, 0}, 2.0);
+  const double designed = brute_force_energy(kRemus, {-30, 30}, p, {0, 0}, 2.0, 1e-3, r.time_optimal.peak_speed(), kInfinity);
+  EXPECT_LT(r.energy_wh, 0.98 * designed);
+  EXPECT_GT(r.plan.phases().back().thrust, -30.0 + 1.0);  // the brake is gentler than the designed -30 N
 }
 
 TEST(LeastEnergy, TheCruiseOptimumMatchesTheClosedForm) {
