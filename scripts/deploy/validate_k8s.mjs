@@ -9,7 +9,7 @@
 // Exits 1 listing every problem.
 import fs from "node:fs";
 import path from "node:path";
-import { parseAllDocuments } from "yaml";
+import { loadManifests } from "./k8s_manifests.mjs";
 import { Deployment } from "kubernetes-models/apps/v1";
 import { Service } from "kubernetes-models/v1";
 import { HorizontalPodAutoscaler } from "kubernetes-models/autoscaling/v2";
@@ -33,38 +33,7 @@ const problems = [];
 const problem = (where, what) => problems.push(`${where}: ${what}`);
 const ok = [];
 
-// --- parse, and the schema of each kind -----------------------------------------------------------
-const files = fs.readdirSync(dir).filter((f) => /\.ya?ml$/.test(f)).sort();
-const objects = [];
-let kustomization = null;
-for (const file of files) {
-  const text = fs.readFileSync(path.join(dir, file), "utf8");
-  for (const doc of parseAllDocuments(text)) {
-    if (doc.errors.length) {
-      problem(file, `YAML: ${doc.errors.map((e) => e.message).join("; ")}`);
-      continue;
-    }
-    const obj = doc.toJS();
-    if (obj === null) continue;
-    if (obj.kind === "Kustomization") {
-      kustomization = { file, obj };
-      continue;
-    }
-    const where = `${file} ${obj.kind}/${obj.metadata?.name}`;
-    const Model = models[`${obj.apiVersion}/${obj.kind}`];
-    if (!Model) {
-      problem(where, `no schema here for ${obj.apiVersion} ${obj.kind}`);
-      continue;
-    }
-    try {
-      new Model(obj).validate();
-    } catch (e) {
-      problem(where, `schema: ${e.message}`);
-      continue;
-    }
-    objects.push({ file, where, obj });
-  }
-}
+const { objects, kustomization } = loadManifests(dir, models, problem);
 ok.push(`${objects.length} objects valid against the Kubernetes API schemas`);
 
 const one = (kind) => {

@@ -11,7 +11,7 @@
 // Exits 1 listing every problem.
 import fs from "node:fs";
 import path from "node:path";
-import { parseAllDocuments } from "yaml";
+import { loadManifests } from "./k8s_manifests.mjs";
 import { Job } from "kubernetes-models/batch/v1";
 import { PersistentVolumeClaim } from "kubernetes-models/v1";
 
@@ -26,35 +26,7 @@ if (!dir) {
 const problems = [];
 const problem = (where, what) => problems.push(`${where}: ${what}`);
 
-const objects = [];
-let kustomization = null;
-for (const file of fs.readdirSync(dir).filter((f) => /\.ya?ml$/.test(f)).sort()) {
-  for (const doc of parseAllDocuments(fs.readFileSync(path.join(dir, file), "utf8"))) {
-    if (doc.errors.length) {
-      problem(file, `YAML: ${doc.errors.map((e) => e.message).join("; ")}`);
-      continue;
-    }
-    const obj = doc.toJS();
-    if (obj === null) continue;
-    if (obj.kind === "Kustomization") {
-      kustomization = { file, obj };
-      continue;
-    }
-    const where = `${file} ${obj.kind}/${obj.metadata?.name}`;
-    const Model = models[`${obj.apiVersion}/${obj.kind}`];
-    if (!Model) {
-      problem(where, `no schema here for ${obj.apiVersion} ${obj.kind}`);
-      continue;
-    }
-    try {
-      new Model(obj).validate();
-    } catch (e) {
-      problem(where, `schema: ${e.message}`);
-      continue;
-    }
-    objects.push({ file, where, obj });
-  }
-}
+const { objects, kustomization } = loadManifests(dir, models, problem);
 
 const jobs = objects.filter((o) => o.obj.kind === "Job");
 const shards = jobs.find((j) => j.obj.spec.completionMode === "Indexed");
