@@ -331,7 +331,11 @@ void ConnectionFront::Impl::run_worker() {
     try {
       response = process(job.request);
     } catch (...) {
-      response.bytes = "HTTP/1.1 500 Internal Server Error\r\nContent-Length: 0\r\nConnection: close\r\n\r\n";
+      // (Process answers its own failures; this is the last resort, should anything escape it: the
+      // same problem document and headers as every other refusal of the front.)
+      const HeadParse p = parse_request_head(job.request.bytes, config.head);
+      response.bytes = render({500, "the server failed on this request", p.head.method, p.head.target, job.request.remote_ip, 0,
+                               job.request.bytes});
       response.close = true;
     }
     response.close = response.close || job.request.close;
@@ -445,7 +449,7 @@ void ConnectionFront::Impl::take_adopted(Clock::time_point now) {
     open.fetch_add(1);
     if (connections.size() > config.max_connections) {
       refuse(ref, {503, "the server has " + std::to_string(config.max_connections) + " connections open, its limit", "", "",
-                   ref.remote_ip, 1},
+                   ref.remote_ip, 1, {}},  // (nothing of a head read yet)
              now);
       continue;
     }
@@ -554,7 +558,7 @@ void ConnectionFront::Impl::read_from(Connection& c, Clock::time_point now) {
       account(c);
       if (buffered > config.max_buffered_bytes) {
         refuse(c, {503, "the server holds " + std::to_string(config.max_buffered_bytes) + " bytes of requests being read, its limit; retry later",
-                   "", "", c.remote_ip, 1},
+                   "", "", c.remote_ip, 1, c.in},
                now);
         return;
       }
@@ -592,14 +596,14 @@ bool ConnectionFront::Impl::try_complete(Connection& c, Clock::time_point now) {
     HeadParse p = parse_request_head(c.in, config.head);
     if (p.state == HeadParse::State::Incomplete) return false;
     if (p.state == HeadParse::State::Refused) {
-      refuse(c, {p.status, std::move(p.detail), p.head.method, p.head.target, c.remote_ip, 0}, now);
+      refuse(c, {p.status, std::move(p.detail), p.head.method, p.head.target, c.remote_ip, 0, c.in}, now);
       return true;
     }
     RequestHead& h = p.head;
     if (h.framing == BodyFraming::Length && h.content_length > config.max_body_bytes) {
       refuse(c, {413, "the request body has " + std::to_string(h.content_length) + " bytes; the limit is " +
                                  std::to_string(config.max_body_bytes) + " bytes",
-                        h.method, h.target, c.remote_ip, 0},
+                        h.method, h.target, c.remote_ip, 0, c.in},
                     now);
       return true;
     }
@@ -627,11 +631,11 @@ bool ConnectionFront::Impl::try_complete(Connection& c, Clock::time_point now) {
     switch (status) {
       case ChunkedDecoder::Status::NeedMore: return false;
       case ChunkedDecoder::Status::Malformed:
-        refuse(c, {400, "the chunked request body is malformed", h.method, h.target, c.remote_ip, 0}, now);
+        refuse(c, {400, "the chunked request body is malformed", h.method, h.target, c.remote_ip, 0, c.in}, now);
         return true;
       case ChunkedDecoder::Status::TooLarge:
         refuse(c, {413, "the request body is longer than the limit of " + std::to_string(config.max_body_bytes) + " bytes",
-                          h.method, h.target, c.remote_ip, 0},
+                          h.method, h.target, c.remote_ip, 0, c.in},
                       now);
         return true;
       case ChunkedDecoder::Status::Done: break;
@@ -694,7 +698,7 @@ bool ConnectionFront::Impl::wake_for_waiting(Clock::time_point now) {
 void ConnectionFront::Impl::flush_jobs(Clock::time_point now) {
   if (ready_jobs.empty()) return;
   std::size_t added = 0;
-  std::vector<Connection*> full;
+  std::vector<Job> full;
   {
     std::lock_guard lock(jobs_mutex);
     for (Job& job : ready_jobs) {
@@ -702,7 +706,7 @@ void ConnectionFront::Impl::flush_jobs(Clock::time_point now) {
         jobs.push_back(std::move(job));
         ++added;
       } else {
-        full.push_back(job.connection);
+        full.push_back(std::move(job));
       }
     }
   }
@@ -714,9 +718,9 @@ void ConnectionFront::Impl::flush_jobs(Clock::time_point now) {
   // computation holding the cores does not hold up a short request.
   const int idle_cores = std::max(cores - busy.load(), 0);
   for (std::size_t i = 0; i < std::min({added, workers.size(), static_cast<std::size_t>(idle_cores)}); ++i) jobs_ready.notify_one();
-  for (Connection* c : full) {
-    refuse(*c, {503, "every worker is busy and " + std::to_string(config.max_queued_requests) + " requests wait; retry later",
-                "", "", c->remote_ip, 1},
+  for (Job& job : full) {
+    refuse(*job.connection, {503, "every worker is busy and " + std::to_string(config.max_queued_requests) + " requests wait; retry later",
+                             "", "", job.connection->remote_ip, 1, job.request.bytes},
            now);
   }
 }
@@ -815,17 +819,17 @@ void ConnectionFront::Impl::lose_stream(Connection& c) {
 
 void ConnectionFront::Impl::check_deadlines(Clock::time_point now) {
   // Whole requests that waited too long for a worker are refused (503), oldest first.
-  std::vector<Connection*> late;
+  std::vector<Job> late;
   {
     std::lock_guard lock(jobs_mutex);
     while (!jobs.empty() && now - jobs.front().queued > config.queue_timeout) {
-      late.push_back(jobs.front().connection);
+      late.push_back(std::move(jobs.front()));
       jobs.pop_front();
     }
   }
-  for (Connection* c : late) {
-    refuse(*c, {503, "no worker was free within " + std::to_string(config.queue_timeout.count()) + " ms; retry later", "", "",
-                c->remote_ip, 1},
+  for (Job& job : late) {
+    refuse(*job.connection, {503, "no worker was free within " + std::to_string(config.queue_timeout.count()) + " ms; retry later", "",
+                             "", job.connection->remote_ip, 1, job.request.bytes},
            now);
   }
   std::vector<Connection*> expired;
@@ -844,7 +848,7 @@ void ConnectionFront::Impl::check_deadlines(Clock::time_point now) {
     if (c->phase == Phase::Reading && c->in_request) {
       const std::string method = c->head ? c->head->method : "", target = c->head ? c->head->target : "";
       refuse(*c, {408, "the request did not arrive within " + std::to_string(config.request_timeout.count()) + " ms", method,
-                  target, c->remote_ip, 0},
+                  target, c->remote_ip, 0, c->in},
              now);
     } else {
       close(*c);  // idle past the keep-alive timeout, a response not taken, or the linger over

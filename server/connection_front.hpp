@@ -75,13 +75,17 @@ struct FrontResponse {
   bool close = false;  // the connection ends after it
 };
 
-// What the front answers itself, before a worker is involved.
+// What the front answers itself, before a worker is involved (or when a worker's Process throws).
 struct FrontRefusal {
-  int status = 0;      // 400, 408, 413, 414, 431, 501, 503 or 505
+  int status = 0;      // 400, 408, 413, 414, 431, 501, 503 or 505; 500 when Process threw
   std::string detail;  // why, for the problem document
   std::string method, target;  // when the request line was read
   std::string remote_ip;
   int retry_after_s = 0;  // 503: the Retry-After header
+  // What arrived of the request's head, possibly partial or refused, possibly followed by body bytes,
+  // empty when nothing did: the fields the answer echoes (Origin for CORS, X-Request-Id) are read
+  // from it (head_field). Valid only during the Render call.
+  std::string_view head;
 };
 
 class ConnectionFront {
@@ -89,7 +93,8 @@ class ConnectionFront {
   // On a worker thread. Its response is what it wrote to request.output (if anything), then the
   // bytes it returns.
   using Process = std::function<FrontResponse(FrontRequest&)>;
-  using Render = std::function<std::string(const FrontRefusal&)>;      // the whole response; front thread
+  // The whole response to a refusal; on the front thread, or on a worker when its Process threw.
+  using Render = std::function<std::string(const FrontRefusal&)>;
   ConnectionFront(FrontConfig config, Process process, Render render);
   ~ConnectionFront();  // shutdown()
   ConnectionFront(const ConnectionFront&) = delete;

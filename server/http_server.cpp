@@ -151,6 +151,7 @@ const char* reason_phrase(int status) {
     case 413: return "Payload Too Large";
     case 414: return "URI Too Long";
     case 431: return "Request Header Fields Too Large";
+    case 500: return "Internal Server Error";
     case 501: return "Not Implemented";
     case 503: return "Service Unavailable";
     case 505: return "HTTP Version Not Supported";
@@ -290,15 +291,22 @@ void HttpServer::Impl::configure_front() {
 }
 
 // A refusal of the front: a problem document on a connection that closes, counted and logged like
-// any answer (route "unmatched": the path of a refused request is not trusted).
+// any answer (route "unmatched": the path of a refused request is not trusted), with the headers of
+// every other answer: the client's sane X-Request-Id or a fresh one, and CORS for an allowed Origin
+// (so that a page calling from that origin can read why it was refused). Both are read from what
+// arrived of the head; a refusal before any byte of it (the connection limit) has neither.
 std::string HttpServer::Impl::render_refusal(const FrontRefusal& r) {
   api::Response p = front_refusal(r.status, r.detail, std::max(max_body_bytes, kMaxDrainBytes));
-  const std::string id = ids.next();
+  const std::string_view client_id = head_field(r.head, "X-Request-Id");
+  const std::string id = is_sane_request_id(client_id) ? std::string(client_id) : ids.next();
   std::string out = "HTTP/1.1 " + std::to_string(r.status) + " " + reason_phrase(r.status) + "\r\n";
   out += "Content-Type: " + p.content_type + "\r\n";
   out += "Content-Length: " + std::to_string(p.body.size()) + "\r\n";
   out += "Connection: close\r\n";
   if (r.retry_after_s > 0) out += "Retry-After: " + std::to_string(r.retry_after_s) + "\r\n";
+  for (const auto& [name, value] : config.cors.headers(head_field(r.head, "Origin"), false, "")) {
+    out += name + ": " + value + "\r\n";
+  }
   out += "X-Content-Type-Options: nosniff\r\nX-Request-Id: " + id + "\r\n\r\n";
   out += p.body;
   metrics->request_started();

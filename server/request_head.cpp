@@ -255,6 +255,24 @@ HeadParse parse_request_head(std::string_view bytes, const HeadLimits& limits) {
   return p;
 }
 
+std::string_view head_field(std::string_view bytes, std::string_view name) {
+  std::size_t pos = bytes.find_first_not_of("\r\n");  // (empty lines before a request are allowed)
+  if (pos == std::string_view::npos) return {};
+  std::size_t lf = line_end(bytes, pos);  // the request line
+  while (lf != std::string_view::npos) {
+    pos = lf + 1;
+    lf = line_end(bytes, pos);
+    if (lf == std::string_view::npos) break;
+    const std::string_view line = line_at(bytes, pos, lf);
+    if (line.empty()) break;  // the end of the head
+    const std::size_t colon = line.find(':');
+    if (colon == std::string_view::npos || !iequals(line.substr(0, colon), name)) continue;
+    const std::string_view value = trim(line.substr(colon + 1));
+    return valid_field_value(value) ? value : std::string_view();
+  }
+  return {};
+}
+
 std::string canonical_head(const RequestHead& head, std::uint64_t body_bytes) {
   std::string out;
   out.reserve(head.head_bytes + 32);

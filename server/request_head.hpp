@@ -47,6 +47,13 @@ struct HeadParse {
 // head_bytes). Incomplete while the head has not ended and the limits allow more.
 HeadParse parse_request_head(std::string_view bytes, const HeadLimits& limits);
 
+// The value of the first field called `name` (case-insensitive) in what arrived of a request head at
+// the start of `bytes`: the head may be partial or refused, and `bytes` may go on with a body (the
+// scan stops at the head's empty line; a last line without its LF is not read). "" when absent or
+// when the value holds a control byte. For the fields an answer echoes (Origin, X-Request-Id) when
+// the front refuses a request it has not parsed whole.
+std::string_view head_field(std::string_view bytes, std::string_view name);
+
 // The head handed to cpp-httplib: the request line and the fields as sent, without
 // Transfer-Encoding, Content-Length and Expect (the front has read the body and answered the
 // expectation), and with the Content-Length of the body as read when the request had a body.

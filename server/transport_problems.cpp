@@ -76,6 +76,7 @@ api::Response front_refusal(int status, std::string_view detail, std::size_t bod
     }
     case 414: return of(T::UriTooLong, "URI too long");
     case 431: return of(T::RequestHeaderFieldsTooLarge, "Request header fields too large");
+    case 500: return internal_error();
     case 501: return of(T::NotImplemented, "Not implemented");
     case 503: return of(T::ServiceUnavailable, "Service unavailable");
     case 505: return of(T::HttpVersionNotSupported, "HTTP version not supported");

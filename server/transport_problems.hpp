@@ -20,7 +20,8 @@ api::Response unsupported_content_encoding(std::string_view encoding);
 api::Response bad_request(std::string_view detail);
 api::Response internal_error();
 // What the connection front (connection_front.hpp) refuses before a worker sees the request: 400
-// framing, 408 too slow, 413, 414, 431 header fields, 501 transfer coding, 503 busy, 505 version.
+// framing, 408 too slow, 413, 414, 431 header fields, 500 a worker failed outside its handlers, 501
+// transfer coding, 503 busy, 505 version.
 api::Response front_refusal(int status, std::string_view detail, std::size_t body_limit);
 // Any other status httplib sets by itself (414 URI too long, 416 range, ...).
 api::Response http_error(int status, std::size_t body_limit);

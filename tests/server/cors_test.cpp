@@ -2,6 +2,9 @@
 // refused and preflight requests, errors readable by an allowed page, and no headers when disabled.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "cors.hpp"
 #include "support/http_client.hpp"
 #include "support/requests.hpp"
@@ -15,6 +18,34 @@ CorsPolicy policy(std::string_view list) {
   const std::optional<CorsPolicy> p = CorsPolicy::parse(list, error);
   EXPECT_TRUE(p.has_value()) << list << ": " << error;
   return p.value_or(CorsPolicy{});
+}
+
+// The value of `name` in the head of the raw response `raw`, as the server spells it ("" when absent).
+std::string raw_header(const std::string& raw, const std::string& name) {
+  const std::string head = raw.substr(0, raw.find("\r\n\r\n") + 2);
+  const std::string key = "\r\n" + name + ": ";
+  std::size_t at = head.find(key);
+  if (at == std::string::npos) return "";
+  at += key.size();
+  return head.substr(at, head.find("\r\n", at) - at);
+}
+
+int raw_status(const std::string& raw) { return raw.starts_with("HTTP/1.1 ") ? std::stoi(raw.substr(9, 3)) : 0; }
+
+// A refusal by the connection front: a problem document whose CORS headers let `origin` read it.
+void expect_readable_refusal(const std::string& raw, int status, const std::string& origin, const std::string& request_id) {
+  EXPECT_EQ(raw_status(raw), status) << raw;
+  EXPECT_EQ(raw_header(raw, "Content-Type"), "application/problem+json") << raw;
+  EXPECT_EQ(raw_header(raw, "Access-Control-Allow-Origin"), origin) << raw;
+  EXPECT_EQ(raw_header(raw, "Access-Control-Expose-Headers"), "X-Request-Id, Allow, Retry-After") << raw;
+  EXPECT_EQ(raw_header(raw, "Vary"), "Origin") << raw;
+  EXPECT_EQ(raw_header(raw, "X-Request-Id"), request_id) << raw;  // the client's own, as on every answer
+  const std::size_t body = raw.find("\r\n\r\n");
+  ASSERT_NE(body, std::string::npos);
+  const test::json p = test::json::parse(raw.substr(body + 4));
+  EXPECT_EQ(p["status"], status);
+  EXPECT_TRUE(p["type"].get<std::string>().starts_with("urn:heave:problem:"));
+  EXPECT_TRUE(p["errors"].is_array());
 }
 
 std::string parse_error(std::string_view list) {
@@ -139,6 +170,66 @@ TEST_F(CorsServer, PreflightFromARefusedOriginGetsNoPermission) {
   const test::HttpResult plain = client.send("OPTIONS", "/api/v1/plan", "", "", {{"Origin", planner}});
   EXPECT_EQ(plain.header("Access-Control-Allow-Origin"), planner);
   EXPECT_FALSE(plain.has_header("Access-Control-Allow-Methods"));
+}
+
+// The connection front refuses these before any handler sees them; a page on an allowed origin
+// still reads why (and its own request id), as it does a handler's refusal.
+TEST_F(CorsServer, TheFrontsOwnRefusalsAreReadableByAnAllowedOrigin) {
+  const std::string fields = "Origin: " + planner + "\r\nX-Request-Id: page-7\r\n";
+  std::string flood = "GET /healthz HTTP/1.1\r\nHost: x\r\n" + fields;
+  for (int i = 0; i < 200; ++i) flood += "X-" + std::to_string(i) + ": y\r\n";
+  const std::string post = "POST /api/v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n" + fields;
+  const std::vector<std::pair<std::string, int>> cases = {
+      {flood + "\r\n", 431},
+      {"GET /healthz HTTP/1.1\r\n" + fields + "X-Big: " + std::string(20000, 'a') + "\r\n\r\n", 431},
+      {post + "Content-Length: 2\r\nContent-Length: 2\r\n\r\n{}", 400},
+      {post + "Content-Length: 100000000\r\n\r\n", 413},
+      {post + "Transfer-Encoding: gzip, chunked\r\n\r\n0\r\n\r\n", 501},
+      {post + "Transfer-Encoding: chunked\r\n\r\n2\r\n{}\r\nzz\r\n", 400},
+      {"GET /healthz HTTP/1.0\r\nHost: x\r\n" + fields + "Host: y\r\n\r\n", 400},
+  };
+  for (const auto& [request, status] : cases) {
+    SCOPED_TRACE(request.substr(0, 200));
+    expect_readable_refusal(test::raw_exchange(server.port(), request, 5000), status, planner, "page-7");
+  }
+  // An origin outside the list: the refusal varies by Origin and grants nothing.
+  const std::string other = test::raw_exchange(server.port(), "GET /healthz HTTP/1.1\r\nOrigin: https://evil.example\r\nX-A : 1\r\n\r\n", 5000);
+  EXPECT_EQ(raw_status(other), 400);
+  EXPECT_EQ(raw_header(other, "Vary"), "Origin");
+  EXPECT_EQ(raw_header(other, "Access-Control-Allow-Origin"), "");
+}
+
+TEST(CorsFront, ARequestCutAtItsDeadlineIsReadableByAnAllowedOrigin) {
+  test::TestServerOptions o;
+  o.cors = policy("https://planner.example");
+  o.request_timeout_s = 1;
+  test::TestServer server(o);
+  // A body that stops short, and a head that stops short (its Origin line whole).
+  test::RawConnection body(server.port()), head(server.port());
+  ASSERT_TRUE(body.send("POST /api/v1/plan HTTP/1.1\r\nHost: x\r\nOrigin: https://planner.example\r\n"
+                        "Content-Type: application/json\r\nContent-Length: 10\r\n\r\n{\""));
+  ASSERT_TRUE(head.send("GET /healthz HTTP/1.1\r\nOrigin: https://planner.example\r\nX-Request-Id: slow-1\r\nX-Slow: "));
+  const std::string cut = body.receive(4000);
+  expect_readable_refusal(cut, 408, "https://planner.example", raw_header(cut, "X-Request-Id"));
+  EXPECT_EQ(raw_header(cut, "X-Request-Id").size(), 32u);  // none was sent: a fresh one
+  expect_readable_refusal(head.receive(4000), 408, "https://planner.example", "slow-1");
+}
+
+// Beyond the connection limit the front refuses before reading a byte: there is no Origin to answer,
+// and the refusal says so (Vary: Origin, no Access-Control-Allow-Origin).
+TEST(CorsFront, ARefusalBeforeTheHeadArrivedVariesByOriginOnly) {
+  test::TestServerOptions o;
+  o.cors = policy("https://planner.example");
+  o.max_connections = 1;
+  test::TestServer server(o);
+  test::RawConnection held(server.port());
+  ASSERT_TRUE(held.connected());
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // (adopted before the next one)
+  const std::string raw = test::raw_exchange(server.port(), "GET /healthz HTTP/1.1\r\nOrigin: https://planner.example\r\n\r\n", 3000);
+  EXPECT_EQ(raw_status(raw), 503) << raw;
+  EXPECT_EQ(raw_header(raw, "Content-Type"), "application/problem+json");
+  EXPECT_EQ(raw_header(raw, "Vary"), "Origin");
+  EXPECT_EQ(raw_header(raw, "Access-Control-Allow-Origin"), "");
 }
 
 TEST(CorsDisabled, NoCorsHeadersAndTheSameOriginPageIsServed) {

@@ -5,6 +5,7 @@
 #include "heave/api/limits.hpp"
 #include "heave/limits.hpp"
 #include "support/http_client.hpp"
+#include "transport_problems.hpp"
 #include "support/requests.hpp"
 #include "support/test_server.hpp"
 
@@ -265,6 +266,21 @@ TEST(RouteLimits, ARouteMayHaveItsOwnBodyLimit) {
   const json p = expect_problem(client.post("/test/small", std::string(101, ' ')), 413);
   EXPECT_NE(p["detail"].get<std::string>().find("the limit is 100 bytes"), std::string::npos);
   EXPECT_EQ(client.post("/api/v1/plan", std::string(101, ' ')).status, 400);  // others keep theirs
+}
+
+// Every status the connection front writes itself has its own problem type (none is the catch-all
+// http-error), so a client narrows it by type as it does a handler's refusal.
+TEST(TransportProblems, EveryFrontRefusalHasItsOwnProblemType) {
+  for (const int status : {400, 408, 413, 414, 431, 500, 501, 503, 505}) {
+    const api::Response r = front_refusal(status, "why", 1024);
+    EXPECT_EQ(r.status, status);
+    EXPECT_EQ(r.content_type, "application/problem+json");
+    const json p = json::parse(r.body);
+    EXPECT_EQ(p["status"], status);
+    EXPECT_NE(p["type"], "urn:heave:problem:http-error") << status;
+    EXPECT_TRUE(p["errors"].is_array());
+  }
+  EXPECT_EQ(json::parse(front_refusal(500, "why", 1024).body)["type"], "urn:heave:problem:internal-error");
 }
 
 }  // namespace

@@ -1,13 +1,17 @@
 // The connection front (connection_front.hpp) against raw clients: pipelining, framing that would
 // smuggle a request, slow heads, more connections than workers, draining.
 #include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <stdexcept>
 #include <memory>
 #include <regex>
 #include <string>
 #include <vector>
 
+#include "connection_front.hpp"
 #include "support/http_client.hpp"
 #include "support/requests.hpp"
 #include "support/test_server.hpp"
@@ -187,6 +191,34 @@ TEST(Front, WhileDrainingEveryResponseSaysConnectionClose) {
   EXPECT_EQ(r.header("Connection"), "close");
   const std::string raw = raw_exchange(server.port(), "GET /healthz HTTP/1.1\r\nHost: x\r\n\r\nGET /healthz HTTP/1.1\r\nHost: x\r\n\r\n", 3000);
   EXPECT_EQ(statuses(raw), std::vector<int>{200});  // the second is not read: the connection ended with the first
+}
+
+// Should a worker's Process ever throw (HttpServer's answers its own failures), the client gets the
+// front's rendered refusal (a 500 problem document, with what the head says), not a bare status.
+TEST(FrontAlone, AProcessThatThrowsIsAnsweredWithTheRenderedRefusal) {
+  FrontConfig config;
+  config.workers = 1;
+  ConnectionFront front(
+      config, [](FrontRequest&) -> FrontResponse { throw std::runtime_error("escaped"); },
+      [](const FrontRefusal& r) {
+        const std::string body = std::to_string(r.status) + " " + r.method + " " + r.target + " " +
+                                 std::string(head_field(r.head, "Origin"));
+        return "HTTP/1.1 " + std::to_string(r.status) + " X\r\nContent-Length: " + std::to_string(body.size()) +
+               "\r\nConnection: close\r\n\r\n" + body;
+      });
+  front.start();
+  int pair[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair), 0);
+  front.adopt(pair[0]);
+  const std::string request = "GET /x HTTP/1.1\r\nHost: x\r\nOrigin: https://planner.example\r\n\r\n";
+  ASSERT_EQ(::write(pair[1], request.data(), request.size()), static_cast<ssize_t>(request.size()));
+  std::string got;
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(pair[1], buffer, sizeof buffer)) > 0;) got.append(buffer, static_cast<std::size_t>(n));
+  ::close(pair[1]);
+  EXPECT_TRUE(got.starts_with("HTTP/1.1 500 X\r\n")) << got;
+  EXPECT_TRUE(got.ends_with("\r\n\r\n500 GET /x https://planner.example")) << got;
+  front.shutdown();
 }
 
 }  // namespace

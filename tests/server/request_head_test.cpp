@@ -131,5 +131,21 @@ TEST(ChunkedBody, MalformedAndTooLarge) {
   EXPECT_EQ(d.feed("6\r\n", pos, body), ChunkedDecoder::Status::TooLarge);
 }
 
+// The fields a refusal echoes, read from whatever arrived of a head.
+TEST(RequestHead, AFieldIsFoundInAPartialOrRefusedHead) {
+  const std::string head = "\r\nPOST /api/v1/plan HTTP/1.1\r\nHost: x\r\norigin:  https://planner.example \r\nX-Request-Id: r-1\r\n";
+  EXPECT_EQ(head_field(head, "Origin"), "https://planner.example");  // any case, trimmed
+  EXPECT_EQ(head_field(head, "X-Request-Id"), "r-1");
+  EXPECT_EQ(head_field(head + "X-Flood: aaaa", "X-Flood"), "");  // a last line without its LF
+  EXPECT_EQ(head_field(head + "\r\nOrigin: https://body.example\r\n", "Origin"), "https://planner.example");
+  EXPECT_EQ(head_field(head + "\r\nX-In-Body: 1\r\n", "X-In-Body"), "");  // past the head's end
+  EXPECT_EQ(head_field("Origin: https://a.example\r\n\r\n", "Origin"), "");  // the request line is no field
+  EXPECT_EQ(head_field("GET / HTTP/1.1\r\nOrigin: a\x01b\r\n\r\n", "Origin"), "");  // a control byte
+  EXPECT_EQ(head_field("GET / HTTP/1.1\r\nOrigins: x\r\n\r\n", "Origin"), "");
+  EXPECT_EQ(head_field("", "Origin"), "");
+  // Whitespace before the colon is refused (400), yet its answer is still readable cross-origin.
+  EXPECT_EQ(head_field("GET / HTTP/1.1\nOrigin: https://a.example\nX-Bad : 1\n\n", "Origin"), "https://a.example");
+}
+
 }  // namespace
 }  // namespace heave::server
