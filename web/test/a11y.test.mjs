@@ -2,28 +2,19 @@
 // web/package.json, injected into the page) finds no serious or critical violation on any panel, at the
 // laptop and the phone size; a skip link leads to the results; the focus is never hidden under the
 // sticky action bar; a selected button shows its focus ring; Defaults can be undone; on a phone the
-// page does not overflow sideways, tap targets are at least 24 px and an action brings the results into view.
-import { test, before, after } from 'node:test';
+// page does not overflow sideways, tap targets are at least 24 px and an action brings the results into view;
+// at 1366 and 390 px no label, option or placeholder of the form is cut.
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
-import { pageErrors, launch, removeProfiles, firstPage, plan, open, setInputs } from './lib.mjs';
+import { pageErrors, launch, firstPage, plan, open, setInputs, useBrowser, LAPTOP } from './lib.mjs';
 
 const require = createRequire(import.meta.url);
 const AXE = require.resolve('axe-core/axe.min.js');
 const PHONE = { width: 390, height: 844 };
 
-let ctx, page;
-const others = []; // contexts a test opens: closed after all, also when it fails
-before(async () => {
-  ctx = await launch();
-  page = await firstPage(ctx);
-  await open(page);
-});
-after(async () => {
-  for (const c of others) await c.close();
-  await ctx?.close();
-  removeProfiles();
-});
+let page;
+useBrowser(LAPTOP, (p) => { page = p; });
 
 // The serious and critical violations of the page as it is now: "rule: target, ..." lines.
 async function violations(p) {
@@ -45,6 +36,45 @@ async function everyPanel(p, where) {
     assert.deepEqual(await violations(p), [], `${where}, ${action} panel`);
   }
 }
+
+// What the form cuts: every visible label, legend, summary, heading, header cell and button whose text
+// is wider than its box (scrollWidth > clientWidth: an ellipsis or a clipped word), every option of a
+// select wider than the select less its arrow (20 px), every placeholder wider than its input (both
+// measured with the element's own font on a canvas). A schedule of three legs with a speed limit and
+// every group open: each input shown.
+async function cutTexts(p) {
+  await p.evaluate(() => { for (const d of document.querySelectorAll('details')) d.open = true; });
+  return p.evaluate(() => {
+    const out = [];
+    const shown = (e) => e.getClientRects().length > 0 && !e.closest('.sr-only');
+    for (const e of document.querySelectorAll('#mission :is(label, legend, summary, h2, h3, th, button, .fold-title)')) {
+      if (shown(e) && e.scrollWidth > e.clientWidth + 1) out.push(`${e.tagName.toLowerCase()} "${e.textContent.trim()}" ${e.scrollWidth} > ${e.clientWidth} px`);
+    }
+    const ctx = document.createElement('canvas').getContext('2d');
+    const width = (e, text) => {
+      const cs = getComputedStyle(e);
+      ctx.font = `${cs.fontStyle} ${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+      return ctx.measureText(text).width + parseFloat(cs.paddingLeft);
+    };
+    for (const e of document.querySelectorAll('#mission select')) {
+      if (!shown(e)) continue;
+      for (const o of e.options) if (width(e, o.text) + 20 > e.clientWidth + 1) out.push(`#${e.id} option "${o.text}" > ${e.clientWidth} px`);
+    }
+    for (const e of document.querySelectorAll('#mission input[placeholder]')) {
+      const cs = getComputedStyle(e);
+      if (shown(e) && e.placeholder && width(e, e.placeholder) + parseFloat(cs.paddingRight) > e.clientWidth + 1) out.push(`#${e.id} placeholder "${e.placeholder}" > ${e.clientWidth} px`);
+    }
+    return out;
+  });
+}
+
+test('no label, option or placeholder of the form is cut (laptop, 1366 px)', async () => {
+  await setInputs(page, { legs: [[20, 30], [5, 20], [12, 0]], fields: { maxSpeed: '0.35' } });
+  assert.equal(await plan(page), 'ok');
+  assert.equal(await page.getAttribute('#leg-0-vmax', 'placeholder'), '0.35', 'an empty leg speed limit shows the one it takes');
+  assert.deepEqual(await cutTexts(page), [], 'cut at 1366 px');
+  await setInputs(page, { legs: [[10, 0]], fields: { maxSpeed: '' } });
+});
 
 test('axe-core: no serious or critical violation on any panel (laptop)', async () => {
   await everyPanel(page, 'laptop');
@@ -106,9 +136,8 @@ test('Defaults can be undone', async () => {
   assert.equal(await page.inputValue('#leg-1-depth'), '3');
 });
 
-test('phone (390 x 844): no horizontal overflow, tap targets of 24 px, results brought into view, axe clean', async () => {
+test('phone (390 x 844): no horizontal overflow, nothing of the form cut, tap targets of 24 px, results brought into view, axe clean', async () => {
   const pctx = await launch(PHONE);
-  others.push(pctx);
   const p = await firstPage(pctx);
   await open(p);
   const layout = () => p.evaluate(() => {
@@ -131,6 +160,10 @@ test('phone (390 x 844): no horizontal overflow, tap targets of 24 px, results b
   assert.ok(Math.abs(top) < 5, `the results are scrolled into view (top at ${top} px)`);
   l = await layout();
   assert.ok(l.overflow <= 0, `horizontal overflow with a result: ${l.overflow} px`);
+  await setInputs(p, { legs: [[20, 30], [5, 20], [12, 0]], fields: { maxSpeed: '0.35' } });
+  assert.equal(await plan(p), 'ok');
+  assert.deepEqual(await cutTexts(p), [], 'cut at 390 px');
+  await setInputs(p, { legs: [[10, 0]], fields: { maxSpeed: '' } }); // (Compare takes one leg)
   await everyPanel(p, 'phone');
 });
 

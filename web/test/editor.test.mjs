@@ -2,22 +2,14 @@
 // in the request, the table's insert / move / remove with undo and redo, the yo-yo generator, the
 // handles on the depth plot (drag, keys, the bar of the selected leg), the display units and clock
 // times, and the page staying responsive while a 100-leg schedule is dragged (long tasks).
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { pageErrors, launch, removeProfiles, firstPage, plan, open, setInputs, apiPost, ARTIFACTS, BASE, runs } from './lib.mjs';
+import { pageErrors, plan, open, setInputs, apiPost, ARTIFACTS, BASE, runs, useBrowser } from './lib.mjs';
 
-let ctx, page;
-before(async () => {
-  ctx = await launch({ width: 1366, height: 900 });
-  page = await firstPage(ctx);
-  await open(page);
-});
-after(async () => {
-  await ctx?.close();
-  removeProfiles();
-});
+let page;
+useBrowser({ width: 1366, height: 900 }, (p) => { page = p; });
 
 const legsOf = () => page.evaluate(() => window.heave.app.state.legs.map((l) => ({ ...l })));
 const request = () => page.evaluate(() => window.heave.app.results.plan?.request);

@@ -4,6 +4,7 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { before, after } from 'node:test';
 import { chromium } from 'playwright-core';
 
 export const BASE = process.env.HEAVE_URL;
@@ -17,6 +18,7 @@ export const LAPTOP = { width: 1366, height: 768 };
 export const TABLET = { width: 768, height: 1024 };
 
 const profiles = [];
+const contexts = []; // every context launched: closed after the file's tests, also when one fails
 export const pageErrors = [];
 
 // A fresh browser profile (empty localStorage and cache) each time.
@@ -26,6 +28,7 @@ export async function launch(viewport = LAPTOP) {
   const ctx = await chromium.launchPersistentContext(dir, {
     executablePath: CHROMIUM, headless: true, args: ARGS, viewport, acceptDownloads: true,
   });
+  contexts.push(ctx);
   ctx.on('page', watch);
   ctx.pages().forEach(watch);
   return ctx;
@@ -38,6 +41,23 @@ export function removeProfiles() {
 }
 export async function firstPage(ctx) {
   return ctx.pages()[0] ?? ctx.newPage();
+}
+
+// The browser of a test file: before its tests, a fresh profile at `viewport` and its first page with
+// the page opened (its first plan shown), handed to `ready(page, ctx)`; after them, every context the
+// file launched is closed (a test's own second profile too, also when the test failed) and the
+// profiles are removed.
+export function useBrowser(viewport, ready) {
+  before(async () => {
+    const ctx = await launch(viewport);
+    const page = await firstPage(ctx);
+    await open(page);
+    ready(page, ctx);
+  });
+  after(async () => {
+    for (const c of contexts.splice(0)) await c.close().catch(() => {});
+    removeProfiles();
+  });
 }
 
 export async function apiPost(path, body) {

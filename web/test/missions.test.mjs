@@ -3,12 +3,12 @@
 // API reads and plans them; Export downloads exactly what POST /api/v1/export answers for the page's
 // request (with the imported file's horizontal positions and home kept); a binary file is refused in
 // the banner and leaves the legs as they were.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { BASE, pageErrors, launch, removeProfiles, firstPage, plan, open } from './lib.mjs';
+import { BASE, pageErrors, plan, useBrowser, LAPTOP } from './lib.mjs';
 
 const DATA = join(dirname(fileURLToPath(import.meta.url)), '..', '..', 'tests', 'data', 'missions');
 const WPL = readFileSync(join(DATA, 'ardusub_sub_mission.txt'), 'utf8');
@@ -18,16 +18,8 @@ async function post(path, body, type) {
   return { status: res.status, text: await res.text() };
 }
 
-let ctx, page;
-before(async () => {
-  ctx = await launch();
-  page = await firstPage(ctx);
-  await open(page);
-});
-after(async () => {
-  await ctx?.close();
-  removeProfiles();
-});
+let page;
+useBrowser(LAPTOP, (p) => { page = p; });
 
 const legsOnPage = () => page.evaluate(() => [...document.querySelectorAll('#legs-body tr')].map((r) => [
   r.querySelector('[data-field="depth"]').value, r.querySelector('[data-field="dwell"]').value]));

@@ -2,13 +2,12 @@
 // headless Chromium driven by playwright-core. scripts/test_web.sh builds the page, starts the
 // service on a free port, runs these and stops it. Every expected number comes from the API itself,
 // asked by the test with a request the test writes: the page must show what the service computed.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  BASE, ARTIFACTS, LAPTOP, TABLET, pageErrors, launch, removeProfiles, firstPage, apiPost, plan, open, setInputs,
-  cardValue, cardText, sig4,
+  BASE, ARTIFACTS, LAPTOP, TABLET, pageErrors, launch, firstPage, apiPost, plan, open, setInputs, cardValue, cardText, sig4, useBrowser,
 } from './lib.mjs';
 
 // The request of the test's standard dive: REMUS-like, designed thrust +-30 N, 0 -> 2 m at rest.
@@ -20,16 +19,8 @@ async function enterDive(page) {
   await setInputs(page, { thrust: 'designed', fields: { uMin: -30, uMax: 30 } });
 }
 
-let ctx, page;
-before(async () => {
-  ctx = await launch();
-  page = await firstPage(ctx);
-  await open(page);
-});
-after(async () => {
-  await ctx?.close();
-  removeProfiles();
-});
+let page;
+useBrowser(LAPTOP, (p) => { page = p; });
 
 test('a dive planned on the page shows the duration, kind and switch times the API computes', async () => {
   await enterDive(page);

@@ -1,13 +1,12 @@
 // Browser tests of the Simulate, Compare and Monte-Carlo panels against a real `heave serve`
 // (HEAVE_URL). As in page.test.mjs, every expected number comes from the API, asked by the test with
 // a request the test writes (or, for the replay, the document the API itself returned).
-import { test, before, after } from 'node:test';
+import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  BASE, ARTIFACTS, LAPTOP, pageErrors, launch, removeProfiles, firstPage, apiPost, plan, open, setInputs,
-  cardValue, cardText,
+  BASE, ARTIFACTS, LAPTOP, pageErrors, launch, firstPage, apiPost, plan, open, setInputs, cardValue, cardText, useBrowser,
 } from './lib.mjs';
 
 const MM = 1000;
@@ -89,18 +88,12 @@ async function colourPixels(page, panel, key, hex) {
 
 const cell = async (page, sel) => JSON.parse(await page.getAttribute(sel, 'data-value'));
 
-let ctx, page;
+let page;
 before(async () => {
   const res = await fetch(new URL('/api/v1/vehicles', BASE));
   nominal = (await res.json()).vehicles.find((v) => v.id === 'remus-like').vehicle;
-  ctx = await launch();
-  page = await firstPage(ctx);
-  await open(page);
 });
-after(async () => {
-  await ctx?.close();
-  removeProfiles();
-});
+useBrowser(LAPTOP, (p) => { page = p; });
 
 test('Simulate: the request the inputs stand for, the cards and the guarantee as the API computes them, the error plot drawn', async () => {
   await enterSimDive(page, 20);

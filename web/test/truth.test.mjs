@@ -1,21 +1,13 @@
 // Browser tests that the page shows the mission on screen and nothing else: every action sends
 // exactly the inputs the form shows enabled and filled in (read from the page's DOM, not from the
 // page's own table of fields), typed numbers are read as typed or refused at the field.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { pageErrors, launch, removeProfiles, firstPage, plan, open, setInputs, sig4 } from './lib.mjs';
+import { pageErrors, launch, firstPage, plan, open, setInputs, sig4, useBrowser, LAPTOP } from './lib.mjs';
 import { REQUEST_FIELDS } from '../src/js/fields.js';
 
-let ctx, page;
-before(async () => {
-  ctx = await launch();
-  page = await firstPage(ctx);
-  await open(page);
-});
-after(async () => {
-  await ctx?.close();
-  removeProfiles();
-});
+let page;
+useBrowser(LAPTOP, (p) => { page = p; });
 
 const act = (id) => plan(page, () => page.click(`#${id}`));
 

@@ -78,7 +78,6 @@ function legRow(leg, i, n, units) {
     td.querySelector('label').textContent = `Leg ${i + 1} ${label} (${unitLabel(kind, units)})`;
     const input = td.querySelector('input');
     input.value = leg[field] ?? '';
-    if (field === 'vmax') input.placeholder = 'as below';
     return td;
   };
   const th = document.createElement('th');
@@ -130,6 +129,12 @@ export function updateForm(s) {
   for (const input of $('legs-body').querySelectorAll('[data-field="dwell"], [data-field="vmax"], [data-field="by"]')) {
     input.disabled = !schedule;
     input.title = schedule ? '' : 'A dwell, and a leg\'s own speed limit and arrive-by, apply to schedules (two legs or more); one leg takes the speed limit and arrive-by below';
+  }
+  // An empty leg speed limit is the request's Speed limit (below): its placeholder shows that value.
+  const shared = String(s.maxSpeed ?? '').trim();
+  for (const input of $('legs-body').querySelectorAll('[data-field="vmax"]')) {
+    input.placeholder = shared || 'none';
+    if (schedule) input.title = `empty: the Speed limit below (${shared ? `${shared} ${unitLabel('speed', unitsOf(s))}` : 'none'})`;
   }
   showUnits(s);
   // Simulation inputs that apply only with some choices: groups (data-show) are hidden, single
