@@ -28,6 +28,7 @@ add_library(heave_api
   src/simulation_reader.cpp
   src/simulation_reference.cpp
   src/simulation_writer.cpp
+  src/stream_codec.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
 )
 add_library(heave::api ALIAS heave_api)

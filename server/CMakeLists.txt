@@ -18,6 +18,7 @@ add_library(heave_http STATIC
   metrics.cpp
   request_head.cpp
   routes.cpp
+  setpoint_emitter.cpp
   transport_problems.cpp
 )
 target_include_directories(heave_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,6 +11,8 @@
 #include "heave/api/limits.hpp"
 #include "heave/api/monte_carlo_shards.hpp"
 #include "heave/api/problem.hpp"
+#include "heave/api/stream_codec.hpp"
+#include "setpoint_emitter.hpp"
 
 namespace heave::cli {
 namespace {
@@ -55,8 +57,11 @@ int print_response(const api::Response& r, bool pretty) {
   return r.status < 400 ? kOk : kInvalidInput;
 }
 
-int run_document_command(const Handler& handler, const std::string& path, bool pretty) {
-  std::string body, error;
+namespace {
+
+// Reads the request into `body`, or prints its problem and gives the exit code.
+std::optional<int> read_request(const std::string& path, std::string& body) {
+  std::string error;
   if (!read_all(path, body, error)) {
     std::cerr << api::Problem::of(400, api::ProblemType::UnreadableInput, "The request could not be read", error).to_json() << '\n';
     return kIoError;
@@ -69,7 +74,34 @@ int run_document_command(const Handler& handler, const std::string& path, bool p
               << '\n';
     return kInvalidInput;
   }
+  return std::nullopt;
+}
+
+}  // namespace
+
+int run_document_command(const Handler& handler, const std::string& path, bool pretty) {
+  std::string body;
+  if (const auto code = read_request(path, body)) return *code;
   return print_response(handler(body), pretty);
+}
+
+int run_stream_command(const std::string& path, std::optional<double> rate_hz, bool no_wait) {
+  std::string body;
+  if (const auto code = read_request(path, body)) return *code;
+  auto read = api::read_stream(body, api::StreamTransport::Cli, rate_hz, no_wait ? std::optional<bool>(true) : std::nullopt);
+  if (const auto* p = std::get_if<api::Problem>(&read)) {
+    std::cerr << p->to_json() << '\n';
+    return kInvalidInput;
+  }
+  const api::SetpointStream& stream = std::get<api::SetpointStream>(read);
+  // One line per set-point, flushed at once: a reader at the other end of a pipe gets each when due.
+  // A reader that closes the pipe ends the command (SIGPIPE, or a failed write when it is ignored).
+  server::emit_setpoints(stream, [](const Sample& s) {
+    std::cout << api::SetpointStream::line(s) << '\n';
+    std::cout.flush();
+    return static_cast<bool>(std::cout);
+  });
+  return std::cout ? kOk : kIoError;
 }
 
 std::optional<std::pair<long long, long long>> parse_shard(const std::string& text) {

@@ -26,6 +26,10 @@ int run_document_command(const Handler& handler, const std::string& path, bool p
 // Prints a fixed response (vehicles, openapi).
 int print_response(const api::Response& r, bool pretty);
 
+// heave stream FILE|- [--rate HZ] [--no-wait]: one JSON line per set-point on stdout, paced in real
+// time unless `no_wait` (api/stream_codec.hpp); `rate_hz` replaces the document's rate_hz when given.
+int run_stream_command(const std::string& path, std::optional<double> rate_hz, bool no_wait);
+
 // "I/K" with 0 <= I < K: {I, K}.
 std::optional<std::pair<long long, long long>> parse_shard(const std::string& text);
 // The request with "monte_carlo": {"shard": {"index": I, "count": K}} set, or unchanged when `shard` is

@@ -121,6 +121,20 @@ int main(int argc, char** argv) {
     };
     std::exit(heave::cli::run_document_command(handler, input, pretty));
   });
+  // heave stream FILE|- [--rate HZ] [--no-wait]: the set-points as JSON lines (api/stream_codec.hpp).
+  std::optional<double> stream_rate;
+  bool stream_no_wait = false;
+  CLI::App* stream_cmd = app.add_subcommand(
+      "stream", "Print the set-points of a plan or schedule request, one JSON line each, in real time");
+  stream_cmd->add_option("request", input, "Plan or schedule document (JSON file, or - for standard input)")->required();
+  stream_cmd->add_option("--rate", stream_rate, "Set-points per second [Hz], above 0 to " +
+                                                    heave::api::format_number(heave::api::kMaxSetpointRateHz) +
+                                                    " (default: the document's rate_hz, else " +
+                                                    heave::api::format_number(heave::api::kDefaultSetpointRateHz) + ")")
+      ->check(CLI::PositiveNumber & CLI::Range(0.0, heave::api::kMaxSetpointRateHz));
+  stream_cmd->add_flag("--no-wait", stream_no_wait, "Print as fast as possible instead of in real time");
+  stream_cmd->callback([&] { std::exit(heave::cli::run_stream_command(input, stream_rate, stream_no_wait)); });
+
   std::vector<std::string> parts;
   CLI::App* merge = app.add_subcommand(
       "montecarlo-merge", "Merge the partial results of a sharded Monte-Carlo into the campaign's answer");

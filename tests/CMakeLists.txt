@@ -49,6 +49,7 @@ add_executable(heave_api_tests
   api/simulation_validation_test.cpp
   api/compare_handler_test.cpp
   api/montecarlo_handler_test.cpp
+  api/stream_codec_test.cpp
   api/envelope_handler_test.cpp
   api/mission_import_test.cpp
   api/mission_export_test.cpp

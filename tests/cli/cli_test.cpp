@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <chrono>
+#include <vector>
 #include <cstdio>
 #include <cstdlib>
 #include <sys/wait.h>
@@ -312,3 +314,108 @@ TEST(Cli, BadMissionFilesExitTwoNamingTheLine) {
   EXPECT_EQ(json::parse(rate.err)["errors"][0]["field"], "rate_hz");
   EXPECT_NE(heave("export -", kRemus).exit_code, 0);  // --format is required
 }
+
+namespace {
+
+// heave stream: one JSON line per set-point, at i / rate and then at the arrival; real time unless
+// --no-wait; --rate replaces the document's rate_hz.
+std::vector<json> json_lines(const std::string& text) {
+  std::istringstream lines(text);
+  std::vector<json> out;
+  for (std::string line; std::getline(lines, line);) out.push_back(json::parse(line));
+  return out;
+}
+
+TEST(Cli, StreamPrintsOneLinePerSetpoint) {
+  const CliRun r = heave("stream - --rate 10 --no-wait", kRemus);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty());
+  const std::vector<json> points = json_lines(r.out);
+  // The README's example plan lasts 5.948291187992135 s: t = 0, 0.1, ..., 5.9 and the arrival.
+  ASSERT_EQ(points.size(), 61u);
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) EXPECT_EQ(points[i]["time_s"], static_cast<double>(i) / 10.0) << i;
+  EXPECT_EQ(points.back()["time_s"], 5.948291187992135);
+  EXPECT_EQ(points.back()["depth_m"], 2);
+  EXPECT_EQ(points.back()["velocity_m_s"], 0);
+  std::vector<std::string> keys;
+  for (const auto& item : points.front().items()) keys.push_back(item.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"acceleration_m_s2", "depth_m", "thrust_n", "time_s", "velocity_m_s"}));
+  // The set-points are the plan's samples at the same times.
+  json two = json::parse(kRemus);
+  two["samples"] = 2;
+  const json samples = json::parse(heave("plan -", two.dump()).out)["samples"];
+  EXPECT_EQ(points.front()["acceleration_m_s2"], samples["acceleration_m_s2"][0]);
+  EXPECT_EQ(points.front()["thrust_n"], samples["thrust_n"][0]);
+  EXPECT_EQ(points.back()["thrust_n"], samples["thrust_n"][1]);
+  // The document's rate_hz when there is no --rate; a file as well as standard input.
+  json doc = json::parse(kRemus);
+  doc["rate_hz"] = 4;
+  const CliRun from_file = heave("stream --no-wait " + write_temp("stream.json", doc.dump()));
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
+  EXPECT_EQ(json_lines(from_file.out).size(), 25u);  // 0, 0.25, ..., 5.75 and the arrival
+}
+
+TEST(Cli, StreamedSetpointsIntegrateToEachOther) {
+  // At 1 kHz the trapezoidal integral of the velocity is the depth, and of the acceleration the
+  // velocity (an independent check of the values, not the planner's formula again).
+  const CliRun r = heave("stream - --rate 1000 --no-wait", kRemus);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<json> p = json_lines(r.out);
+  ASSERT_EQ(p.size(), 5950u);  // 0 .. 5.948 s every ms, and the arrival
+  double depth = 0, velocity = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const double dt = p[i]["time_s"].get<double>() - p[i - 1]["time_s"].get<double>();
+    depth += 0.5 * dt * (p[i]["velocity_m_s"].get<double>() + p[i - 1]["velocity_m_s"].get<double>());
+    velocity += 0.5 * dt * (p[i]["acceleration_m_s2"].get<double>() + p[i - 1]["acceleration_m_s2"].get<double>());
+    ASSERT_NEAR(depth, p[i]["depth_m"].get<double>(), 1e-4) << i;
+    ASSERT_NEAR(velocity, p[i]["velocity_m_s"].get<double>(), 2e-3) << i;  // one step's error at the switch
+  }
+  EXPECT_NEAR(depth, 2.0, 1e-5);
+}
+
+TEST(Cli, StreamPacesTheSetpointsInRealTime) {
+  // Each line leaves when it is due and at once (flushed), so the lines arrive spread over the
+  // plan's duration, not together at the end; the reader times them as they come through the pipe.
+  json doc = json::parse(kRemus);
+  doc["target_depth_m"] = 0.5;
+  const std::string path = write_temp("paced.json", doc.dump());
+  const auto start = std::chrono::steady_clock::now();
+  FILE* pipe = ::popen((std::string(HEAVE_BINARY) + " stream --rate 5 " + path).c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::vector<double> arrived, due;
+  std::array<char, 512> line{};
+  while (std::fgets(line.data(), static_cast<int>(line.size()), pipe) != nullptr) {
+    arrived.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    due.push_back(json::parse(line.data())["time_s"].get<double>());
+  }
+  EXPECT_EQ(WEXITSTATUS(::pclose(pipe)), 0);
+  ASSERT_GE(due.size(), 5u);
+  for (std::size_t i = 0; i < due.size(); ++i) EXPECT_GE(arrived[i], due[i]) << i;  // never early
+  EXPECT_GE(arrived.back() - arrived.front(), due.back() - due.front() - 0.02);    // not batched
+}
+
+TEST(Cli, StreamRefusalsNameTheField) {
+  json samples = json::parse(kRemus);
+  samples["samples"] = 5;
+  const CliRun s = heave("stream - --no-wait", samples.dump());
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_TRUE(s.out.empty());
+  EXPECT_EQ(json::parse(s.err)["errors"][0]["field"], "/samples");
+  json weak = json::parse(kRemus);
+  weak["thrust"]["min_n"] = 8;  // above the buoyancy of 7 N: the vehicle cannot hover
+  const CliRun bad = heave("stream - --no-wait", weak.dump());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(json::parse(bad.err)["errors"][0]["field"], "/thrust/min_n");
+  json many = json::parse(kRemus);
+  many["target_depth_m"] = 1600;  // about an hour at 0.42 m/s: over 3.6e6 set-points at 1 kHz
+  const CliRun big = heave("stream - --no-wait --rate 1000", many.dump());
+  EXPECT_EQ(big.exit_code, 2);
+  EXPECT_EQ(json::parse(big.err)["errors"][0]["field"], "--rate");
+  EXPECT_EQ(json::parse(big.err)["errors"][0]["code"], "too_many_setpoints");
+  EXPECT_NE(heave("stream - --rate 0", kRemus).exit_code, 0);  // refused by the option itself
+  EXPECT_NE(heave("stream - --rate 5000", kRemus).exit_code, 0);
+  EXPECT_EQ(heave("stream - --no-wait", "{").exit_code, 2);
+  EXPECT_EQ(heave("stream /nonexistent/file --no-wait").exit_code, 1);
+}
+
+}  // namespace

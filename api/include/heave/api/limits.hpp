@@ -22,6 +22,14 @@ inline constexpr std::size_t kMaxMissionItems = 10'000;  // mission items, or be
 inline constexpr std::size_t kMaxExportSetpoints = 100'000;
 inline constexpr double kDefaultSetpointRateHz = 10.0;
 inline constexpr double kMaxSetpointRateHz = 1000.0;
+// Set-point streams (heave stream, POST /api/v1/stream; stream_codec.hpp) take their rate in the same
+// range, and hold at most kMaxStreamSetpoints set-points (one hour at the top rate). A stream over HTTP
+// holds a worker thread for as long as it lasts, so its trajectory may last at most
+// kMaxStreamDurationS and at most kDefaultMaxStreams run at once (the server's --max-streams, always
+// fewer than its --threads; a stream beyond it is answered 429).
+inline constexpr std::int64_t kMaxStreamSetpoints = 3'600'000;
+inline constexpr double kMaxStreamDurationS = 3600.0;
+inline constexpr int kDefaultMaxStreams = 4;
 
 // The simulation endpoints answer synchronously, so their cost is bounded in plant steps (RK4 steps of
 // the true plant: horizon / min(plant step, controller period) per run), which the time of a run grows

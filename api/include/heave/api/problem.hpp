@@ -48,7 +48,7 @@ enum class InputCode {
   Choice,              // a string outside its choices
   Size,                // an array over its limit or empty, a body over the limit
   NotApplicable,       // a field that does not apply to this request
-  TooExpensive,        // Monte-Carlo band samples over their bound
+  TooExpensive,        // Monte-Carlo band samples over their bound, a stream over HTTP longer than its bound
   SimulationDiverged,  // the simulated state left the valid ranges
   // The mission files (heave import and export, docs/missions.md).
   NotText,             // a control byte: the file is not text
@@ -61,7 +61,7 @@ enum class InputCode {
   NoDepthChange,       // nothing in the file changes depth
   Skipped,             // an item heave does not fly, listed beside no_depth_change
   AboveSurface,        // a depth above the surface, which the export format cannot write
-  TooManySetpoints,    // an export rate that gives more set-points than the limit
+  TooManySetpoints,    // an export's or a stream's rate that gives more set-points than the limit
   // The Monte-Carlo shards (heave montecarlo-merge, docs/simulation.md).
   InvalidPartial,      // not the partials of one campaign, or a partial that is not one heave wrote
 };
