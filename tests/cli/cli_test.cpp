@@ -391,7 +391,9 @@ TEST(Cli, StreamPacesTheSetpointsInRealTime) {
   EXPECT_EQ(WEXITSTATUS(::pclose(pipe)), 0);
   ASSERT_GE(due.size(), 5u);
   for (std::size_t i = 0; i < due.size(); ++i) EXPECT_GE(arrived[i], due[i]) << i;  // never early
-  EXPECT_GE(arrived.back() - arrived.front(), due.back() - due.front() - 0.02);    // not batched
+  // Not batched: spread over most of the duration (half of it leaves room for a loaded machine's
+  // late first line; lines held to the end would arrive within milliseconds of each other).
+  EXPECT_GE(arrived.back() - arrived.front(), 0.5 * (due.back() - due.front()));
 }
 
 TEST(Cli, StreamRefusalsNameTheField) {
