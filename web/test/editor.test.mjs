@@ -1,12 +1,13 @@
 // Browser tests of the profile editor: per-leg speed limits and arrive-by times in the legs table and
 // in the request, the table's insert / move / remove with undo and redo, the yo-yo generator, the
 // handles on the depth plot (drag, keys, the bar of the selected leg), the display units and clock
-// times, and the page staying responsive while a 100-leg schedule is dragged (long tasks).
+// times (the Plan panel's cards and tables in them), and the page staying responsive while a 100-leg
+// schedule is dragged (long tasks).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { pageErrors, plan, open, setInputs, apiPost, ARTIFACTS, BASE, runs, useBrowser } from './lib.mjs';
+import { pageErrors, plan, open, setInputs, apiPost, ARTIFACTS, BASE, runs, useBrowser, cardText, cardValue, sig4 } from './lib.mjs';
 
 let page;
 useBrowser({ width: 1366, height: 900 }, (p) => { page = p; });
@@ -254,6 +255,63 @@ test('units: feet and mm:ss are typed, converted to SI in the request, shown in 
   await page.selectOption('#depthUnit', 'ft');
   await settled();
   assert.match(await page.evaluate(() => location.hash), /du=ft/);
+});
+
+// m:ss(.s) or h:mm:ss(.s) read back into seconds (the test's own reading, not the page's).
+const clockSeconds = (text) => text.split(':').reduce((acc, x) => acc * 60 + Number(x), 0);
+// A number followed by an SI unit of length, speed or time ("25.04 s", "10 m", "0.35 m/s").
+const SI_QUANTITY = /\d\s*(m\/s|m|s)(?![\w/²·])/;
+
+test('the Plan panel follows the display units: cards, legs and feasibility tables, envelope and variant notes in ft and mm:ss', async () => {
+  await load('20:30,5:20,12:0', '&emax=60');
+  await page.fill('#maxSpeed', '0.35');
+  assert.equal(await plan(page), 'ok');
+  await plan(page, () => page.click('#keep-variant'));
+  await edit(() => page.selectOption('#depthUnit', 'ft'));
+  await edit(() => page.selectOption('#timeUnit', 'mmss'));
+  assert.equal(await page.inputValue('#envMax'), '196.8503937', 'the envelope is typed in feet too');
+  const res = await page.evaluate(() => ({ request: window.heave.app.results.plan.request, response: window.heave.app.results.plan.response }));
+  assert.ok(Math.abs(res.request.envelope.max_depth_m - 60) < 1e-7, 'and sent in metres');
+  const ft = (m) => sig4(m / 0.3048);
+  const sched = res.response.schedule, f = res.response.feasibility;
+  // The legs table: its headers name the display units, its cells are in them.
+  const heads = await page.$$eval('#legs-table thead th', (ths) => ths.map((th) => th.textContent));
+  for (const h of ['Target (ft)', 'Start (mm:ss)', 'Arrival (mm:ss)', 'Travel (mm:ss)', 'Dwell (mm:ss)', 'End (mm:ss)', 'Switches (mm:ss)', 'Peak (ft/s)']) assert.ok(heads.includes(h), `header ${h} in ${heads}`);
+  for (const h of heads) assert.doesNotMatch(h, /\((m|s|m\/s)\)/, `header ${h}`);
+  const rows = await page.$$eval('#legs-table tbody tr', (trs) => trs.map((tr) => [...tr.querySelectorAll('td')].map((td) => td.textContent)));
+  sched.legs.forEach((l, i) => {
+    const [target, start, arrival, travel, dwell, end, , switches, peak] = rows[i];
+    assert.equal(target, ft(l.target_depth_m), `leg ${i + 1} target`);
+    assert.equal(peak, ft(l.plan.peak_speed_m_s), `leg ${i + 1} peak speed`);
+    for (const [text, t] of [[start, l.start_s], [arrival, l.arrival_s], [travel, l.plan.duration_s], [dwell, l.dwell_s], [end, l.end_s]]) {
+      assert.match(text, /^\d+:\d\d(\.\d)?$/, `leg ${i + 1}: ${text} as m:ss`);
+      assert.ok(Math.abs(clockSeconds(text) - t) <= 0.05, `leg ${i + 1}: ${text} for ${t} s`);
+    }
+    switches.split(', ').forEach((text, k) => assert.ok(Math.abs(clockSeconds(text) - (l.start_s + l.plan.switch_times_s[k])) <= 0.05, `switch ${text}`));
+  });
+  // The cards.
+  const duration = await cardText(page, 'duration');
+  assert.ok(Math.abs(clockSeconds(duration) - sched.duration_s) <= 0.05, `duration card ${duration} for ${sched.duration_s} s`);
+  assert.equal(await cardText(page, 'peak'), `${ft(Math.max(...sched.legs.map((l) => l.plan.peak_speed_m_s)))} ft/s`);
+  assert.equal(await cardValue(page, 'duration'), sched.duration_s, 'the card keeps the SI value');
+  // The feasibility table.
+  const feas = (row) => page.$$eval(`#feas-table tr[data-row="${row}"] > *`, (cells) => cells.map((c) => c.textContent));
+  assert.deepEqual(await feas('terminal'), ['Terminal speed ft/s', ft(f.descent.terminal_speed_m_s), ft(f.ascent.terminal_speed_m_s)]);
+  const cruise = (dir) => (dir.speed_limit_binds ? ft(dir.cruise_threshold_m) : '—');
+  assert.ok(f.descent.speed_limit_binds || f.ascent.speed_limit_binds, 'the 0.35 m/s limit binds one way at least');
+  assert.deepEqual((await feas('cruise-threshold')).slice(1), [cruise(f.descent), cruise(f.ascent)]);
+  assert.equal((await feas('length'))[1], ft(f.length_scale_m));
+  // Nothing of the panel's text is left in metres or seconds (forces stay N).
+  const envelope = await page.textContent('#panel-plan .envelope-note');
+  assert.match(envelope, /ft/);
+  assert.match(await page.textContent('#variant-note'), /B: 3 legs, \d+:\d\d/);
+  for (const sel of ['#summary', '#panel-plan .envelope-note', '#variant-note', '#legs-table', '#feas-table', '#legs-info']) {
+    const text = await page.textContent(sel);
+    assert.doesNotMatch(text, SI_QUANTITY, `${sel}: ${text}`);
+  }
+  await plan(page, () => page.click('#clear-variant'));
+  await edit(() => page.selectOption('#depthUnit', 'm'));
+  await edit(() => page.selectOption('#timeUnit', 's'));
 });
 
 // The machine's speed, recorded beside the long tasks: a fixed piece of work (sorting 200 000 doubles,

@@ -8,6 +8,7 @@ import { fmt, planKind } from './format.js';
 import { unitsOf, unitsNote, readClock, clockText, showDepth, showSpeed, showTime, DEPTH_UNITS } from './units.js';
 import { $, app } from './page.js';
 import { plots } from './panels.js';
+import { variantLabel } from './variant.js';
 
 export function buildBrief(res = app.results.plan, now = new Date()) {
   const brief = $('brief');
@@ -51,7 +52,7 @@ export function buildBrief(res = app.results.plan, now = new Date()) {
 
   const depth = plots.charts.find((c) => c.root.closest('figure')?.dataset.key === 'depth');
   const profile = depth
-    ? el('img', { class: 'brief-profile', src: depth.ctx.canvas.toDataURL('image/png'), alt: `Depth profile: ${r.legs.length} legs over ${fmt(r.duration)} s${app.variant ? `, with ${app.variant.label}` : ''}` })
+    ? el('img', { class: 'brief-profile', src: depth.ctx.canvas.toDataURL('image/png'), alt: `Depth profile: ${r.legs.length} legs over ${showTime(r.duration, u.time)}${app.variant ? `, with ${variantLabel(app.variant, u)}` : ''}` })
     : el('p', { class: 'note' }, 'No samples were requested: no profile to draw.');
 
   brief.replaceChildren(
@@ -60,8 +61,8 @@ export function buildBrief(res = app.results.plan, now = new Date()) {
       el('p', { 'data-brief': 'date' }, `Planned ${now.toISOString().slice(0, 16).replace('T', ' ')} UTC${u.start ? ` · mission start ${u.start}` : ''}`)),
     el('p', { 'data-brief': 'vehicle' }, el('strong', {}, 'Vehicle: '), vehicle),
     el('p', { 'data-brief': 'units' }, el('strong', {}, 'Units: '), `${unitsNote(u)}; thrust in N. The API's answer is SI; this brief converts.`),
-    app.variant ? el('p', { 'data-brief': 'variant' }, el('strong', {}, 'Overlaid: '), `${app.variant.label} (grey, dashed)`) : null,
-    el('figure', {}, profile, el('figcaption', {}, 'The depth plot as drawn on the page: depth z (m, down is down) against time since the start (s); the plots are SI.')),
+    app.variant ? el('p', { 'data-brief': 'variant' }, el('strong', {}, 'Overlaid: '), `${variantLabel(app.variant, u)} (grey, dashed)`) : null,
+    el('figure', {}, profile, el('figcaption', {}, `The depth plot as drawn on the page: depth z (${DEPTH_UNITS[u.depth].label}, down is down) against time since the start (${u.time === 'mmss' ? 'm:ss' : 's'}).`)),
     el('h2', {}, 'Feasibility and energy'), figures,
     el('h2', {}, 'Legs'), legs,
     el('p', { class: 'note', 'data-brief': 'source' }, `POST ${res.endpoint}; the full answer is the page's Export JSON.`));

@@ -424,7 +424,7 @@ function insertAt(u, e) {
 export { LEG_KEYS };
 
 // ---- display units --------------------------------------------------------------------------
-// Switching a unit rewrites every typed value that has one (start, legs, limits, arrive-by) in the
+// Switching a unit rewrites every typed value that has one (start, legs, limits, arrive-by, envelope) in the
 // new unit (depthText/timeText: 10 significant digits), then re-plans; a value that does not read as a
 // number is left as typed, for its field to refuse.
 // Ten digits move a value by up to 5e-10 of itself, so converting back would not always give the
@@ -446,7 +446,8 @@ export function changeUnits() {
     typedBeforeSwitch.set(field, { unit: typed.unit, text: typed.text, shown });
     return shown;
   };
-  for (const [key, kind] of [['z0', 'depth'], ['v0', 'speed'], ['maxSpeed', 'speed'], ['arriveBy', 'time']]) next[key] = convert(key, next[key], kind);
+  for (const [key, kind] of [['z0', 'depth'], ['v0', 'speed'], ['maxSpeed', 'speed'], ['arriveBy', 'time'],
+    ['envMin', 'depth'], ['envMax', 'depth'], ['envSeabed', 'depth'], ['envAltitude', 'depth']]) next[key] = convert(key, next[key], kind);
   for (const [id, kind] of [['yoyoTop', 'depth'], ['yoyoBottom', 'depth'], ['yoyoDwell', 'time'], ['yoyoVmax', 'speed']]) $(id).value = convert(id, $(id).value, kind);
   next.legs = next.legs.map((l, i) => ({
     depth: convert(`leg${i}.depth`, l.depth, 'depth'), dwell: convert(`leg${i}.dwell`, l.dwell, 'time'),

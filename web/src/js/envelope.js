@@ -2,6 +2,7 @@
 // simulation or Monte-Carlo) drawn on its depth plot as lines at the bounds, with the depths outside
 // them shaded, and a one-line report of the extremes and the breach for the result cards.
 import { fmt } from './format.js';
+import { DEFAULT_UNITS, shownAs } from './units.js';
 
 export const ENVELOPE_COLORS = { bound: '#b91c1c', outside: 'rgba(185, 28, 28, 0.08)' };
 
@@ -44,15 +45,17 @@ export function withEnvelope(specs, env) {
   });
 }
 
-// One line for a result card: the extremes against the envelope, the breach, the Monte-Carlo's count.
-export function envelopeText(env) {
+// One line for a result card: the extremes against the envelope, the breach, the Monte-Carlo's count,
+// depths in the display units `u`.
+export function envelopeText(env, u = DEFAULT_UNITS) {
   if (!env) return '';
+  const d = shownAs('depth', u).withUnit;
   const parts = [];
-  if (Number.isFinite(env.shallowest_m)) parts.push(`depth ${fmt(env.shallowest_m)} to ${fmt(env.deepest_m)} m`);
+  if (Number.isFinite(env.shallowest_m)) parts.push(`depth ${d(env.shallowest_m)} to ${d(env.deepest_m)}`);
   if (env.deepest_m && typeof env.deepest_m === 'object') {
-    parts.push(`deepest P50 ${fmt(env.deepest_m.p50)} m, P95 ${fmt(env.deepest_m.p95)} m, max ${fmt(env.deepest_m.max)} m`);
+    parts.push(`deepest P50 ${d(env.deepest_m.p50)}, P95 ${d(env.deepest_m.p95)}, max ${d(env.deepest_m.max)}`);
   }
-  if (typeof env.breached === 'boolean') parts.push(env.breached ? `breached (${env.breach.side}, ${fmt(env.breach.depth_m)} m past ${fmt(env.breach.limit_m)} m)` : 'inside the envelope');
+  if (typeof env.breached === 'boolean') parts.push(env.breached ? `breached (${env.breach.side}, ${d(env.breach.depth_m)} past ${d(env.breach.limit_m)})` : 'inside the envelope');
   if (Number.isInteger(env.breached_runs)) {
     const p = env.breach_probability;
     parts.push(`${env.breached_runs} of ${env.runs} runs breached; P(breach) ${fmt(p.estimate)} [${fmt(p.lower)}, ${fmt(p.upper)}] (Wilson 95 %)`);
@@ -62,7 +65,7 @@ export function envelopeText(env) {
 }
 
 // The envelope's line under a panel's summary cards: a note after `container`, hidden without one.
-export function renderEnvelopeNote(container, env) {
+export function renderEnvelopeNote(container, env, u = DEFAULT_UNITS) {
   if (!container) return;
   let note = container.nextElementSibling;
   if (!note || !note.classList.contains('envelope-note')) {
@@ -70,7 +73,7 @@ export function renderEnvelopeNote(container, env) {
     note.className = 'note envelope-note';
     container.after(note);
   }
-  const text = envelopeText(env);
+  const text = envelopeText(env, u);
   note.hidden = !text;
   note.textContent = text ? `Envelope: ${text}` : '';
   note.classList.toggle('breach', Boolean(env && (env.breached === true || env.breached_runs > 0)));

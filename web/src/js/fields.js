@@ -74,10 +74,10 @@ export const REQUEST_FIELDS = Object.freeze([
   }),
   n('samples', '/samples', ['plan']),
   // The safety envelope: every action; the risk question is the Monte-Carlo's.
-  n('envMin', '/envelope/min_depth_m', ALL),
-  n('envMax', '/envelope/max_depth_m', ALL),
-  n('envSeabed', '/envelope/seabed_depth_m', ALL),
-  n('envAltitude', '/envelope/min_altitude_m', ALL),
+  n('envMin', '/envelope/min_depth_m', ALL, { unit: 'depth' }),
+  n('envMax', '/envelope/max_depth_m', ALL, { unit: 'depth' }),
+  n('envSeabed', '/envelope/seabed_depth_m', ALL, { unit: 'depth' }),
+  n('envAltitude', '/envelope/min_altitude_m', ALL, { unit: 'depth' }),
   n('envRisk', '/envelope/max_breach_probability', ['montecarlo']),
 
   // The closed loop: Simulate, Compare, Monte-Carlo.

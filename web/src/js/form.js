@@ -2,9 +2,8 @@
 // the legs table, which inputs apply under the choices made (the others are hidden and disabled),
 // the presets, and saving the state (localStorage and the URL hash) on every edit.
 import { saveState, stateToHash, isSchedule, MAX_LEGS, LEG_KEYS, PAGE_SETTINGS } from './state.js';
-import { unitsOf, DEPTH_UNITS, TIME_UNITS } from './units.js';
+import { unitsOf, readQuantity, shownAs, DEPTH_UNITS, TIME_UNITS } from './units.js';
 import { REQUEST_FIELDS, holds as holdsFor } from './fields.js';
-import { fmt } from './format.js';
 import { $, form, app } from './page.js';
 import { updateNotes } from './notes.js';
 import { updateStale } from './panels.js';
@@ -149,9 +148,12 @@ export function updateForm(s) {
     if (f.closest('[data-show][hidden]')) continue;
     for (const e of f.querySelectorAll('input, select')) e.disabled = !holds(f.dataset.enable);
   }
-  const dwell = s.legs.reduce((t, l) => t + (Number(l.dwell) || 0), 0);
+  // (the dwells as typed, in the display units: a dwell that does not read counts 0 here, and is
+  // refused at its field when planned)
+  const u = unitsOf(s);
+  const dwell = s.legs.reduce((t, l) => t + (readQuantity(l.dwell, 'time', u).value || 0), 0);
   $('legs-info').textContent = schedule
-    ? `${s.legs.length} legs → POST /api/v1/schedule${dwell > 0 ? `, dwells ${fmt(dwell)} s` : ''}`
+    ? `${s.legs.length} legs → POST /api/v1/schedule${dwell > 0 ? `, dwells ${shownAs('time', u).withUnit(dwell)}` : ''}`
     : '1 leg → POST /api/v1/plan';
   updateNotes(s);
 }

@@ -14,11 +14,10 @@ import {
   renderMonteCarloSummary, renderMonteCarloTable, renderWorst,
 } from './simresults.js';
 import { $, form, banner, app, done } from './page.js';
-import { fmt } from './format.js';
 import { readForm, persist, writeForm } from './form.js';
 import { renderAdvice, applyChanges } from './advice.js';
 import { inDisplayUnits } from './plotunits.js';
-import { unitsOf } from './units.js';
+import { unitsOf, shownAs } from './units.js';
 
 // Two rows of plots fit above the fold of a 1366x768 laptop next to the cards. Every group shares
 const plotHeight = () => Math.round(Math.max(150, Math.min(250, (window.innerHeight - 320) / 2)));
@@ -95,7 +94,7 @@ function renderSimulatePanel(res) {
       + 'not the form\'s; its metrics equal that run\'s.';
   }
   renderSimulationSummary($('simulate-summary'), r, unitsOf(res.state));
-  renderEnvelopeNote($('simulate-summary'), r.envelope);
+  renderEnvelopeNote($('simulate-summary'), r.envelope, unitsOf(res.state));
   renderPlots('simulate', inDisplayUnits(withEnvelope(trackingCharts(r), r.envelope), unitsOf(res.state)), 'No series was requested (series points = 0): nothing to plot.');
   $('simulate-guarantee-section').hidden = false;
   renderGuarantee($('simulate-guarantee'), r.sliding_mode, unitsOf(res.state));
@@ -127,7 +126,7 @@ function renderMonteCarloPanel(res) {
   const r = res.response;
   $('montecarlo-endpoint').textContent = `POST ${res.endpoint}`;
   renderMonteCarloSummary($('montecarlo-summary'), r, unitsOf(res.state));
-  renderEnvelopeNote($('montecarlo-summary'), r.envelope);
+  renderEnvelopeNote($('montecarlo-summary'), r.envelope, unitsOf(res.state));
   renderPlots('montecarlo', inDisplayUnits(withEnvelope(monteCarloCharts(r), r.envelope), unitsOf(res.state)), 'No bands were requested (band points = 0): nothing to plot.');
   renderMonteCarloTable($('montecarlo-table'), r, unitsOf(res.state));
   renderWorst($('montecarlo-worst'), r, nominalVehicle(res.state, app.vehicles), unitsOf(res.state));
@@ -139,11 +138,13 @@ function renderPlanPanel(res) {
   const r = normalize(res.endpoint, res.response);
   res.result = r;
   $('plan-endpoint').textContent = `POST ${res.endpoint}`;
-  renderSummary($('summary'), r);
-  renderEnvelopeNote($('summary'), res.response.envelope);
+  const u = unitsOf(res.state);
+  renderSummary($('summary'), r, u);
+  renderEnvelopeNote($('summary'), res.response.envelope, u);
   // Depth is positive down: a target (or the start) above the surface plans, but is no mission.
-  const above = r.legs.filter((l) => l.target < 0).map((l) => `leg ${l.index + 1} (${fmt(l.target)} m)`);
-  if (r.start.depth_m < 0) above.unshift(`the start (${fmt(r.start.depth_m)} m)`);
+  const depth = shownAs('depth', u);
+  const above = r.legs.filter((l) => l.target < 0).map((l) => `leg ${l.index + 1} (${depth.withUnit(l.target)})`);
+  if (r.start.depth_m < 0) above.unshift(`the start (${depth.withUnit(r.start.depth_m)})`);
   $('plan-warnings').hidden = above.length === 0;
   $('plan-warnings').textContent = above.length ? `Above the surface (depth < 0): ${above.join(', ')}.` : '';
   // Built in SI, shown in the display units (plotunits.js).
@@ -176,8 +177,9 @@ export function renderPlanTables(res) {
   const r = res.result;
   app.tablesPending = null;
   $('legs-section').hidden = r.kind !== 'schedule';
-  if (r.kind === 'schedule') renderLegs($('legs-table'), r, (leg) => plots.zoomX(leg.start, leg.end), legColumns(res.state));
-  renderFeasibility($('feas-table'), r);
+  const u = unitsOf(res.state);
+  if (r.kind === 'schedule') renderLegs($('legs-table'), r, (leg) => plots.zoomX(leg.start, leg.end), legColumns(res.state), u);
+  renderFeasibility($('feas-table'), r, u);
   $('request-json').textContent = `POST ${res.endpoint}\n${JSON.stringify(res.request, null, 2)}`;
 }
 

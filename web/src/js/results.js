@@ -1,6 +1,9 @@
 // API results -> one shape for display, and the summary cards and tables. A plan is shown as a
-// schedule of one leg, so the plots, cards and exports need no special case.
+// schedule of one leg, so the plots, cards and exports need no special case. Depths, speeds and
+// times are shown in the display units `u` (unitsOf(state): m or ft, s or mm:ss; forces stay N);
+// every card and cell keeps the API's SI value in data-value.
 import { fmt, withUnit, longDuration, planKind, phaseKind } from './format.js';
+import { DEFAULT_UNITS, shownAs } from './units.js';
 
 // r = { kind: 'plan'|'schedule', duration, planKind|null, switchTimes (absolute, s), peakSpeed,
 //       speedLimit|null, energy: {impulse, squared}, start, phases (absolute), legs, feasibility, samples }
@@ -55,10 +58,11 @@ export function card(key, label, text, value, sub) {
     sub ? el('div', { class: 'card-sub' }, sub) : null);
 }
 
-export function renderSummary(container, r) {
+export function renderSummary(container, r, u = DEFAULT_UNITS) {
+  const depth = shownAs('depth', u), speed = shownAs('speed', u), time = shownAs('time', u);
   const dwell = r.legs.reduce((t, l) => t + l.dwell, 0);
-  const sub = [longDuration(r.duration), r.kind === 'schedule' ? (dwell > 0 ? `${fmt(dwell)} s dwell` : 'no dwell') : `to ${fmt(r.legs[0].target)} m`];
-  const cards = [card('duration', 'Duration', withUnit(r.duration, 's'), r.duration, sub.filter(Boolean).join(' · '))];
+  const sub = [u.time === 'mmss' ? null : longDuration(r.duration), r.kind === 'schedule' ? (dwell > 0 ? `${time.withUnit(dwell)} dwell` : 'no dwell') : `to ${depth.withUnit(r.legs[0].target)}`];
+  const cards = [card('duration', 'Duration', time.withUnit(r.duration), r.duration, sub.filter(Boolean).join(' · '))];
   if (r.kind === 'plan') {
     const seq = r.phases.map((p) => phaseKind(p.kind)).join(' → ');
     cards.push(card('kind', 'Plan kind', planKind(r.planKind), r.planKind, seq && seq !== planKind(r.planKind) ? seq : null));
@@ -69,10 +73,11 @@ export function renderSummary(container, r) {
     cards.push(card('kind', 'Schedule', `${r.legs.length} legs`, r.legs.length, `${cruise} with a cruise`));
   }
   const sw = r.switchTimes;
-  const swText = sw.length === 0 ? 'none' : sw.length <= 3 ? `${sw.map((t) => fmt(t)).join(', ')} s` : `${sw.length} switches`;
-  cards.push(card('switches', 'Switch times', swText, sw, sw.length > 3 ? `${fmt(sw[0])} … ${fmt(sw[sw.length - 1])} s` : 'thrust switches'));
-  cards.push(card('peak', 'Peak speed', withUnit(r.peakSpeed, 'm/s'), r.peakSpeed,
-    r.speedLimit !== null ? `limit ${withUnit(r.speedLimit, 'm/s')}` : 'no speed limit'));
+  const times = (list) => (u.time === 'mmss' ? list.map(time.text).join(', ') : `${list.map(time.text).join(', ')} s`);
+  const swText = sw.length === 0 ? 'none' : sw.length <= 3 ? times(sw) : `${sw.length} switches`;
+  cards.push(card('switches', 'Switch times', swText, sw, sw.length > 3 ? `${time.text(sw[0])} … ${time.withUnit(sw[sw.length - 1])}` : 'thrust switches'));
+  cards.push(card('peak', 'Peak speed', speed.withUnit(r.peakSpeed), r.peakSpeed,
+    r.speedLimit !== null ? `limit ${speed.withUnit(r.speedLimit)}` : 'no speed limit'));
   cards.push(card('impulse', 'Energy ∫|u| dt', withUnit(r.energy.impulse, 'N·s'), r.energy.impulse, 'thrust impulse'));
   cards.push(card('squared', 'Energy ∫u² dt', withUnit(r.energy.squared, 'N²·s'), r.energy.squared, 'thrust squared'));
   container.replaceChildren(...cards);
@@ -80,34 +85,40 @@ export function renderSummary(container, r) {
 
 // Per-leg table of a schedule; `onZoom(leg)` zooms the plots to a leg; `extra`: more columns
 // [{ head, cell(leg) -> td }] before the zoom button (the arrive-by and clock times: times.js).
-export function renderLegs(table, r, onZoom, extra = []) {
+export function renderLegs(table, r, onZoom, extra = [], u = DEFAULT_UNITS) {
+  const depth = shownAs('depth', u), speed = shownAs('speed', u), time = shownAs('time', u);
+  const heads = [['#'], ['Target', depth], ['Start', time], ['Arrival', time], ['Travel', time], ['Dwell', time], ['End', time],
+    ['Kind', null, 'text'], ['Switches', time, 'text'], ['Peak', speed], ['∫|u| dt', { unit: 'N·s' }], ['∫u² dt', { unit: 'N²·s' }], ['']];
   const head = el('thead', {}, el('tr', {},
-    ...['#', 'Target (m)', 'Start (s)', 'Arrival (s)', 'Travel (s)', 'Dwell (s)', 'End (s)', 'Kind', 'Switches (s)', 'Peak (m/s)', '∫|u| dt (N·s)', '∫u² dt (N²·s)', '']
-      .map((h) => el('th', { scope: 'col', class: h === 'Kind' || h === 'Switches (s)' ? 'text' : undefined }, h))));
+    ...heads.map(([h, q, cls]) => el('th', { scope: 'col', class: cls }, q ? `${h} (${q.unit})` : h))));
   if (extra.length > 0) head.firstChild.lastChild.before(...extra.map((c) => el('th', { scope: 'col', class: 'text' }, c.head)));
   const rows = r.legs.map((l) => el('tr', { 'data-leg': String(l.index), class: l.target < 0 ? 'warn' : undefined },
     el('th', { scope: 'row' }, String(l.index + 1)),
     l.target < 0
-      ? el('td', { 'data-value': JSON.stringify(l.target), title: `${l.target} m: above the surface`, class: 'above-surface' }, `${fmt(l.target)} ⚠ above the surface`)
-      : num(l.target),
-    num(l.start), num(l.arrival, 'arrival'), num(l.plan.duration_s), num(l.dwell), num(l.end),
+      ? el('td', { 'data-value': JSON.stringify(l.target), title: `${l.target} m: above the surface`, class: 'above-surface' }, `${depth.text(l.target)} ⚠ above the surface`)
+      : num(l.target, undefined, depth),
+    num(l.start, undefined, time), num(l.arrival, 'arrival', time), num(l.plan.duration_s, undefined, time), num(l.dwell, undefined, time), num(l.end, undefined, time),
     el('td', { class: 'text', 'data-col': 'kind', 'data-value': JSON.stringify(l.plan.kind) }, planKind(l.plan.kind)),
-    el('td', { class: 'text', 'data-col': 'switches', 'data-value': JSON.stringify(l.plan.switch_times_s.map((t) => l.start + t)) }, l.plan.switch_times_s.length ? l.plan.switch_times_s.map((t) => fmt(l.start + t)).join(', ') : '—'),
-    num(l.plan.peak_speed_m_s), num(l.energy.impulse), num(l.energy.squared),
+    el('td', { class: 'text', 'data-col': 'switches', 'data-value': JSON.stringify(l.plan.switch_times_s.map((t) => l.start + t)) }, l.plan.switch_times_s.length ? l.plan.switch_times_s.map((t) => time.text(l.start + t)).join(', ') : '—'),
+    num(l.plan.peak_speed_m_s, undefined, speed), num(l.energy.impulse), num(l.energy.squared),
     ...extra.map((c) => c.cell(l)),
     el('td', {}, el('button', { type: 'button', class: 'tiny', title: `Zoom the plots to leg ${l.index + 1}`, onclick: () => onZoom(l) }, 'zoom'))));
   table.replaceChildren(head, el('tbody', {}, rows));
 }
 
-export function num(v, key) {
-  return el('td', { 'data-value': JSON.stringify(v), 'data-col': key, title: String(v) }, fmt(v));
+// A cell of an SI value `v`, shown by `q` (shownAs: a depth, speed or time in the display units;
+// default: the number as it is). data-value and the title keep the SI value.
+export function num(v, key, q = null) {
+  return el('td', { 'data-value': JSON.stringify(v), 'data-col': key, title: String(v) }, q ? q.text(v) : fmt(v));
 }
 
-export function renderFeasibility(table, r) {
+export function renderFeasibility(table, r, u = DEFAULT_UNITS) {
   const f = r.feasibility;
-  const row = (label, unit, d, a, key) => el('tr', { 'data-row': key },
-    el('th', { scope: 'row' }, label, unit ? el('span', { class: 'unit' }, ` ${unit}`) : null),
-    typeof d === 'string' ? el('td', {}, d) : num(d), typeof a === 'string' ? el('td', {}, a) : num(a));
+  const depth = shownAs('depth', u), speed = shownAs('speed', u);
+  // `q`: how the row's values are shown (a length or a speed in the display units), or a unit (N).
+  const row = (label, q, d, a, key) => el('tr', { 'data-row': key },
+    el('th', { scope: 'row' }, label, q ? el('span', { class: 'unit' }, ` ${q.unit ?? q}`) : null),
+    typeof d === 'string' ? el('td', {}, d) : num(d, undefined, q?.text ? q : null), typeof a === 'string' ? el('td', {}, a) : num(a, undefined, q?.text ? q : null));
   const binds = (dir) => (dir.speed_limit_binds ? 'yes' : 'no');
   const cruise = (dir, k) => (dir.speed_limit_binds ? dir[k] : '—');
   table.replaceChildren(
@@ -115,15 +126,15 @@ export function renderFeasibility(table, r) {
     el('tbody', {},
       row('Net force', 'N', f.descent.net_force_n, f.ascent.net_force_n, 'net'),
       row('Braking force', 'N', f.descent.braking_force_n, f.ascent.braking_force_n, 'braking'),
-      row('Terminal speed', 'm/s', f.descent.terminal_speed_m_s, f.ascent.terminal_speed_m_s, 'terminal'),
+      row('Terminal speed', speed, f.descent.terminal_speed_m_s, f.ascent.terminal_speed_m_s, 'terminal'),
       row('Speed limit binds', '', binds(f.descent), binds(f.ascent), 'binds'),
-      row('Cruise speed', 'm/s', cruise(f.descent, 'cruise_speed_m_s'), cruise(f.ascent, 'cruise_speed_m_s'), 'cruise-speed'),
+      row('Cruise speed', speed, cruise(f.descent, 'cruise_speed_m_s'), cruise(f.ascent, 'cruise_speed_m_s'), 'cruise-speed'),
       row('Cruise thrust', 'N', cruise(f.descent, 'cruise_thrust_n'), cruise(f.ascent, 'cruise_thrust_n'), 'cruise-thrust'),
-      row('Cruise threshold', 'm', cruise(f.descent, 'cruise_threshold_m'), cruise(f.ascent, 'cruise_threshold_m'), 'cruise-threshold')),
+      row('Cruise threshold', depth, cruise(f.descent, 'cruise_threshold_m'), cruise(f.ascent, 'cruise_threshold_m'), 'cruise-threshold')),
     el('tfoot', {},
       el('tr', { 'data-row': 'hover' }, el('th', { scope: 'row' }, 'Hover thrust ', el('span', { class: 'unit' }, 'N')), num(f.hover_thrust_n), el('td', { class: 'muted' }, 'u = N')),
       el('tr', { 'data-row': 'designed' }, el('th', { scope: 'row' }, 'Designed thrust ', el('span', { class: 'unit' }, 'N')),
         el('td', { colSpan: 2, 'data-value': JSON.stringify([f.designed_thrust.min_n, f.designed_thrust.max_n]) }, `[${fmt(f.designed_thrust.min_n)}, ${fmt(f.designed_thrust.max_n)}]`)),
-      el('tr', { 'data-row': 'length' }, el('th', { scope: 'row' }, 'Length scale a/b ', el('span', { class: 'unit' }, 'm')), num(f.length_scale_m), el('td', {}, ''))),
+      el('tr', { 'data-row': 'length' }, el('th', { scope: 'row' }, 'Length scale a/b ', el('span', { class: 'unit' }, depth.unit)), num(f.length_scale_m, undefined, depth), el('td', {}, ''))),
   );
 }

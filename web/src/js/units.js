@@ -3,6 +3,7 @@
 // boundary: the request builder turns what is typed into SI, the result views turn SI into the
 // display unit. A foot is exactly 0.3048 m (the international foot). No DOM here.
 import { parseNumber } from './fields.js';
+import { fmt } from './format.js';
 
 export const FOOT_M = 0.3048;
 
@@ -90,6 +91,21 @@ export function mmss(seconds, decimals = 1) {
   if (ss.includes('.')) ss = ss.replace(/\.?0+$/, ''); // (trailing zeros of decimals only: 10 s stays 10)
   if (sec < 10) ss = `0${ss}`;
   return h > 0 ? `${sign}${h}:${String(m).padStart(2, '0')}:${ss}` : `${sign}${m}:${ss}`;
+}
+
+// How an SI value of kind 'depth' | 'speed' | 'time' is shown in the units `u` (unitsOf) on the
+// result panels: `unit` (the label a table header names), `text(v)` the number alone (fmt's 4
+// significant digits; mm:ss to a tenth of a second) and `withUnit(v)` the number with its unit
+// ("32.81 ft", "0:25.5": a clock reading needs none). The full SI value stays in data-value.
+export function shownAs(kind, u = DEFAULT_UNITS) {
+  if (kind === 'time') {
+    if (u.time === 'mmss') return { unit: 'mm:ss', text: (v) => mmss(v, 1), withUnit: (v) => mmss(v, 1) };
+    return { unit: 's', text: (v) => fmt(v), withUnit: (v) => (Number.isFinite(v) ? `${fmt(v)} s` : fmt(v)) };
+  }
+  const d = DEPTH_UNITS[u.depth] ?? DEPTH_UNITS.m;
+  const unit = kind === 'speed' ? d.speed : d.label;
+  const text = (v) => (Number.isFinite(v) ? fmt(v / d.toSI) : fmt(v));
+  return { unit, text, withUnit: (v) => (Number.isFinite(v) ? `${text(v)} ${unit}` : text(v)) };
 }
 
 // A depth for display with its unit ("32.81 ft"), `digits` significant.

@@ -5,6 +5,7 @@
 import { trajectoryCharts } from './plots.js';
 import { actuatorLimits } from './state.js';
 import { fmt } from './format.js';
+import { unitsOf, shownAs } from './units.js';
 import { $, app } from './page.js';
 import { run } from './panels.js';
 
@@ -17,7 +18,8 @@ export function keepVariant() {
   app.variant = {
     specs: trajectoryCharts(r, { actuator: actuatorLimits(res.state) }),
     figures: figuresOf(res),
-    label: `B: ${r.legs.length} leg${r.legs.length > 1 ? 's' : ''}, ${fmt(r.duration)} s${describeLimits(res.request)}`,
+    legs: r.legs.length,
+    request: res.request,
   };
   run('plan', { focus: false });
 }
@@ -27,8 +29,13 @@ export function clearVariant() {
   run('plan', { focus: false });
 }
 
-function describeLimits(req) {
-  const limits = [req.max_speed_m_s !== undefined ? `limit ${fmt(req.max_speed_m_s)} m/s` : '',
+// B in words, in the display units `u`: "B: 3 legs, 1:25.3 (limit 1.64 ft/s)".
+export function variantLabel(v, u) {
+  return `B: ${v.legs} leg${v.legs > 1 ? 's' : ''}, ${shownAs('time', u).withUnit(v.figures.duration)}${describeLimits(v.request, u)}`;
+}
+
+function describeLimits(req, u) {
+  const limits = [req.max_speed_m_s !== undefined ? `limit ${shownAs('speed', u).withUnit(req.max_speed_m_s)}` : '',
     (req.legs ?? []).some((l) => l.max_speed_m_s !== undefined) ? 'per-leg limits' : '',
     req.arrive_by_s !== undefined || (req.legs ?? []).some((l) => l.arrive_by_s !== undefined) ? 'deadlines' : ''].filter(Boolean);
   return limits.length ? ` (${limits.join(', ')})` : ' (no limit)';
@@ -86,9 +93,11 @@ export function showVariantNote(res) {
   note.hidden = !v;
   if (!v) return;
   const a = figuresOf(res), b = v.figures;
-  const d = (x, y, unit) => `${fmt(x)} ${unit} (B ${fmt(y)} ${unit}, ${x - y >= 0 ? '+' : '−'}${fmt(Math.abs(x - y))})`;
-  const parts = [`duration ${d(a.duration, b.duration, 's')}`, `∫|u| dt ${d(a.impulse, b.impulse, 'N·s')}`, `∫u² dt ${d(a.squared, b.squared, 'N²·s')}`];
-  if (Number.isFinite(a.wh) && Number.isFinite(b.wh)) parts.push(`energy ${d(a.wh, b.wh, 'Wh')}`);
-  note.textContent = `Overlaid in grey, dashed: ${v.label}. This plan: ${parts.join('; ')}.`;
+  const u = unitsOf(res.state);
+  const inUnit = (unit) => (x) => `${fmt(x)} ${unit}`;
+  const d = (x, y, show) => `${show(x)} (B ${show(y)}, ${x - y >= 0 ? '+' : '−'}${show(Math.abs(x - y))})`;
+  const parts = [`duration ${d(a.duration, b.duration, shownAs('time', u).withUnit)}`, `∫|u| dt ${d(a.impulse, b.impulse, inUnit('N·s'))}`, `∫u² dt ${d(a.squared, b.squared, inUnit('N²·s'))}`];
+  if (Number.isFinite(a.wh) && Number.isFinite(b.wh)) parts.push(`energy ${d(a.wh, b.wh, inUnit('Wh'))}`);
+  note.textContent = `Overlaid in grey, dashed: ${variantLabel(v, u)}. This plan: ${parts.join('; ')}.`;
   note.dataset.value = JSON.stringify({ a, b });
 }
