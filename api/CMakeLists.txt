@@ -40,6 +40,9 @@ target_include_directories(heave_api PUBLIC
 find_package(fmt REQUIRED)
 target_link_libraries(heave_api PUBLIC heave_core nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt $<BUILD_INTERFACE:heave_warnings>)
+# GCC 12 at -O3 with -fPIC (the Python module's build) reports a false -Wrestrict inside std::string's
+# operator+ in reader.cpp (GCC bug 105651).
+set_source_files_properties(src/reader.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>")
 # The document is one raw string literal of ~290 KB, which GCC and Clang both take; Clang's
 # -Wpedantic notes that the standard only guarantees 65536 characters.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp PROPERTIES

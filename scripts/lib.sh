@@ -8,6 +8,9 @@ HEAVE_BUILD_PACKAGES=(build-essential cmake ninja-build pkg-config git
   libcpp-httplib-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libeigen3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev coinor-libipopt-dev liblapack-dev libblas-dev)
 
+# The Python module and its tests (scripts/test_python.sh): pybind11, numpy and pytest from Debian.
+HEAVE_PYTHON_PACKAGES=(python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest)
+
 # The style checks (scripts/test_style.sh).
 HEAVE_STYLE_PACKAGES=(clang-format clang-tidy)
 

@@ -2,9 +2,10 @@
 # Sets up a fresh Debian 12 machine and runs every test: the C++ suites (ctest), then the rest.
 # CI runs exactly this (.ci/run).
 source "$(dirname "$0")/lib.sh"
-apt_ensure "${HEAVE_BUILD_PACKAGES[@]}"
-heave_configure_and_build
+apt_ensure "${HEAVE_BUILD_PACKAGES[@]}" "${HEAVE_PYTHON_PACKAGES[@]}"
+heave_configure_and_build -DHEAVE_BUILD_PYTHON=ON
 (cd "$HEAVE_BUILD" && ctest --output-on-failure -j "$(nproc)" --timeout 600)
+"$HEAVE_ROOT/scripts/test_python.sh"
 "$HEAVE_ROOT/scripts/test_web.sh"
 "$HEAVE_ROOT/scripts/test_robustness.sh"
 "$HEAVE_ROOT/scripts/test_deploy.sh"
