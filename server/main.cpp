@@ -168,9 +168,10 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--moos-part", moos_part, "MOOS: both (default), bhv (the BHV_GoToDepth block) or timer (the uTimerScript block)")
       ->check(CLI::IsMember({"both", "bhv", "timer"}));
   export_cmd->add_option("--capture-delta-m", capture_delta, "MOOS: capture_delta of the BHV_GoToDepth block (default 1 m)");
-  bool export_comments = false;
-  export_cmd->add_flag("--comments", export_comments,
-                       "qgc-wpl, csv: '#' lines with the datum, sign convention and planned times (QGroundControl refuses them)");
+  bool export_comments = true;
+  export_cmd->add_flag("--comments,!--no-comments", export_comments,
+                       "qgc-wpl, csv: '#' lines with the datum, sign convention and planned times (the default; "
+                       "--no-comments for QGroundControl's WPL loader and CSV readers that want the header first)");
   export_cmd->callback([&] {
     heave::api::QueryParams query{{"format", export_format}};
     const auto number = [&](const char* key, const std::optional<double>& v) {
@@ -181,7 +182,7 @@ int main(int argc, char** argv) {
     number("home_longitude_deg", home_lon);
     number("capture_delta_m", capture_delta);
     if (!moos_part.empty()) query.emplace_back("moos_part", moos_part);
-    if (export_comments) query.emplace_back("comments", "true");
+    if (!export_comments) query.emplace_back("comments", "false");
     std::exit(heave::cli::run_document_command(
         [query](std::string_view body) { return heave::api::handle_export(body, query); }, input, pretty));
   });

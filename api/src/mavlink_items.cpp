@@ -52,8 +52,10 @@ std::optional<Problem> read_seconds(const MavlinkItem& it, int param, double& ou
   const double v = it.param[param];
   out = std::isnan(v) ? 0.0 : v;
   if (out < 0 || out > kValidRange.duration) {
-    return invalid_mission(it.at, command_name(it.command) + ": param" + std::to_string(param + 1) + " " + format_number(v) +
-                                      " s must be between 0 and " + format_number(kValidRange.duration) + " s", InputCode::Range);
+    return invalid_mission(it.at,
+                           command_name(it.command) + ": param" + std::to_string(param + 1) + " " + format_number(v) +
+                               " s must be between 0 and " + format_number(kValidRange.duration) + " s",
+                           InputCode::Range);
   }
   return std::nullopt;
 }
@@ -73,19 +75,22 @@ std::optional<Problem> read_mavlink_items(std::span<const MavlinkItem> items, Im
     const bool depth_nav = c == 16 || c == 17 || c == 18 || c == 19 || c == 82;
     if (depth_nav || c == 20 || c == 21) {
       if (depth_nav && !relative_frame(it.frame)) {
-        m.skipped.push_back({it.at, what, "frame " + std::to_string(it.frame) +
-                                              ": ArduSub runs navigation items only in frame 3 or 6 (altitude relative to "
-                                              "home, at the surface) and refuses this one"});
+        m.skipped.push_back({it.at, what,
+                             "frame " + std::to_string(it.frame) +
+                                 ": ArduSub runs navigation items only in frame 3 or 6 (altitude relative to "
+                                 "home, at the surface) and refuses this one"});
         continue;
       }
       const double alt = it.param[6];
       const LatLon where{std::isnan(it.param[4]) ? 0.0 : it.param[4], std::isnan(it.param[5]) ? 0.0 : it.param[5]};
       double target = 0;
       if (depth_nav) {
-        if (std::isnan(alt)) return invalid_mission(it.at, what + ": the altitude is missing (null)", InputCode::Required);
+        if (std::isnan(alt))
+          return invalid_mission(it.at, what + ": the altitude is missing (null)", InputCode::Required);
         if (alt > 0) {
-          m.skipped.push_back({it.at, what, "altitude " + format_number(alt) +
-                                                " m is above the surface: ArduSub refuses a positive altitude (BAD NAV ALT)"});
+          m.skipped.push_back({it.at, what,
+                               "altitude " + format_number(alt) +
+                                   " m is above the surface: ArduSub refuses a positive altitude (BAD NAV ALT)"});
           continue;
         }
         if (alt == 0) {
@@ -94,18 +99,22 @@ std::optional<Problem> read_mavlink_items(std::span<const MavlinkItem> items, Im
             if (auto e = read_seconds(it, 0, hold)) return e;
           }
           if (m.legs.empty()) {
-            m.skipped.push_back({it.at, what, "altitude 0: ArduSub keeps the vehicle's current depth, which the file does not give"});
+            m.skipped.push_back(
+                {it.at, what, "altitude 0: ArduSub keeps the vehicle's current depth, which the file does not give"});
           } else {
             m.legs.back().dwell += hold;
-            m.applied.push_back({it.at, what, "altitude 0 keeps the depth of leg " + std::to_string(m.legs.size()) +
-                                                  "; its hold of " + format_number(hold) + " s is added to that leg's dwell"});
+            m.applied.push_back({it.at, what,
+                                 "altitude 0 keeps the depth of leg " + std::to_string(m.legs.size()) +
+                                     "; its hold of " + format_number(hold) + " s is added to that leg's dwell"});
           }
           continue;
         }
         target = -alt;
         if (target > kValidRange.depth) {
-          return invalid_mission(it.at, what + ": altitude " + format_number(alt) + " m is deeper than heave's range of " +
-                                            format_number(kValidRange.depth) + " m", InputCode::Range);
+          return invalid_mission(it.at,
+                                 what + ": altitude " + format_number(alt) + " m is deeper than heave's range of " +
+                                     format_number(kValidRange.depth) + " m",
+                                 InputCode::Range);
         }
       }
       ImportedLeg leg;
@@ -117,18 +126,25 @@ std::optional<Problem> read_mavlink_items(std::span<const MavlinkItem> items, Im
         if (auto e = read_seconds(it, 0, leg.dwell)) return e;
       }
       if (m.legs.size() >= static_cast<std::size_t>(kValidRange.max_legs)) {
-        return invalid_mission(it.at, "more than " + std::to_string(kValidRange.max_legs) + " depth changes, the limit of a schedule's legs", InputCode::TooManyLegs);
+        return invalid_mission(
+            it.at,
+            "more than " + std::to_string(kValidRange.max_legs) + " depth changes, the limit of a schedule's legs",
+            InputCode::TooManyLegs);
       }
       m.legs.push_back(leg);
       if (c == 18) {
         const double p1 = std::isnan(it.param[0]) ? 0.0 : it.param[0];
-        m.notes.push_back({it.at, what, "imported with dwell 0: ArduSub circles " + format_number(std::fmod(std::floor(p1), 256.0)) +
-                                            " turn(s) at this depth (the low byte of param1), for a time the file does not give"});
+        m.notes.push_back({it.at, what,
+                           "imported with dwell 0: ArduSub circles " + format_number(std::fmod(std::floor(p1), 256.0)) +
+                               " turn(s) at this depth (the low byte of param1), for a time the file does not give"});
       } else if (c == 17) {
         unlimited = it.at;
-        m.notes.push_back({it.at, what, "imported with dwell 0: the vehicle loiters here until the mission is changed"});
+        m.notes.push_back(
+            {it.at, what, "imported with dwell 0: the vehicle loiters here until the mission is changed"});
       } else if (c == 20 || c == 21) {
-        m.notes.push_back({it.at, what, c == 21 ? "ArduSub surfaces (depth 0) at this position" : "ArduSub returns to home, at the surface (depth 0)"});
+        m.notes.push_back({it.at, what,
+                           c == 21 ? "ArduSub surfaces (depth 0) at this position"
+                                   : "ArduSub returns to home, at the surface (depth 0)"});
       }
     } else if (c == 93) {
       double delay = 0;
@@ -141,22 +157,28 @@ std::optional<Problem> read_mavlink_items(std::span<const MavlinkItem> items, Im
         m.skipped.push_back({it.at, what, "a delay before any depth change: the start state is the request's"});
       } else {
         m.legs.back().dwell += delay;
-        m.applied.push_back({it.at, what, "adds " + format_number(delay) + " s to the dwell of leg " + std::to_string(m.legs.size())});
+        m.applied.push_back(
+            {it.at, what, "adds " + format_number(delay) + " s to the dwell of leg " + std::to_string(m.legs.size())});
       }
     } else if (c == 178) {
       const double v = it.param[1];
       if (std::isnan(v) || v == -1 || v == 0) {
-        m.skipped.push_back({it.at, what, "speed " + (std::isnan(v) ? std::string("null") : format_number(v)) + ": no change"});
+        m.skipped.push_back(
+            {it.at, what, "speed " + (std::isnan(v) ? std::string("null") : format_number(v)) + ": no change"});
       } else if (v == -2) {
         speed.reset();
-        m.applied.push_back({it.at, what, "speed -2: back to the vehicle's default, no speed limit on the following legs"});
+        m.applied.push_back(
+            {it.at, what, "speed -2: back to the vehicle's default, no speed limit on the following legs"});
       } else if (v > 0 && v <= kValidRange.velocity) {
         speed = v;
-        m.applied.push_back({it.at, what, "max_speed_m_s " + format_number(v) + " on the following legs (speed type " +
-                                              format_number(it.param[0]) + "; heave has one limit on the heave speed, both ways)"});
+        m.applied.push_back({it.at, what,
+                             "max_speed_m_s " + format_number(v) + " on the following legs (speed type " +
+                                 format_number(it.param[0]) + "; heave has one limit on the heave speed, both ways)"});
       } else {
-        return invalid_mission(it.at, what + ": speed (param2) " + format_number(v) + " m/s must be above 0 and at most " +
-                                          format_number(kValidRange.velocity) + " m/s, or -1 / -2", InputCode::Range);
+        return invalid_mission(it.at,
+                               what + ": speed (param2) " + format_number(v) + " m/s must be above 0 and at most " +
+                                   format_number(kValidRange.velocity) + " m/s, or -1 / -2",
+                               InputCode::Range);
       }
     } else if (c == 22) {
       m.skipped.push_back({it.at, what, "ArduSub does not run a takeoff"});

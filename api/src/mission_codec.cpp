@@ -40,8 +40,9 @@ std::optional<HeaveModel> read_vehicle(ObjectReader& parent, VehicleForm& form) 
   } else {
     form.kind = VehicleForm::Kind::Coefficients;
     if (!v->has("inertia_kg") && !v->has("drag_kg_per_m") && !v->has("net_buoyancy_n")) {
-      v->error("", "give inertia_kg, drag_kg_per_m and net_buoyancy_n; or mass_kg, added_mass_kg, "
-                   "drag_kg_per_m, weight_n and buoyancy_n; or a preset",
+      v->error("",
+               "give inertia_kg, drag_kg_per_m and net_buoyancy_n; or mass_kg, added_mass_kg, "
+               "drag_kg_per_m, weight_n and buoyancy_n; or a preset",
                InputCode::Required);
       return std::nullopt;
     }
@@ -68,12 +69,15 @@ std::optional<ThrustLimits> read_thrust(ObjectReader& parent, ThrustForm& form) 
       form.actuator_min = *lo;
       form.actuator_max = *hi;
       if (!(*lo < *hi)) {  // before the margin: inverted limits are not the margin's fault
-        t->error("actuator_min_n", "the actuator's minimum thrust must be below its maximum (got [" +
-                                       format_number(*lo) + ", " + format_number(*hi) + "] N)",
+        t->error("actuator_min_n",
+                 "the actuator's minimum thrust must be below its maximum (got [" + format_number(*lo) + ", " +
+                     format_number(*hi) + "] N)",
                  ReturnCode::ThrustBoundsInverted);
       } else if (margin && 2 * *margin >= *hi - *lo) {
-        t->error("margin_n", "a margin of " + format_number(*margin) + " N on each side leaves no thrust range inside "
-                             "the actuator limits [" + format_number(*lo) + ", " + format_number(*hi) + "] N");
+        t->error("margin_n", "a margin of " + format_number(*margin) +
+                                 " N on each side leaves no thrust range inside "
+                                 "the actuator limits [" +
+                                 format_number(*lo) + ", " + format_number(*hi) + "] N");
       } else if (!margin || std::isfinite(*margin)) {
         out = ThrustLimits::inside_actuator(*lo, *hi, margin.value_or(0.0));
       }
@@ -120,13 +124,15 @@ FieldError field_error(ReturnCode code, const VehicleForm& vehicle, const Thrust
   range += ", ";
   range += format_number(c.thrust.max);
   range += "] N";
-  const std::string designed = thrust.actuator ? "the designed thrust range (actuator limits less the margin) " : "the thrust range ";
+  const std::string designed =
+      thrust.actuator ? "the designed thrust range (actuator limits less the margin) " : "the thrust range ";
   const ErrorCode id = code;
   switch (code) {
     case ReturnCode::InertiaOutOfRange:
-      return {vfield("inertia_kg", "mass_kg"), "inertia (mass plus added mass) " + format_number(m.inertia) +
-                                                   " kg must be between " + format_number(kValidRange.inertia_min) +
-                                                   " and " + format_number(kValidRange.inertia_max) + " kg", id};
+      return {vfield("inertia_kg", "mass_kg"),
+              "inertia (mass plus added mass) " + format_number(m.inertia) + " kg must be between " +
+                  format_number(kValidRange.inertia_min) + " and " + format_number(kValidRange.inertia_max) + " kg",
+              id};
     case ReturnCode::DragOutOfRange: return {vfield("drag_kg_per_m", "drag_kg_per_m"), message(code), id};
     case ReturnCode::ForceOutOfRange: return {vfield("net_buoyancy_n", "buoyancy_n"), message(code), id};
     case ReturnCode::ThrustBoundsInverted:
@@ -134,14 +140,18 @@ FieldError field_error(ReturnCode code, const VehicleForm& vehicle, const Thrust
               "the minimum thrust must be below the maximum thrust (got " + range + ")", id};
     case ReturnCode::HoverImpossible: {
       const bool low = m.net_buoyancy <= c.thrust.min;
-      return {tfield(low), "the net buoyancy " + format_number(m.net_buoyancy) + " N must lie strictly inside " +
-                               designed + range + ", or the vehicle cannot hold a depth", id};
+      return {tfield(low),
+              "the net buoyancy " + format_number(m.net_buoyancy) + " N must lie strictly inside " + designed + range +
+                  ", or the vehicle cannot hold a depth",
+              id};
     }
     case ReturnCode::NetForceTooSmall: {
       const bool low = m.net_buoyancy - c.thrust.min < c.thrust.max - m.net_buoyancy;
-      return {tfield(low), designed + range + " leaves almost no net force " + (low ? "upwards" : "downwards") +
-                               " against the net buoyancy " + format_number(m.net_buoyancy) + " N (below " +
-                               format_number(kValidRange.min_net_force_ratio) + " of the thrust scale)", id};
+      return {tfield(low),
+              designed + range + " leaves almost no net force " + (low ? "upwards" : "downwards") +
+                  " against the net buoyancy " + format_number(m.net_buoyancy) + " N (below " +
+                  format_number(kValidRange.min_net_force_ratio) + " of the thrust scale)",
+              id};
     }
     default: return {request_field, message(code), code};
   }

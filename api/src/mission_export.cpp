@@ -18,8 +18,10 @@ std::optional<double> query_number(const std::string& key, const std::string& va
                                    const char* unit, std::vector<FieldError>& errors) {
   const auto v = parse_number(value);
   if (!v || (lo_open ? *v <= lo : *v < lo) || *v > hi) {
-    errors.push_back({key, "must be a number " + std::string(lo_open ? "above " : "from ") + format_number(lo) + " to " +
-                               format_number(hi) + " " + unit + " (got " + quote(value) + ")", v ? InputCode::Range : InputCode::Type});
+    errors.push_back({key,
+                      "must be a number " + std::string(lo_open ? "above " : "from ") + format_number(lo) + " to " +
+                          format_number(hi) + " " + unit + " (got " + quote(value) + ")",
+                      v ? InputCode::Range : InputCode::Type});
     return std::nullopt;
   }
   return v;
@@ -33,7 +35,8 @@ std::variant<ExportOptions, Problem> read_options(const QueryParams& query) {
     if (key == "format") {
       format = true;
       if (value != "moos" && value != "qgc-plan" && value != "qgc-wpl" && value != "csv") {
-        errors.push_back({"format", "must be one of moos, qgc-plan, qgc-wpl, csv (got " + quote(value) + ")", InputCode::Choice});
+        errors.push_back(
+            {"format", "must be one of moos, qgc-plan, qgc-wpl, csv (got " + quote(value) + ")", InputCode::Choice});
       }
       o.format = value;
     } else if (key == "rate_hz") {
@@ -51,12 +54,15 @@ std::variant<ExportOptions, Problem> read_options(const QueryParams& query) {
       o.comments = value == "true";
     } else if (key == "moos_part") {
       if (value != "both" && value != "bhv" && value != "timer") {
-        errors.push_back({"moos_part", "must be one of both, bhv, timer (got " + quote(value) + ")", InputCode::Choice});
+        errors.push_back(
+            {"moos_part", "must be one of both, bhv, timer (got " + quote(value) + ")", InputCode::Choice});
       }
       o.moos_part = value;
     } else {
-      errors.push_back({key, "is not a known parameter (known here: format, rate_hz, home_latitude_deg, home_longitude_deg, "
-                             "moos_part, capture_delta_m, comments)", InputCode::UnknownField});
+      errors.push_back({key,
+                        "is not a known parameter (known here: format, rate_hz, home_latitude_deg, home_longitude_deg, "
+                        "moos_part, capture_delta_m, comments)",
+                        InputCode::UnknownField});
     }
   }
   if (!format) errors.push_back({"format", "is required: moos, qgc-plan, qgc-wpl or csv", InputCode::Required});
@@ -72,11 +78,13 @@ std::optional<std::vector<LatLon>> take_horizontal(Json& doc, std::vector<FieldE
   doc.erase("horizontal");
   std::vector<LatLon> out;
   if (!h.is_array()) {
-    errors.push_back({"/horizontal", "must be an array of {latitude_deg, longitude_deg}, one per leg", InputCode::Type});
+    errors.push_back(
+        {"/horizontal", "must be an array of {latitude_deg, longitude_deg}, one per leg", InputCode::Type});
     return std::nullopt;
   }
   if (h.size() > static_cast<std::size_t>(kValidRange.max_legs)) {
-    errors.push_back({"/horizontal", "may have at most " + std::to_string(kValidRange.max_legs) + " items", InputCode::Size});
+    errors.push_back(
+        {"/horizontal", "may have at most " + std::to_string(kValidRange.max_legs) + " items", InputCode::Size});
     return std::nullopt;
   }
   for (std::size_t i = 0; i < h.size(); ++i) {
@@ -90,8 +98,9 @@ std::optional<std::vector<LatLon>> take_horizontal(Json& doc, std::vector<FieldE
 }
 
 std::string vehicle_text(const HeaveModel& m, const Constraints& c) {
-  return "a = " + format_number(m.inertia) + " kg, b = " + format_number(m.drag) + " kg/m, N = " +
-         format_number(m.net_buoyancy) + " N, thrust [" + format_number(c.thrust.min) + ", " + format_number(c.thrust.max) + "] N";
+  return "a = " + format_number(m.inertia) + " kg, b = " + format_number(m.drag) +
+         " kg/m, N = " + format_number(m.net_buoyancy) + " N, thrust [" + format_number(c.thrust.min) + ", " +
+         format_number(c.thrust.max) + "] N";
 }
 
 template <class At>
@@ -100,8 +109,10 @@ std::optional<FieldError> add_setpoints(PlannedMission& m, const ExportOptions& 
   const double steps = std::floor(m.duration * o.rate_hz);
   const double count = steps + 2 + (csv ? static_cast<double>(m.switch_times.size()) : 0.0);
   if (count > static_cast<double>(kMaxExportSetpoints)) {
-    return FieldError{"rate_hz", format_number(m.duration) + " s at " + format_number(o.rate_hz) + " Hz gives " + format_number(count) +
-                                     " set-points, more than the limit of " + std::to_string(kMaxExportSetpoints) + " in one export",
+    return FieldError{"rate_hz",
+                      format_number(m.duration) + " s at " + format_number(o.rate_hz) + " Hz gives " +
+                          format_number(count) + " set-points, more than the limit of " +
+                          std::to_string(kMaxExportSetpoints) + " in one export",
                       InputCode::TooManySetpoints};
   }
   std::vector<double> times;
@@ -151,7 +162,8 @@ Response handle_export(std::string_view body, const QueryParams& query) {
     sched = std::move(std::get<Schedule>(s));
     m.vehicle = vehicle_text(r.model, r.constraints);
     for (const ScheduledLeg& l : sched->legs()) {
-      PlannedLeg p{l.plan.start().depth, l.plan.target_depth(), l.dwell, l.start_time, l.arrival_time(), l.end_time(), std::nullopt, std::nullopt};
+      PlannedLeg p{l.plan.start().depth, l.plan.target_depth(), l.dwell,      l.start_time,
+                   l.arrival_time(),     l.end_time(),          std::nullopt, std::nullopt};
       if (std::isfinite(l.plan.speed_limit())) p.max_speed = l.plan.speed_limit();
       m.legs.push_back(p);
       add_times(m, l.start_time, l.plan);
@@ -164,9 +176,10 @@ Response handle_export(std::string_view body, const QueryParams& query) {
     const PlanRequest& r = std::get<PlanRequest>(req);
     auto pl = make_plan(r);
     if (auto* e = std::get_if<FieldError>(&pl)) return problem_response(Problem::invalid({*e}));
-    plan = std::move(std::get<Plan>(pl));
+    plan = std::get<Plan>(pl);
     m.vehicle = vehicle_text(r.model, r.constraints);
-    PlannedLeg p{plan->start().depth, plan->target_depth(), 0, 0, plan->duration(), plan->duration(), std::nullopt, std::nullopt};
+    PlannedLeg p{plan->start().depth, plan->target_depth(), 0,           0, plan->duration(),
+                 plan->duration(),    std::nullopt,         std::nullopt};
     if (std::isfinite(plan->speed_limit())) p.max_speed = plan->speed_limit();
     m.legs.push_back(p);
     add_times(m, 0, *plan);
@@ -175,8 +188,10 @@ Response handle_export(std::string_view body, const QueryParams& query) {
 
   if (horizontal) {
     if (horizontal->size() != m.legs.size()) {
-      return problem_response(Problem::invalid({{"/horizontal", "has " + std::to_string(horizontal->size()) + " positions for " +
-                                                                    std::to_string(m.legs.size()) + " legs", InputCode::Size}}));
+      return problem_response(Problem::invalid(
+          {{"/horizontal",
+            "has " + std::to_string(horizontal->size()) + " positions for " + std::to_string(m.legs.size()) + " legs",
+            InputCode::Size}}));
     }
     for (std::size_t i = 0; i < m.legs.size(); ++i) m.legs[i].horizontal = (*horizontal)[i];
   }
@@ -185,8 +200,11 @@ Response handle_export(std::string_view body, const QueryParams& query) {
     for (std::size_t i = 0; i < m.legs.size(); ++i) {
       if (m.legs[i].target_depth < 0) {
         const std::string field = schedule ? json_pointer("/legs", i) + "/target_depth_m" : "/target_depth_m";
-        errors.push_back({field, "depth " + format_number(m.legs[i].target_depth) + " m is above the surface, which is depth 0 in the " +
-                                     o.format + " format (use csv for any reference level)", InputCode::AboveSurface});
+        errors.push_back({field,
+                          "depth " + format_number(m.legs[i].target_depth) +
+                              " m is above the surface, which is depth 0 in the " + o.format +
+                              " format (use csv for any reference level)",
+                          InputCode::AboveSurface});
       }
     }
     if (!errors.empty()) return problem_response(Problem::invalid(std::move(errors)));

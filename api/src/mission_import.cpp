@@ -80,7 +80,10 @@ std::string import_response(const ImportedMission& m) {
     std::visit([&](const auto& v) { w.value(v); }, f.value);
   }
   if (m.home) {
-    w.key("home").begin_object().field("latitude_deg", m.home->latitude_deg).field("longitude_deg", m.home->longitude_deg);
+    w.key("home")
+        .begin_object()
+        .field("latitude_deg", m.home->latitude_deg)
+        .field("longitude_deg", m.home->longitude_deg);
     if (m.home_altitude_m) w.field("altitude_m", *m.home_altitude_m);
     w.end_object();
   }
@@ -109,13 +112,18 @@ Response import_as(std::string_view file, std::string format) {
   if (auto p = check_text(file)) return problem_response(*p);
   if (format.empty()) format = detect(file);
   ImportResult r;
-  if (format == "moos") r = read_moos(file);
-  else if (format == "qgc-plan") r = read_qgc_plan(file);
-  else if (format == "qgc-wpl") r = read_qgc_wpl(file);
+  if (format == "moos")
+    r = read_moos(file);
+  else if (format == "qgc-plan")
+    r = read_qgc_plan(file);
+  else if (format == "qgc-wpl")
+    r = read_qgc_wpl(file);
   else {
     return problem_response(invalid_mission(
-        Place{}, "not a mission format heave reads: not a QGroundControl .plan (a JSON object), a QGC WPL 110 list (its first "
-                 "line) or a MOOS-IvP .bhv (a \"Behavior =\" line); give the format to force one", InputCode::UnknownFormat));
+        Place{},
+        "not a mission format heave reads: not a QGroundControl .plan (a JSON object), a QGC WPL 110 list (its first "
+        "line) or a MOOS-IvP .bhv (a \"Behavior =\" line); give the format to force one",
+        InputCode::UnknownFormat));
   }
   if (const auto* p = std::get_if<Problem>(&r)) return problem_response(*p);
   return {200, "application/json", import_response(std::get<ImportedMission>(r))};
@@ -130,11 +138,13 @@ Response handle_import(std::string_view file, const QueryParams& query) {
   for (const auto& [key, value] : query) {
     if (key == "format") {
       if (value != "moos" && value != "qgc-plan" && value != "qgc-wpl") {
-        return problem_response(Problem::invalid({{"format", "must be one of moos, qgc-plan, qgc-wpl (got " + quote(value) + ")", InputCode::Choice}}));
+        return problem_response(Problem::invalid(
+            {{"format", "must be one of moos, qgc-plan, qgc-wpl (got " + quote(value) + ")", InputCode::Choice}}));
       }
       format = value;
     } else {
-      return problem_response(Problem::invalid({{key, "is not a known parameter (known here: format)", InputCode::UnknownField}}));
+      return problem_response(
+          Problem::invalid({{key, "is not a known parameter (known here: format)", InputCode::UnknownField}}));
     }
   }
   return import_as(file, format);

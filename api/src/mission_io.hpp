@@ -29,9 +29,9 @@ struct Place {
 };
 
 struct ImportedLeg {
-  double target_depth = 0;  // [m] positive down from the surface
-  double dwell = 0;         // [s]
-  std::optional<double> max_speed;  // [m/s], when the file sets one for this leg
+  double target_depth = 0;           // [m] positive down from the surface
+  double dwell = 0;                  // [s]
+  std::optional<double> max_speed;   // [m/s], when the file sets one for this leg
   std::optional<LatLon> horizontal;  // kept for an export of the imported file
   Place from;
 };
@@ -51,9 +51,9 @@ struct SourceField {
 };
 
 struct ImportedMission {
-  std::string format;           // moos | qgc-plan | qgc-wpl
-  std::string datum;            // what depth 0 is
-  std::string sign_convention;  // how the file's numbers become heave's depths
+  std::string format;               // moos | qgc-plan | qgc-wpl
+  std::string datum;                // what depth 0 is
+  std::string sign_convention;      // how the file's numbers become heave's depths
   std::vector<SourceField> source;  // format-specific facts (behaviour name, repeat, frame, ...)
   std::optional<LatLon> home;
   std::optional<double> home_altitude_m;
@@ -87,9 +87,9 @@ std::optional<Problem> read_mavlink_items(std::span<const MavlinkItem> items, Im
 
 // One leg as planned: the request's leg, its times and speed limit, and its horizontal position.
 struct PlannedLeg {
-  double start_depth = 0;   // [m]
-  double target_depth = 0;  // [m]
-  double dwell = 0;         // [s]
+  double start_depth = 0;                                 // [m]
+  double target_depth = 0;                                // [m]
+  double dwell = 0;                                       // [s]
   double start_time = 0, arrival_time = 0, end_time = 0;  // [s] since the start of the mission
   std::optional<double> max_speed;                        // [m/s]
   std::optional<LatLon> horizontal;
@@ -101,15 +101,15 @@ struct ExportOptions {
   LatLon home;
   std::string moos_part = "both";  // both | bhv | timer
   double capture_delta_m = 1;
-  bool comments = false;  // qgc-wpl, csv: '#' lines with the datum, sign convention and planned times
+  bool comments = true;  // qgc-wpl, csv: '#' lines with the datum, sign convention and planned times
 };
 
 struct PlannedMission {
   std::vector<PlannedLeg> legs;
-  double duration = 0;                 // [s]
-  std::vector<double> switch_times;    // [s] every instant the designed thrust changes, and each arrival
-  std::vector<Sample> setpoints;       // at the chosen rate (and, for the CSV, the switch instants)
-  std::string vehicle;                 // "a = .. kg, b = .. kg/m, N = .. N, thrust [u1, u2] N"
+  double duration = 0;               // [s]
+  std::vector<double> switch_times;  // [s] every instant the designed thrust changes, and each arrival
+  std::vector<Sample> setpoints;     // at the chosen rate (and, for the CSV, the switch instants)
+  std::string vehicle;               // "a = .. kg, b = .. kg/m, N = .. N, thrust [u1, u2] N"
 };
 
 std::string write_moos(const PlannedMission& m, const ExportOptions& o);

@@ -21,7 +21,8 @@ Problem invalid_mission(std::vector<FieldError> errors) {
   } else {
     detail = errors.front().message + "; see errors (" + std::to_string(errors.size() - 1) + " more)";
   }
-  Problem p = Problem::of(422, ProblemType::InvalidMission, "The file is not a mission heave can read", std::move(detail));
+  Problem p =
+      Problem::of(422, ProblemType::InvalidMission, "The file is not a mission heave can read", std::move(detail));
   p.errors = std::move(errors);
   return p;
 }
@@ -41,8 +42,9 @@ std::optional<Problem> check_text(std::string_view text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
     if (c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v') {
-      return invalid_mission(Place{}, "the file is not text: byte " + std::to_string(i) + " is the control character " +
-                                          std::to_string(c) + (c == 0 ? " (NUL)" : ""),
+      return invalid_mission(Place{},
+                             "the file is not text: byte " + std::to_string(i) + " is the control character " +
+                                 std::to_string(c) + (c == 0 ? " (NUL)" : ""),
                              InputCode::NotText);
     }
   }
@@ -61,8 +63,9 @@ std::variant<TextLines, Problem> split_lines(std::string_view text) {
     if (line.ends_with('\r')) line.remove_suffix(1);
     out.lines.push_back(line);
     if (out.lines.size() > kMaxMissionLines) {
-      return invalid_mission(Place{}, "the file has more than " + std::to_string(kMaxMissionLines) +
-                                          " lines, the limit of a mission file", InputCode::TooManyLines);
+      return invalid_mission(
+          Place{}, "the file has more than " + std::to_string(kMaxMissionLines) + " lines, the limit of a mission file",
+          InputCode::TooManyLines);
     }
     start = end + 1;
   }

@@ -17,7 +17,8 @@ namespace {
 std::string leg_line(std::size_t i, const PlannedLeg& l, const char* prefix) {
   std::string s = std::string(prefix) + "leg " + std::to_string(i + 1) + ": " + text_number(l.start_depth) + " m -> " +
                   text_number(l.target_depth) + " m, starts " + text_number(l.start_time) + " s, arrives " +
-                  text_number(l.arrival_time) + " s, holds " + text_number(l.dwell) + " s, ends " + text_number(l.end_time) + " s";
+                  text_number(l.arrival_time) + " s, holds " + text_number(l.dwell) + " s, ends " +
+                  text_number(l.end_time) + " s";
   if (l.max_speed) s += ", speed limit " + text_number(*l.max_speed) + " m/s";
   return s + "\n";
 }
@@ -63,7 +64,8 @@ std::vector<Item> mavlink_items(const PlannedMission& m) {
 std::string comment_lines(const PlannedMission& m, const char* what, const char* datum, const char* sign,
                           const std::vector<long long>& item) {
   std::string s = std::string("# heave export: ") + what + "\n# datum: " + datum + "\n# sign: " + sign + "\n";
-  s += "# planned by heave for " + m.vehicle + ": " + std::to_string(m.legs.size()) + " legs, " + text_number(m.duration) + " s\n";
+  s += "# planned by heave for " + m.vehicle + ": " + std::to_string(m.legs.size()) + " legs, " +
+       text_number(m.duration) + " s\n";
   for (std::size_t i = 0; i < m.legs.size(); ++i) {
     std::string line = leg_line(i, m.legs[i], "# ");
     if (!item.empty()) {
@@ -79,8 +81,10 @@ std::string comment_lines(const PlannedMission& m, const char* what, const char*
 
 std::string write_moos(const PlannedMission& m, const ExportOptions& o) {
   std::string s;
-  s += "// heave export: MOOS-IvP. Datum: the sea surface; depths in metres, positive down (NAV_DEPTH, DESIRED_DEPTH).\n";
-  s += "// Planned by heave for " + m.vehicle + ": " + std::to_string(m.legs.size()) + " legs, " + text_number(m.duration) + " s.\n";
+  s += "// heave export: MOOS-IvP. Datum: the sea surface; depths in metres, positive down (NAV_DEPTH, "
+       "DESIRED_DEPTH).\n";
+  s += "// Planned by heave for " + m.vehicle + ": " + std::to_string(m.legs.size()) + " legs, " +
+       text_number(m.duration) + " s.\n";
   s += "// Times are from the start of the sequence, with the vehicle arriving at each depth at rest.\n";
   for (std::size_t i = 0; i < m.legs.size(); ++i) s += leg_line(i, m.legs[i], "// ");
   if (o.moos_part != "timer") {
@@ -99,9 +103,10 @@ std::string write_moos(const PlannedMission& m, const ExportOptions& o) {
     s += "  capture_delta = " + text_number(o.capture_delta_m) + "\n}\n";
   }
   if (o.moos_part != "bhv") {
-    s += "\n// ---- uTimerScript, for the .moos file: the planned depth as DESIRED_DEPTH set-points at " + text_number(o.rate_hz) +
-         " Hz ----\n";
-    s += "// time = seconds since the script starts (unpause it when the dive begins); the depth helm behaviours must\n";
+    s += "\n// ---- uTimerScript, for the .moos file: the planned depth as DESIRED_DEPTH set-points at " +
+         text_number(o.rate_hz) + " Hz ----\n";
+    s +=
+        "// time = seconds since the script starts (unpause it when the dive begins); the depth helm behaviours must\n";
     s += "// not publish DESIRED_DEPTH at the same time.\n";
     s += "ProcessConfig = uTimerScript\n{\n";
     const std::string tick = text_number(std::max(4.0, std::ceil(o.rate_hz)));
@@ -144,8 +149,8 @@ std::string write_qgc_plan(const PlannedMission& m, const ExportOptions& o) {
   ojson legs = ojson::array();
   for (std::size_t i = 0; i < m.legs.size(); ++i) {
     const PlannedLeg& l = m.legs[i];
-    ojson leg = {{"item", leg_item[i]}, {"target_depth_m", l.target_depth}, {"dwell_s", l.dwell}, {"start_s", l.start_time},
-                 {"arrival_s", l.arrival_time}, {"end_s", l.end_time}};
+    ojson leg = {{"item", leg_item[i]},     {"target_depth_m", l.target_depth}, {"dwell_s", l.dwell},
+                 {"start_s", l.start_time}, {"arrival_s", l.arrival_time},      {"end_s", l.end_time}};
     if (l.max_speed) leg["max_speed_m_s"] = *l.max_speed;
     legs.push_back(leg);
   }
@@ -153,19 +158,21 @@ std::string write_qgc_plan(const PlannedMission& m, const ExportOptions& o) {
       {"fileType", "Plan"},
       {"geoFence", {{"circles", ojson::array()}, {"polygons", ojson::array()}, {"version", 2}}},
       {"groundStation", "heave"},
-      {"heave", {{"datum", "the home position, at the water's surface (ArduSub): depth 0"},
-                 {"sign_convention", "MAVLink altitude is positive up: altitude = -depth, frame 3 (relative to home)"},
-                 {"vehicle", m.vehicle},
-                 {"duration_s", m.duration},
-                 {"legs", legs}}},
-      {"mission", {{"cruiseSpeed", 1},
-                   {"firmwareType", 3},
-                   {"globalPlanAltitudeMode", 1},
-                   {"hoverSpeed", 1},
-                   {"items", items},
-                   {"plannedHomePosition", {o.home.latitude_deg, o.home.longitude_deg, 0}},
-                   {"vehicleType", 12},
-                   {"version", 2}}},
+      {"heave",
+       {{"datum", "the home position, at the water's surface (ArduSub): depth 0"},
+        {"sign_convention", "MAVLink altitude is positive up: altitude = -depth, frame 3 (relative to home)"},
+        {"vehicle", m.vehicle},
+        {"duration_s", m.duration},
+        {"legs", legs}}},
+      {"mission",
+       {{"cruiseSpeed", 1},
+        {"firmwareType", 3},
+        {"globalPlanAltitudeMode", 1},
+        {"hoverSpeed", 1},
+        {"items", items},
+        {"plannedHomePosition", {o.home.latitude_deg, o.home.longitude_deg, 0}},
+        {"vehicleType", 12},
+        {"version", 2}}},
       {"rallyPoints", {{"points", ojson::array()}, {"version", 2}}},
       {"version", 1},
   };
@@ -193,7 +200,7 @@ std::string write_qgc_wpl(const PlannedMission& m, const ExportOptions& o) {
   if (o.comments) {  // after the version line, which every reader wants first
     std::vector<long long> item(m.legs.size(), 0);
     for (std::size_t i = 0; i < list.size(); ++i) {
-      if (list[i].frame == 3) item[static_cast<std::size_t>(list[i].leg)] = static_cast<long long>(i + 1);
+      if (list[i].frame == 3) item[static_cast<std::size_t>(list[i].leg)] = static_cast<long long>(i) + 1;
     }
     s += comment_lines(m, "QGC WPL 110 for ArduSub (pymavlink/MAVProxy skip '#' lines; QGroundControl refuses them)",
                        "the home position, at the water's surface (ArduSub): depth 0",
@@ -208,9 +215,10 @@ std::string write_qgc_wpl(const PlannedMission& m, const ExportOptions& o) {
 std::string write_setpoint_csv(const PlannedMission& m, const ExportOptions& o) {
   std::string s;
   if (o.comments) {
-    s = comment_lines(m, "set-points (the header line follows these '#' lines)",
-                      "depth 0 is the request's depth 0 (the surface when the request's depths are from it)",
-                      "depth_m positive down; velocity_m_s, acceleration_m_s2 and thrust_n (the model's u) positive downward", {});
+    s = comment_lines(
+        m, "set-points (the header line follows these '#' lines)",
+        "depth 0 is the request's depth 0 (the surface when the request's depths are from it)",
+        "depth_m positive down; velocity_m_s, acceleration_m_s2 and thrust_n (the model's u) positive downward", {});
   }
   s += "time_s,depth_m,velocity_m_s,acceleration_m_s2,thrust_n\n";
   s.reserve(m.setpoints.size() * 64);

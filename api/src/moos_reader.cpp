@@ -22,7 +22,8 @@ namespace {
 
 std::string lower(std::string_view s) {
   std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return out;
 }
 
@@ -70,19 +71,28 @@ std::variant<Parsed, Problem> parse_blocks(const TextLines& text) {
     if (line.empty()) continue;
     if (open) {
       if (line.front() == '}') {
-        if (!open->opened) return invalid_mission(Place{open->index, ln, ""}, "a '}' before the '{' of the block on line " + std::to_string(open->line), InputCode::Syntax);
+        if (!open->opened)
+          return invalid_mission(Place{open->index, ln, ""},
+                                 "a '}' before the '{' of the block on line " + std::to_string(open->line),
+                                 InputCode::Syntax);
         out.blocks.push_back(std::move(*open));
         open.reset();
         continue;
       }
       if (line.front() == '{') {
-        if (open->opened) return invalid_mission(Place{open->index, ln, ""}, "a second '{' inside the block opened on line " + std::to_string(open->line), InputCode::Syntax);
+        if (open->opened)
+          return invalid_mission(Place{open->index, ln, ""},
+                                 "a second '{' inside the block opened on line " + std::to_string(open->line),
+                                 InputCode::Syntax);
         open->opened = true;
         line = trim(line.substr(1));
         if (line.empty()) continue;
       }
       if (!open->opened) {
-        return invalid_mission(Place{open->index, ln, ""}, "expected '{' to open the block of line " + std::to_string(open->line) + ", got " + quote(line), InputCode::Syntax);
+        return invalid_mission(
+            Place{open->index, ln, ""},
+            "expected '{' to open the block of line " + std::to_string(open->line) + ", got " + quote(line),
+            InputCode::Syntax);
       }
       if (const auto kv = assignment(line)) open->params.push_back({lower(kv->first), kv->second, ln});
       continue;
@@ -108,7 +118,9 @@ std::variant<Parsed, Problem> parse_blocks(const TextLines& text) {
     b.line = ln;
     b.index = out.blocks.size();
     if (b.index >= kMaxMissionItems) {
-      return invalid_mission(Place{b.index, ln, ""}, "more than " + std::to_string(kMaxMissionItems) + " blocks, the limit of a mission file", InputCode::TooManyItems);
+      return invalid_mission(Place{b.index, ln, ""},
+                             "more than " + std::to_string(kMaxMissionItems) + " blocks, the limit of a mission file",
+                             InputCode::TooManyItems);
     }
     std::string_view name = b.kind == Block::Kind::Mode ? line : kv->second;
     if (const std::size_t brace = name.find('{'); brace != std::string_view::npos) {
@@ -125,7 +137,8 @@ std::variant<Parsed, Problem> parse_blocks(const TextLines& text) {
   }
   if (open) {
     return invalid_mission(Place{open->index, open->line, ""},
-                           "the block " + quote(open->name) + " opened here is not closed before the end of the file", InputCode::Syntax);
+                           "the block " + quote(open->name) + " opened here is not closed before the end of the file",
+                           InputCode::Syntax);
   }
   return out;
 }
@@ -133,8 +146,9 @@ std::variant<Parsed, Problem> parse_blocks(const TextLines& text) {
 // The value of a GoToDepth parameter, refused when it still holds an nsplug macro.
 std::optional<Problem> macro_check(const Param& p) {
   if (p.value.find("$(") != std::string_view::npos || p.value.find("<$") != std::string_view::npos) {
-    return invalid_mission(Place{0, p.line, ""}, p.key + " = " + quote(p.value) +
-                                                     " holds an nsplug macro: expand the file with nsplug first", InputCode::Macro);
+    return invalid_mission(Place{0, p.line, ""},
+                           p.key + " = " + quote(p.value) + " holds an nsplug macro: expand the file with nsplug first",
+                           InputCode::Macro);
   }
   return std::nullopt;
 }
@@ -171,8 +185,10 @@ ImportResult read_moos(std::string_view text) {
         gtd = &b;
         continue;
       }
-      m.skipped.push_back({at, block_label(b), "a second BHV_GoToDepth: the helm's conditions decide which runs when, so "
-                                               "heave imports only the first (line " + std::to_string(gtd->line) + ")"});
+      m.skipped.push_back({at, block_label(b),
+                           "a second BHV_GoToDepth: the helm's conditions decide which runs when, so "
+                           "heave imports only the first (line " +
+                               std::to_string(gtd->line) + ")"});
     } else if (b.kind == Block::Kind::Behavior) {
       m.skipped.push_back({at, block_label(b), "not a BHV_GoToDepth: it sets no timed depth sequence"});
     } else if (b.kind == Block::Kind::Process) {
@@ -183,14 +199,19 @@ ImportResult read_moos(std::string_view text) {
   }
   for (ItemNote& d : blocks.directives) m.notes.push_back(std::move(d));
   if (gtd == nullptr) {
-    std::vector<FieldError> errors{{"", "no BHV_GoToDepth block: the file has no depth sequence heave can read (" +
-                                            std::to_string(blocks.blocks.size()) + " blocks)", InputCode::NoDepthChange}};
+    std::vector<FieldError> errors{{"",
+                                    "no BHV_GoToDepth block: the file has no depth sequence heave can read (" +
+                                        std::to_string(blocks.blocks.size()) + " blocks)",
+                                    InputCode::NoDepthChange}};
     for (const ItemNote& s : m.skipped) errors.push_back({s.at.field(), s.item + ": " + s.text, InputCode::Skipped});
     return invalid_mission(std::move(errors));
   }
 
   // The depth pairs, in order over every `depth` line; the scalar parameters, the last given.
-  struct Pair { double depth, time; std::size_t line; };
+  struct Pair {
+    double depth, time;
+    std::size_t line;
+  };
   std::vector<Pair> pairs;
   long long repeat = 0;
   bool perpetual = false;
@@ -210,24 +231,33 @@ ImportResult read_moos(std::string_view text) {
         ++k;
         const std::size_t comma = pair.find(',');
         const std::string_view d = trim(pair.substr(0, comma));
-        const std::string_view t = comma == std::string_view::npos ? std::string_view("0") : trim(pair.substr(comma + 1));
+        const std::string_view t =
+            comma == std::string_view::npos ? std::string_view("0") : trim(pair.substr(comma + 1));
         const auto dv = parse_number(d), tv = parse_number(t);
         if (pair.empty() || !dv || !tv || t.find(',') != std::string_view::npos) {
-          return invalid_mission(at, "depth pair " + std::to_string(k) + " " + quote(pair) +
-                                         " is not 'depth' or 'depth,time' with numbers (as BHV_GoToDepth reads it)", InputCode::Syntax);
+          return invalid_mission(at,
+                                 "depth pair " + std::to_string(k) + " " + quote(pair) +
+                                     " is not 'depth' or 'depth,time' with numbers (as BHV_GoToDepth reads it)",
+                                 InputCode::Syntax);
         }
         if (*dv < 0 || *tv < 0) {
-          return invalid_mission(at, "depth pair " + std::to_string(k) + " " + quote(pair) +
-                                         ": BHV_GoToDepth refuses a negative depth or time", InputCode::Range);
+          return invalid_mission(at,
+                                 "depth pair " + std::to_string(k) + " " + quote(pair) +
+                                     ": BHV_GoToDepth refuses a negative depth or time",
+                                 InputCode::Range);
         }
         if (*dv > kValidRange.depth || *tv > kValidRange.duration) {
-          return invalid_mission(at, "depth pair " + std::to_string(k) + " " + quote(pair) + ": depths are at most " +
-                                         format_number(kValidRange.depth) + " m and holds at most " +
-                                         format_number(kValidRange.duration) + " s", InputCode::Range);
+          return invalid_mission(at,
+                                 "depth pair " + std::to_string(k) + " " + quote(pair) + ": depths are at most " +
+                                     format_number(kValidRange.depth) + " m and holds at most " +
+                                     format_number(kValidRange.duration) + " s",
+                                 InputCode::Range);
         }
         pairs.push_back({*dv, *tv, p.line});
         if (pairs.size() > static_cast<std::size_t>(kValidRange.max_legs)) {
-          return invalid_mission(at, "more than " + std::to_string(kValidRange.max_legs) + " depth pairs, the limit of a schedule's legs", InputCode::TooManyLegs);
+          return invalid_mission(
+              at, "more than " + std::to_string(kValidRange.max_legs) + " depth pairs, the limit of a schedule's legs",
+              InputCode::TooManyLegs);
         }
         if (colon == std::string_view::npos) break;
         rest = rest.substr(colon + 1);
@@ -238,29 +268,38 @@ ImportResult read_moos(std::string_view text) {
         return invalid_mission(at, "repeat = " + quote(p.value) + " must be a whole number >= 0", InputCode::Range);
       }
       if (*v > kValidRange.max_legs) {
-        return invalid_mission(at, "repeat = " + quote(p.value) + " would give more than " + std::to_string(kValidRange.max_legs) + " legs", InputCode::TooManyLegs);
+        return invalid_mission(
+            at,
+            "repeat = " + quote(p.value) + " would give more than " + std::to_string(kValidRange.max_legs) + " legs",
+            InputCode::TooManyLegs);
       }
       repeat = static_cast<long long>(*v);
     } else if (p.key == "perpetual") {
       const std::string v = lower(trim(p.value));
-      if (v != "true" && v != "false") return invalid_mission(at, "perpetual = " + quote(p.value) + " must be true or false", InputCode::Choice);
+      if (v != "true" && v != "false")
+        return invalid_mission(at, "perpetual = " + quote(p.value) + " must be true or false", InputCode::Choice);
       perpetual = v == "true";
     } else if (p.key == "capture_delta" || p.key == "arrival_delta") {
       const auto v = parse_number(p.value);
-      if (!v || *v < 0) return invalid_mission(at, p.key + " = " + quote(p.value) + " must be a number of metres >= 0", InputCode::Range);
+      if (!v || *v < 0)
+        return invalid_mission(at, p.key + " = " + quote(p.value) + " must be a number of metres >= 0",
+                               InputCode::Range);
       capture = *v;
     } else if (p.key == "duration") {
       if (const auto v = parse_number(p.value)) duration = *v;
     }
   }
   if (pairs.empty()) {
-    return invalid_mission(Place{gtd->index, gtd->line, ""}, "the BHV_GoToDepth block has no depth = ... parameter", InputCode::NoDepthChange);
+    return invalid_mission(Place{gtd->index, gtd->line, ""}, "the BHV_GoToDepth block has no depth = ... parameter",
+                           InputCode::NoDepthChange);
   }
   const std::size_t passes = static_cast<std::size_t>(repeat) + 1;
   if (pairs.size() * passes > static_cast<std::size_t>(kValidRange.max_legs)) {
-    return invalid_mission(Place{gtd->index, depth_line, ""}, std::to_string(pairs.size()) + " depth pairs flown " + std::to_string(passes) +
-                                                            " times (repeat = " + std::to_string(repeat) + ") give more than " +
-                                                            std::to_string(kValidRange.max_legs) + " legs", InputCode::TooManyLegs);
+    return invalid_mission(Place{gtd->index, depth_line, ""},
+                           std::to_string(pairs.size()) + " depth pairs flown " + std::to_string(passes) +
+                               " times (repeat = " + std::to_string(repeat) + ") give more than " +
+                               std::to_string(kValidRange.max_legs) + " legs",
+                           InputCode::TooManyLegs);
   }
   for (std::size_t pass = 0; pass < passes; ++pass) {
     for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -281,16 +320,18 @@ ImportResult read_moos(std::string_view text) {
   if (duration) m.source.push_back({"duration_s", *duration});
   const Place at{gtd->index, gtd->line, ""};
   if (perpetual) {
-    m.notes.push_back({at, "perpetual = true", "the helm restarts the depth sequence each time it completes, while the "
-                                               "behaviour's conditions hold: heave imports one run of it (" +
-                                                   std::to_string(passes) + " passes)"});
+    m.notes.push_back({at, "perpetual = true",
+                       "the helm restarts the depth sequence each time it completes, while the "
+                       "behaviour's conditions hold: heave imports one run of it (" +
+                           std::to_string(passes) + " passes)"});
   }
   m.notes.push_back({at, "capture_delta = " + format_number(capture),
                      "BHV_GoToDepth starts a hold when the vehicle is within " + format_number(capture) +
                          " m of the depth or crosses it; heave's legs arrive at the depth exactly, at rest"});
   if (duration) {
-    m.notes.push_back({at, "duration = " + format_number(*duration), "the helm ends the behaviour after " + format_number(*duration) +
-                                                                         " s, whatever is left of its sequence"});
+    m.notes.push_back(
+        {at, "duration = " + format_number(*duration),
+         "the helm ends the behaviour after " + format_number(*duration) + " s, whatever is left of its sequence"});
   }
   return m;
 }

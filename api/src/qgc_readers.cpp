@@ -23,7 +23,8 @@ ImportedMission qgc_mission(std::string format) {
 
 std::optional<Problem> no_legs(const ImportedMission& m, std::size_t items) {
   if (!m.legs.empty()) return std::nullopt;
-  std::vector<FieldError> errors{{"", "no item changes depth (" + std::to_string(items) + " items)", InputCode::NoDepthChange}};
+  std::vector<FieldError> errors{
+      {"", "no item changes depth (" + std::to_string(items) + " items)", InputCode::NoDepthChange}};
   for (const ItemNote& s : m.skipped) errors.push_back({s.at.field(), s.item + ": " + s.text, InputCode::Skipped});
   return invalid_mission(std::move(errors));
 }
@@ -43,7 +44,8 @@ ImportResult read_qgc_plan(std::string_view text) {
   const Json& doc = parsed.doc;
   const Place root{0, 0, "/fileType"};
   if (!doc.contains("fileType") || doc["fileType"] != "Plan") {
-    return invalid_mission(root, "a QGroundControl plan has \"fileType\": \"Plan\"", doc.contains("fileType") ? InputCode::Choice : InputCode::Required);
+    return invalid_mission(root, "a QGroundControl plan has \"fileType\": \"Plan\"",
+                           doc.contains("fileType") ? InputCode::Choice : InputCode::Required);
   }
   if (!doc.contains("mission") || !doc["mission"].is_object()) {
     return invalid_mission(Place{0, 0, "/mission"}, "the plan has no mission object", InputCode::Required);
@@ -53,22 +55,27 @@ ImportResult read_qgc_plan(std::string_view text) {
     return invalid_mission(Place{0, 0, "/mission/items"}, "the mission has no items array", InputCode::Required);
   }
   const Json& items = mission["items"];
-  if (items.empty()) return invalid_mission(Place{0, 0, "/mission/items"}, "the mission has no items", InputCode::NoDepthChange);
+  if (items.empty())
+    return invalid_mission(Place{0, 0, "/mission/items"}, "the mission has no items", InputCode::NoDepthChange);
   if (items.size() > kMaxMissionItems) {
-    return invalid_mission(Place{0, 0, "/mission/items"}, "more than " + std::to_string(kMaxMissionItems) +
-                                                              " items, the limit of a mission file (got " + std::to_string(items.size()) + ")", InputCode::TooManyItems);
+    return invalid_mission(Place{0, 0, "/mission/items"},
+                           "more than " + std::to_string(kMaxMissionItems) +
+                               " items, the limit of a mission file (got " + std::to_string(items.size()) + ")",
+                           InputCode::TooManyItems);
   }
   ImportedMission m = qgc_mission("qgc-plan");
   if (mission.contains("plannedHomePosition")) {
     const Json& h = mission["plannedHomePosition"];
     if (!h.is_array() || h.size() != 3 || !h[0].is_number() || !h[1].is_number()) {
-      return invalid_mission(Place{0, 0, "/mission/plannedHomePosition"}, "must be [latitude, longitude, altitude]", InputCode::Type);
+      return invalid_mission(Place{0, 0, "/mission/plannedHomePosition"}, "must be [latitude, longitude, altitude]",
+                             InputCode::Type);
     }
     m.home = LatLon{h[0].get<double>(), h[1].get<double>()};
     if (h[2].is_number()) m.home_altitude_m = h[2].get<double>();
   }
   for (const char* key : {"firmwareType", "vehicleType"}) {
-    if (mission.contains(key) && mission[key].is_number_integer()) m.source.push_back({key, mission[key].get<long long>()});
+    if (mission.contains(key) && mission[key].is_number_integer())
+      m.source.push_back({key, mission[key].get<long long>()});
   }
   if (doc.contains("groundStation") && doc["groundStation"].is_string()) {
     m.source.push_back({"ground_station", doc["groundStation"].get<std::string>().substr(0, 64)});
@@ -84,40 +91,56 @@ ImportResult read_qgc_plan(std::string_view text) {
     const std::string type = item.contains("type") && item["type"].is_string() ? item["type"].get<std::string>() : "";
     if (type == "ComplexItem") {
       const std::string kind = item.contains("complexItemType") && item["complexItemType"].is_string()
-                                   ? item["complexItemType"].get<std::string>().substr(0, 64) : "unknown";
-      m.skipped.push_back({at, "ComplexItem " + kind, "QGroundControl generates its waypoints when it uploads the plan; the file holds only their pattern"});
+                                   ? item["complexItemType"].get<std::string>().substr(0, 64)
+                                   : "unknown";
+      m.skipped.push_back(
+          {at, "ComplexItem " + kind,
+           "QGroundControl generates its waypoints when it uploads the plan; the file holds only their pattern"});
       continue;
     }
-    if (type != "SimpleItem") return invalid_mission(Place{i, 0, ptr + "/type"}, "must be \"SimpleItem\" or \"ComplexItem\"", InputCode::Choice);
+    if (type != "SimpleItem")
+      return invalid_mission(Place{i, 0, ptr + "/type"}, "must be \"SimpleItem\" or \"ComplexItem\"",
+                             InputCode::Choice);
     MavlinkItem mi;
     mi.at = at;
     for (const char* key : {"command", "frame"}) {
       if (!item.contains(key) || !item[key].is_number_integer()) {
-        return invalid_mission(Place{i, 0, ptr + "/" + key}, std::string(key) + " must be an integer", item.contains(key) ? InputCode::Type : InputCode::Required);
+        return invalid_mission(Place{i, 0, ptr + "/" + key}, std::string(key) + " must be an integer",
+                               item.contains(key) ? InputCode::Type : InputCode::Required);
       }
     }
     mi.command = item["command"].get<long long>();
     mi.frame = item["frame"].get<long long>();
-    if (!item.contains("params") || !item["params"].is_array()) return invalid_mission(Place{i, 0, ptr + "/params"}, "params must be an array", InputCode::Required);
+    if (!item.contains("params") || !item["params"].is_array())
+      return invalid_mission(Place{i, 0, ptr + "/params"}, "params must be an array", InputCode::Required);
     const Json& params = item["params"];
     // Version 2 items carry all seven params; older ones four params and a "coordinate" [lat, lon, alt].
     const bool coordinate = item.contains("coordinate");
     const std::size_t want = coordinate ? 4 : 7;
     if (params.size() != want) {
-      return invalid_mission(Place{i, 0, ptr + "/params"}, "must hold " + std::to_string(want) + " values" +
-                                                               (coordinate ? " beside a coordinate" : "") + " (got " + std::to_string(params.size()) + ")", InputCode::Size);
+      return invalid_mission(Place{i, 0, ptr + "/params"},
+                             "must hold " + std::to_string(want) + " values" +
+                                 (coordinate ? " beside a coordinate" : "") + " (got " + std::to_string(params.size()) +
+                                 ")",
+                             InputCode::Size);
     }
     for (std::size_t k = 0; k < want; ++k) {
       const auto v = plan_number(params[k]);
-      if (!v) return invalid_mission(Place{i, 0, json_pointer(ptr + "/params", k)}, "must be a number or null", InputCode::Type);
+      if (!v)
+        return invalid_mission(Place{i, 0, json_pointer(ptr + "/params", k)}, "must be a number or null",
+                               InputCode::Type);
       mi.param[k] = *v;
     }
     if (coordinate) {
       const Json& c = item["coordinate"];
-      if (!c.is_array() || c.size() != 3) return invalid_mission(Place{i, 0, ptr + "/coordinate"}, "must be [latitude, longitude, altitude]", InputCode::Type);
+      if (!c.is_array() || c.size() != 3)
+        return invalid_mission(Place{i, 0, ptr + "/coordinate"}, "must be [latitude, longitude, altitude]",
+                               InputCode::Type);
       for (std::size_t k = 0; k < 3; ++k) {
         const auto v = plan_number(c[k]);
-        if (!v) return invalid_mission(Place{i, 0, json_pointer(ptr + "/coordinate", k)}, "must be a number", InputCode::Type);
+        if (!v)
+          return invalid_mission(Place{i, 0, json_pointer(ptr + "/coordinate", k)}, "must be a number",
+                                 InputCode::Type);
         mi.param[4 + k] = *v;
       }
     }
@@ -134,10 +157,16 @@ ImportResult read_qgc_wpl(std::string_view text) {
   const std::vector<std::string_view>& lines = std::get<TextLines>(split).lines;
   const std::string_view header = lines.empty() ? std::string_view() : trim(lines[0]);
   if (!header.starts_with("QGC WPL")) {
-    return invalid_mission(Place{0, 1, ""}, "a waypoint list starts with the line \"QGC WPL 110\" (got " + quote(header) + ")", InputCode::Syntax);
+    return invalid_mission(Place{0, 1, ""},
+                           "a waypoint list starts with the line \"QGC WPL 110\" (got " + quote(header) + ")",
+                           InputCode::Syntax);
   }
   if (trim(header.substr(7)) != "110") {
-    return invalid_mission(Place{0, 1, ""}, "only version 110 (item 0 is the home position, as QGroundControl and ArduPilot write it) is read, not " + quote(header), InputCode::Choice);
+    return invalid_mission(
+        Place{0, 1, ""},
+        "only version 110 (item 0 is the home position, as QGroundControl and ArduPilot write it) is read, not " +
+            quote(header),
+        InputCode::Choice);
   }
   ImportedMission m = qgc_mission("qgc-wpl");
   std::vector<MavlinkItem> list;
@@ -161,23 +190,30 @@ ImportResult read_qgc_wpl(std::string_view text) {
     }
     const Place at{count, ln, ""};
     if (f.size() != 12) {
-      return invalid_mission(at, "an item has 12 fields: INDEX CURRENT FRAME COMMAND PARAM1..PARAM4 LAT LON ALT AUTOCONTINUE (got " +
-                                     (f.size() > 12 ? std::string("more") : std::to_string(f.size())) + ")", InputCode::Syntax);
+      return invalid_mission(
+          at,
+          "an item has 12 fields: INDEX CURRENT FRAME COMMAND PARAM1..PARAM4 LAT LON ALT AUTOCONTINUE (got " +
+              (f.size() > 12 ? std::string("more") : std::to_string(f.size())) + ")",
+          InputCode::Syntax);
     }
-    static const char* const names[12] = {"INDEX", "CURRENT", "FRAME", "COMMAND", "PARAM1", "PARAM2", "PARAM3",
-                                          "PARAM4", "LATITUDE", "LONGITUDE", "ALTITUDE", "AUTOCONTINUE"};
+    static const char* const names[12] = {"INDEX",  "CURRENT", "FRAME",    "COMMAND",   "PARAM1",   "PARAM2",
+                                          "PARAM3", "PARAM4",  "LATITUDE", "LONGITUDE", "ALTITUDE", "AUTOCONTINUE"};
     double v[12];
     for (std::size_t k = 0; k < 12; ++k) {
       const auto n = parse_number(f[k]);
       const bool integral = k < 4 || k == 11;
       if (!n || (integral && (*n != std::floor(*n) || std::fabs(*n) > 1e9))) {
-        return invalid_mission(at, "field " + std::to_string(k + 1) + " (" + names[k] + ") " + quote(f[k]) + " is not " +
-                                       (integral ? "an integer" : "a number"), InputCode::Type);
+        return invalid_mission(at,
+                               "field " + std::to_string(k + 1) + " (" + names[k] + ") " + quote(f[k]) + " is not " +
+                                   (integral ? "an integer" : "a number"),
+                               InputCode::Type);
       }
       v[k] = *n;
     }
     if (++count > kMaxMissionItems) {
-      return invalid_mission(at, "more than " + std::to_string(kMaxMissionItems) + " items, the limit of a mission file", InputCode::TooManyItems);
+      return invalid_mission(at,
+                             "more than " + std::to_string(kMaxMissionItems) + " items, the limit of a mission file",
+                             InputCode::TooManyItems);
     }
     const auto index = static_cast<long long>(v[0]);
     MavlinkItem mi;
@@ -187,7 +223,8 @@ ImportResult read_qgc_wpl(std::string_view text) {
     for (std::size_t k = 0; k < 7; ++k) mi.param[k] = v[4 + k];
     for (const long long s : seen) {
       if (s == index) {
-        m.notes.push_back({mi.at, "INDEX " + std::to_string(index), "appears a second time: heave follows the order of the lines, as QGroundControl does"});
+        m.notes.push_back({mi.at, "INDEX " + std::to_string(index),
+                           "appears a second time: heave follows the order of the lines, as QGroundControl does"});
         break;
       }
     }
@@ -195,7 +232,8 @@ ImportResult read_qgc_wpl(std::string_view text) {
     if (count == 1) {  // item 0: the home position
       m.home = LatLon{mi.param[4], mi.param[5]};
       m.home_altitude_m = mi.param[6];
-      m.skipped.push_back({mi.at, "home position", "item 0 of a QGC WPL 110 list is the home position, not a mission item"});
+      m.skipped.push_back(
+          {mi.at, "home position", "item 0 of a QGC WPL 110 list is the home position, not a mission item"});
       continue;
     }
     list.push_back(mi);

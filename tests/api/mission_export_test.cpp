@@ -8,6 +8,7 @@
 #include <regex>
 #include <sstream>
 
+#include "heave/api/handlers.hpp"
 #include "heave/api/limits.hpp"
 #include "heave/api/missions.hpp"
 #include "heave/api/reader.hpp"
@@ -30,7 +31,7 @@ json schedule_request() {
   return r;
 }
 
-Response export_as(const json& body, QueryParams q) { return handle_export(body.dump(), q); }
+Response export_as(const json& body, const QueryParams& q) { return handle_export(body.dump(), q); }
 
 std::string export_ok(const json& body, const QueryParams& q, const std::string& type) {
   const Response r = export_as(body, q);
@@ -92,7 +93,8 @@ TEST(MissionExport, UTimerScriptReplaysTheReference) {
   json req = schedule_request();
   const json planned = json::parse(handle_schedule(req.dump()).body)["schedule"];
   const double duration = planned["duration_s"];
-  const std::string moos = export_ok(req, {{"format", "moos"}, {"moos_part", "timer"}, {"rate_hz", "4"}}, "text/plain; charset=utf-8");
+  const std::string moos =
+      export_ok(req, {{"format", "moos"}, {"moos_part", "timer"}, {"rate_hz", "4"}}, "text/plain; charset=utf-8");
   EXPECT_EQ(moos.find("BHV_GoToDepth\n{"), std::string::npos);
   const std::regex event(R"(event = var=DESIRED_DEPTH, val=([-0-9.]+), time=([0-9.]+))");
   std::vector<std::pair<double, double>> events;
@@ -110,7 +112,9 @@ TEST(MissionExport, UTimerScriptReplaysTheReference) {
 
 TEST(MissionExport, QgcPlanRoundTripWithSpeeds) {
   const json req = schedule_request();
-  const std::string plan = export_ok(req, {{"format", "qgc-plan"}, {"home_latitude_deg", "47.5"}, {"home_longitude_deg", "-122.25"}}, "application/json");
+  const std::string plan =
+      export_ok(req, {{"format", "qgc-plan"}, {"home_latitude_deg", "47.5"}, {"home_longitude_deg", "-122.25"}},
+                "application/json");
   const json doc = json::parse(plan);
   EXPECT_EQ(doc["fileType"], "Plan");
   EXPECT_EQ(doc["mission"]["vehicleType"], 12);
@@ -134,7 +138,8 @@ TEST(MissionExport, QgcPlanRoundTripWithSpeeds) {
 
 TEST(MissionExport, QgcWplRoundTripWithSpeeds) {
   const json req = schedule_request();
-  const std::string wpl = export_ok(req, {{"format", "qgc-wpl"}}, "text/plain; charset=utf-8");
+  // comments=false: only the format's own lines, as QGroundControl's loader wants them.
+  const std::string wpl = export_ok(req, {{"format", "qgc-wpl"}, {"comments", "false"}}, "text/plain; charset=utf-8");
   EXPECT_TRUE(wpl.starts_with("QGC WPL 110\n0\t1\t0\t16\t"));
   std::istringstream lines(wpl);
   std::string line;
@@ -143,9 +148,12 @@ TEST(MissionExport, QgcWplRoundTripWithSpeeds) {
     EXPECT_EQ(std::count(line.begin(), line.end(), '\t'), 11) << line;  // 12 tab-separated fields, no comments
   }
   expect_same_legs(import_ok(wpl), req, true);
+  expect_same_legs(import_ok(export_ok(req, {{"format", "qgc-wpl"}}, "text/plain; charset=utf-8")), req,
+                   true);  // with '#' lines
   json unlimited = req;
   unlimited.erase("max_speed_m_s");
-  expect_same_legs(import_ok(export_ok(unlimited, {{"format", "qgc-wpl"}}, "text/plain; charset=utf-8")), unlimited, true);
+  expect_same_legs(import_ok(export_ok(unlimited, {{"format", "qgc-wpl"}}, "text/plain; charset=utf-8")), unlimited,
+                   true);
 }
 
 TEST(MissionExport, HorizontalPositionsSurviveAnImportAndExport) {
@@ -158,9 +166,10 @@ TEST(MissionExport, HorizontalPositionsSurviveAnImportAndExport) {
   req["legs"] = first["legs"];
   req["horizontal"] = first["horizontal"];
   const json home = first["source"]["home"];
-  const std::string wpl = export_ok(req, {{"format", "qgc-wpl"},
-                                          {"home_latitude_deg", format_exact(home["latitude_deg"].get<double>())},
-                                          {"home_longitude_deg", format_exact(home["longitude_deg"].get<double>())}},
+  const std::string wpl = export_ok(req,
+                                    {{"format", "qgc-wpl"},
+                                     {"home_latitude_deg", format_exact(home["latitude_deg"].get<double>())},
+                                     {"home_longitude_deg", format_exact(home["longitude_deg"].get<double>())}},
                                     "text/plain; charset=utf-8");
   const json again = import_ok(wpl);
   EXPECT_EQ(again["legs"], first["legs"]);
@@ -174,7 +183,8 @@ TEST(MissionExport, HorizontalPositionsSurviveAnImportAndExport) {
 TEST(MissionExport, SetpointCsv) {
   const json req = schedule_request();
   const json planned = json::parse(handle_schedule(req.dump()).body)["schedule"];
-  const std::string csv = export_ok(req, {{"format", "csv"}, {"rate_hz", "200"}}, "text/csv; charset=utf-8");
+  const std::string csv =
+      export_ok(req, {{"format", "csv"}, {"rate_hz", "200"}, {"comments", "false"}}, "text/csv; charset=utf-8");
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
@@ -222,26 +232,28 @@ TEST(MissionExport, PlanRequestIsOneLeg) {
   EXPECT_GT(j["legs"][0]["max_speed_m_s"].get<double>(), 0.0);  // the arrive-by plan's chosen speed limit
 }
 
-// comments=true: the WPL list and the CSV state the datum and the sign convention and carry each leg's
-// planned times in '#' lines, the times those of POST /api/v1/schedule for the same request; without
-// the '#' lines the files are byte for byte the plain exports, and the WPL list still imports to the
-// same legs (heave skips '#' lines as pymavlink does).
+// By default (comments=true) the WPL list and the CSV state the datum and the sign convention and carry
+// each leg's planned times in '#' lines, the times those of POST /api/v1/schedule for the same request;
+// without the '#' lines the files are byte for byte the comments=false exports, and the WPL list still
+// imports to the same legs (heave skips '#' lines as pymavlink does).
 TEST(MissionExport, CommentsStateTheDatumAndThePlannedTimes) {
   const json req = schedule_request();
   const json planned = json::parse(handle_schedule(req.dump()).body)["schedule"]["legs"];
   for (const char* format : {"qgc-wpl", "csv"}) {
     SCOPED_TRACE(format);
     const std::string type = std::string(format) == "csv" ? "text/csv; charset=utf-8" : "text/plain; charset=utf-8";
-    const std::string plain = export_ok(req, {{"format", format}}, type);
+    const std::string plain = export_ok(req, {{"format", format}, {"comments", "false"}}, type);
     EXPECT_EQ(plain.find('#'), std::string::npos);
-    EXPECT_EQ(export_ok(req, {{"format", format}, {"comments", "false"}}, type), plain);
-    const std::string commented = export_ok(req, {{"format", format}, {"comments", "true"}}, type);
+    const std::string commented = export_ok(req, {{"format", format}}, type);
+    EXPECT_EQ(export_ok(req, {{"format", format}, {"comments", "true"}}, type), commented);
     std::istringstream lines(commented);
     std::string line, rest;
     std::vector<std::string> comments;
     while (std::getline(lines, line)) {
-      if (line.starts_with("#")) comments.push_back(line);
-      else rest += line + "\n";
+      if (line.starts_with("#"))
+        comments.push_back(line);
+      else
+        rest += line + "\n";
     }
     EXPECT_EQ(rest, plain);  // the same file once the '#' lines are taken out
     ASSERT_EQ(comments.size(), 4 + planned.size());
@@ -249,7 +261,8 @@ TEST(MissionExport, CommentsStateTheDatumAndThePlannedTimes) {
     EXPECT_TRUE(comments[2].starts_with("# sign: ")) << comments[2];
     EXPECT_NE(comments[2].find("positive"), std::string::npos);
     // "# leg 1: 0 m -> 10 m, starts 0 s, arrives 17.4 s, holds 5.5 s, ends 22.9 s, speed limit 0.3 m/s[, item 3]"
-    const std::regex leg(R"(^# leg (\d+): .* starts ([0-9.]+) s, arrives ([0-9.]+) s, holds ([0-9.]+) s, ends ([0-9.]+) s, speed limit 0\.3 m/s(, item (\d+))?$)");
+    const std::regex leg(
+        R"(^# leg (\d+): .* starts ([0-9.]+) s, arrives ([0-9.]+) s, holds ([0-9.]+) s, ends ([0-9.]+) s, speed limit 0\.3 m/s(, item (\d+))?$)");
     for (std::size_t i = 0; i < planned.size(); ++i) {
       std::smatch m;
       ASSERT_TRUE(std::regex_match(comments[4 + i], m, leg)) << comments[4 + i];
@@ -287,6 +300,29 @@ TEST(MissionExport, CommentsStateTheDatumAndThePlannedTimes) {
             std::vector<std::string>{"comments"});
 }
 
+// Every default the OpenAPI document states for an export's query parameters is the one the handler
+// applies: the export with the stated default given explicitly is byte for byte the export without it.
+TEST(MissionExport, OpenApiDefaultsAreTheHandlersDefaults) {
+  const json doc = json::parse(openapi_document());
+  const json& params = doc["paths"]["/api/v1/export"]["post"]["parameters"];
+  const json req = schedule_request();
+  int checked = 0;
+  for (const json& p : params) {
+    if (!p.contains("schema") || !p["schema"].contains("default")) continue;
+    const std::string name = p["name"];
+    const json& d = p["schema"]["default"];
+    const std::string value = d.is_string() ? d.get<std::string>() : format_exact(d.get<double>());
+    for (const char* format : {"moos", "qgc-plan", "qgc-wpl", "csv"}) {
+      const Response plain = export_as(req, {{"format", format}});
+      const Response given = export_as(req, {{"format", format}, {name, value}});
+      ASSERT_EQ(given.status, 200) << name << "=" << value << " " << given.body;
+      EXPECT_EQ(given.body, plain.body) << name << "=" << value << " (" << format << ")";
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);  // rate_hz, home_latitude_deg, home_longitude_deg, moos_part, capture_delta_m, comments
+}
+
 // An export is planned as its endpoint plans: a schedule that leaves its envelope is refused, as
 // POST /api/v1/schedule refuses it, and nothing is written.
 TEST(MissionExport, EnvelopeIsHonoured) {
@@ -305,26 +341,35 @@ TEST(MissionExport, EnvelopeIsHonoured) {
 TEST(MissionExport, Refusals) {
   const json req = schedule_request();
   EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {}), 422)), std::vector<std::string>{"format"});
-  EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {{"format", "kml"}}), 422)), std::vector<std::string>{"format"});
-  EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {{"format", "csv"}, {"rate_hz", "0"}}), 422)), std::vector<std::string>{"rate_hz"});
-  EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {{"format", "csv"}, {"rate_hz", "nan"}}), 422)), std::vector<std::string>{"rate_hz"});
+  EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {{"format", "kml"}}), 422)),
+            std::vector<std::string>{"format"});
+  EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {{"format", "csv"}, {"rate_hz", "0"}}), 422)),
+            std::vector<std::string>{"rate_hz"});
+  EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {{"format", "csv"}, {"rate_hz", "nan"}}), 422)),
+            std::vector<std::string>{"rate_hz"});
   const json cost = test::expect_problem(export_as(req, {{"format", "csv"}, {"rate_hz", "1000"}}), 422);
   EXPECT_EQ(cost["errors"][0]["code"], "too_many_setpoints");
-  EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {{"format", "qgc-plan"}, {"home_latitude_deg", "91"}}), 422)),
-            std::vector<std::string>{"home_latitude_deg"});
-  EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {{"format", "csv"}, {"speed", "1"}}), 422)), std::vector<std::string>{"speed"});
+  EXPECT_EQ(
+      test::fields(test::expect_problem(export_as(req, {{"format", "qgc-plan"}, {"home_latitude_deg", "91"}}), 422)),
+      std::vector<std::string>{"home_latitude_deg"});
+  EXPECT_EQ(test::fields(test::expect_problem(export_as(req, {{"format", "csv"}, {"speed", "1"}}), 422)),
+            std::vector<std::string>{"speed"});
   json above = req;
   above["legs"][1]["target_depth_m"] = -2;
-  EXPECT_EQ(test::fields(test::expect_problem(export_as(above, {{"format", "moos"}}), 422)), std::vector<std::string>{"/legs/1/target_depth_m"});
+  EXPECT_EQ(test::fields(test::expect_problem(export_as(above, {{"format", "moos"}}), 422)),
+            std::vector<std::string>{"/legs/1/target_depth_m"});
   EXPECT_EQ(export_as(above, {{"format", "csv"}}).status, 200);  // any reference level in a CSV
   json wrong = req;
   wrong["horizontal"] = json::array({{{"latitude_deg", 1}, {"longitude_deg", 2}}});
-  EXPECT_EQ(test::fields(test::expect_problem(export_as(wrong, {{"format", "qgc-wpl"}}), 422)), std::vector<std::string>{"/horizontal"});
+  EXPECT_EQ(test::fields(test::expect_problem(export_as(wrong, {{"format", "qgc-wpl"}}), 422)),
+            std::vector<std::string>{"/horizontal"});
   wrong["horizontal"] = json::array({{{"latitude_deg", 100}, {"longitude_deg", 2}}});
-  EXPECT_EQ(test::fields(test::expect_problem(export_as(wrong, {{"format", "qgc-wpl"}}), 422)), std::vector<std::string>{"/horizontal/0/latitude_deg"});
+  EXPECT_EQ(test::fields(test::expect_problem(export_as(wrong, {{"format", "qgc-wpl"}}), 422)),
+            std::vector<std::string>{"/horizontal/0/latitude_deg"});
   json bad = req;
   bad["legs"][0]["dwell_s"] = -1;
-  EXPECT_EQ(test::fields(test::expect_problem(export_as(bad, {{"format", "moos"}}), 422)), std::vector<std::string>{"/legs/0/dwell_s"});
+  EXPECT_EQ(test::fields(test::expect_problem(export_as(bad, {{"format", "moos"}}), 422)),
+            std::vector<std::string>{"/legs/0/dwell_s"});
   test::expect_problem(handle_export("{", {{"format", "moos"}}), 400);
 }
 

@@ -26,7 +26,7 @@ json import_ok(const std::string& file, const QueryParams& q = {}) {
   const Response r = handle_import(file, q);
   EXPECT_EQ(r.status, 200) << r.body;
   EXPECT_EQ(r.content_type, "application/json");
-  const json j = json::parse(r.body);
+  json j = json::parse(r.body);
   test::expect_all_finite(j);
   return j;
 }
@@ -167,8 +167,9 @@ TEST(MissionImport, MavlinkSpeedDelayAndHold) {
 }
 
 TEST(MissionImport, UnlimitedLoiterEndsTheMission) {
-  const json j = import_ok("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t0\t0\t0\t1\n1\t0\t3\t17\t0\t0\t0\t0\t0\t0\t-8\t1\n"
-                           "2\t0\t3\t16\t0\t0\t0\t0\t0\t0\t-20\t1\n");
+  const json j = import_ok(
+      "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t0\t0\t0\t1\n1\t0\t3\t17\t0\t0\t0\t0\t0\t0\t-8\t1\n"
+      "2\t0\t3\t16\t0\t0\t0\t0\t0\t0\t-20\t1\n");
   expect_legs(j, {{8, 0}});
   EXPECT_EQ(lines_of(j["skipped"]), (std::vector<long long>{2, 4}));
 }
@@ -178,8 +179,10 @@ TEST(MissionImport, FormatForcedAndDetected) {
   EXPECT_EQ(import_ok(wpl, {{"format", "qgc-wpl"}})["source"]["format"], "qgc-wpl");
   const json p = test::expect_problem(handle_import(wpl, {{"format", "moos"}}), 422);
   EXPECT_EQ(p["errors"][0]["code"], "no_depth_change");
-  EXPECT_EQ(test::fields(test::expect_problem(handle_import(wpl, {{"format", "kml"}}), 422)), std::vector<std::string>{"format"});
-  EXPECT_EQ(test::fields(test::expect_problem(handle_import(wpl, {{"formt", "moos"}}), 422)), std::vector<std::string>{"formt"});
+  EXPECT_EQ(test::fields(test::expect_problem(handle_import(wpl, {{"format", "kml"}}), 422)),
+            std::vector<std::string>{"format"});
+  EXPECT_EQ(test::fields(test::expect_problem(handle_import(wpl, {{"formt", "moos"}}), 422)),
+            std::vector<std::string>{"formt"});
   // CR LF line ends read the same.
   std::string crlf;
   for (const char c : wpl) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
@@ -216,25 +219,44 @@ INSTANTIATE_TEST_SUITE_P(
     Files, MissionImportBad,
     ::testing::Values(
         BadFile{"empty", "  \n", "", "required"},
-        BadFile{"binary", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10), "", "not_text"},
+        BadFile{"binary",
+                std::string("\x7f"
+                            "ELF\x02\x01\x01\0\0\0",
+                            10),
+                "", "not_text"},
         BadFile{"unknown", "hello world\n", "", "unknown_format"},
         BadFile{"plan_not_plan", R"({"fileType": "Survey"})", "/fileType", "choice"},
-        BadFile{"plan_without_items", R"({"fileType": "Plan", "mission": {"items": []}})", "/mission/items", "no_depth_change"},
-        BadFile{"plan_items_not_array", R"({"fileType": "Plan", "mission": {"items": 3}})", "/mission/items", "required"},
-        BadFile{"plan_short_params", R"({"fileType": "Plan", "mission": {"items": [{"type": "SimpleItem", "command": 16, "frame": 3, "params": [0, 0]}]}})",
-                "/mission/items/0/params", "size"},
-        BadFile{"plan_absurd_depth", R"({"fileType": "Plan", "mission": {"items": [{"type": "SimpleItem", "command": 16, "frame": 3, "params": [0, 0, 0, 0, 0, 0, -1e300]}]}})",
-                "/mission/items/0", "range"},
-        BadFile{"plan_string_param", R"({"fileType": "Plan", "mission": {"items": [{"type": "SimpleItem", "command": 16, "frame": 3, "params": [0, 0, 0, 0, 0, 0, "-5"]}]}})",
-                "/mission/items/0/params/6", "type"},
-        BadFile{"plan_negative_hold", R"({"fileType": "Plan", "mission": {"items": [{"type": "SimpleItem", "command": 16, "frame": 3, "params": [-3, 0, 0, 0, 0, 0, -5]}]}})",
-                "/mission/items/0", "range"},
-        BadFile{"plan_absurd_speed", R"({"fileType": "Plan", "mission": {"items": [{"type": "SimpleItem", "command": 178, "frame": 2, "params": [1, 1e9, -1, 0, 0, 0, 0]}]}})",
-                "/mission/items/0", "range"},
+        BadFile{"plan_without_items", R"({"fileType": "Plan", "mission": {"items": []}})", "/mission/items",
+                "no_depth_change"},
+        BadFile{"plan_items_not_array", R"({"fileType": "Plan", "mission": {"items": 3}})", "/mission/items",
+                "required"},
+        BadFile{
+            "plan_short_params",
+            R"({"fileType": "Plan", "mission": {"items": [{"type": "SimpleItem", "command": 16, "frame": 3, "params": [0, 0]}]}})",
+            "/mission/items/0/params", "size"},
+        BadFile{
+            "plan_absurd_depth",
+            R"({"fileType": "Plan", "mission": {"items": [{"type": "SimpleItem", "command": 16, "frame": 3, "params": [0, 0, 0, 0, 0, 0, -1e300]}]}})",
+            "/mission/items/0", "range"},
+        BadFile{
+            "plan_string_param",
+            R"({"fileType": "Plan", "mission": {"items": [{"type": "SimpleItem", "command": 16, "frame": 3, "params": [0, 0, 0, 0, 0, 0, "-5"]}]}})",
+            "/mission/items/0/params/6", "type"},
+        BadFile{
+            "plan_negative_hold",
+            R"({"fileType": "Plan", "mission": {"items": [{"type": "SimpleItem", "command": 16, "frame": 3, "params": [-3, 0, 0, 0, 0, 0, -5]}]}})",
+            "/mission/items/0", "range"},
+        BadFile{
+            "plan_absurd_speed",
+            R"({"fileType": "Plan", "mission": {"items": [{"type": "SimpleItem", "command": 178, "frame": 2, "params": [1, 1e9, -1, 0, 0, 0, 0]}]}})",
+            "/mission/items/0", "range"},
         BadFile{"wpl_version", "QGC WPL 120\n", "line 1", "choice"},
         BadFile{"wpl_short_line", "QGC WPL 110\n0\t1\t0\t16\t0\n", "line 2", "syntax"},
-        BadFile{"wpl_text_field", "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t0\t0\t0\t1\n1\t0\t3\t16\tx\t0\t0\t0\t0\t0\t-5\t1\n", "line 3", "type"},
-        BadFile{"wpl_nan", "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t0\t0\t0\t1\n1\t0\t3\t16\t0\t0\t0\t0\t0\t0\tnan\t1\n", "line 3", "type"},
+        BadFile{"wpl_text_field",
+                "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t0\t0\t0\t1\n1\t0\t3\t16\tx\t0\t0\t0\t0\t0\t-5\t1\n", "line 3",
+                "type"},
+        BadFile{"wpl_nan", "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t0\t0\t0\t1\n1\t0\t3\t16\t0\t0\t0\t0\t0\t0\tnan\t1\n",
+                "line 3", "type"},
         BadFile{"wpl_only_header", "QGC WPL 110\n", "line 1", "no_depth_change"},
         BadFile{"wpl_million_lines", million_lines(), "", "too_many_lines"},
         BadFile{"wpl_too_many_items", many_items(), "line 10002", "too_many_items"},
@@ -243,14 +265,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"moos_bad_pair", "Behavior = BHV_GoToDepth\n{\n depth = 10,5,7\n}\n", "line 3", "syntax"},
         BadFile{"moos_trailing_colon", "Behavior = BHV_GoToDepth\n{\n depth = 10,5:\n}\n", "line 3", "syntax"},
         BadFile{"moos_macro", "Behavior = BHV_GoToDepth\n{\n depth = $(DEPTH),10\n}\n", "line 3", "macro"},
-        BadFile{"moos_huge_repeat", "Behavior = BHV_GoToDepth\n{\n depth = 10,5:20,5\n repeat = 999\n}\n", "line 3", "too_many_legs"},
+        BadFile{"moos_huge_repeat", "Behavior = BHV_GoToDepth\n{\n depth = 10,5:20,5\n repeat = 999\n}\n", "line 3",
+                "too_many_legs"},
         BadFile{"moos_no_gotodepth", "Behavior = BHV_Waypoint\n{\n points = 0,0\n}\n", "", "no_depth_change"},
         BadFile{"moos_absurd_number", "Behavior = BHV_GoToDepth\n{\n depth = 1e308,5\n}\n", "line 3", "range"}),
     [](const ::testing::TestParamInfo<BadFile>& p) { return std::string(p.param.name); });
 
 // A .plan is JSON: one that does not parse is refused as every JSON body is (400 malformed-json).
 TEST(MissionImport, TruncatedPlanIs400) {
-  const json p = test::expect_problem(handle_import(R"({"fileType": "Plan", "mission": {"items": [{"type": "Simple)"), 400);
+  const json p =
+      test::expect_problem(handle_import(R"({"fileType": "Plan", "mission": {"items": [{"type": "Simple)"), 400);
   EXPECT_EQ(p["type"], "urn:heave:problem:malformed-json");
   EXPECT_NE(p["detail"].get<std::string>().find("byte"), std::string::npos);
 }

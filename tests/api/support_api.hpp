@@ -34,7 +34,7 @@ inline void expect_all_finite(const json& j, const std::string& where = "") {
 inline json expect_problem(const Response& r, int status) {
   EXPECT_EQ(r.status, status) << r.body;
   EXPECT_EQ(r.content_type, "application/problem+json");
-  const json p = json::parse(r.body);
+  json p = json::parse(r.body);
   EXPECT_EQ(p["status"], status);
   EXPECT_TRUE(p["type"].get<std::string>().starts_with("urn:heave:problem:"));
   EXPECT_FALSE(p["title"].get<std::string>().empty());

@@ -298,7 +298,15 @@ TEST(Cli, ImportAndExportMissionFiles) {
   }
   const CliRun csv = heave("export --format csv --rate-hz 2 -", req.dump());
   ASSERT_EQ(csv.exit_code, 0) << csv.err;
-  EXPECT_TRUE(csv.out.starts_with("time_s,depth_m,velocity_m_s,acceleration_m_s2,thrust_n\n0,0,0,"));
+  // By default the datum, sign convention and leg times come first as '#' lines; --no-comments leaves
+  // the header first for readers that want it there.
+  EXPECT_TRUE(csv.out.starts_with("# heave export: ")) << csv.out.substr(0, 200);
+  EXPECT_NE(csv.out.find("\n# datum: "), std::string::npos);
+  EXPECT_NE(csv.out.find("\ntime_s,depth_m,velocity_m_s,acceleration_m_s2,thrust_n\n0,0,0,"), std::string::npos);
+  const CliRun bare = heave("export --format csv --rate-hz 2 --no-comments -", req.dump());
+  ASSERT_EQ(bare.exit_code, 0) << bare.err;
+  EXPECT_TRUE(bare.out.starts_with("time_s,depth_m,velocity_m_s,acceleration_m_s2,thrust_n\n0,0,0,"));
+  EXPECT_EQ(bare.out.find('#'), std::string::npos);
 }
 
 TEST(Cli, BadMissionFilesExitTwoNamingTheLine) {

@@ -62,10 +62,13 @@ test('Export: each format downloads what the API answers for the page\'s request
     const want = await post(`api/v1/export?${query}`, JSON.stringify(body), 'application/json');
     assert.equal(want.status, 200, want.text);
     assert.equal(got, want.text, format);
+    if (format === 'csv' || format === 'qgc-wpl') assert.match(got, /\n# datum: /, `${ext} states its datum by default`);
     assert.match(await page.textContent('#mission-status'), new RegExp(`^Exported 5 legs as heave-mission\\.${ext}\\.`));
   }
-  // With '#' lines: the CSV and WPL downloads are the API's answers with comments=true, and state the datum.
-  await page.check('#mission-comments');
+  // Without '#' lines (the box unticked): the CSV and WPL downloads are the API's answers with
+  // comments=false, the CSV starting with its header and the WPL list only its 12-field item lines.
+  assert.ok(await page.isChecked('#mission-comments'), 'the datum and times are written by default');
+  await page.uncheck('#mission-comments');
   for (const [format, ext] of [['csv', 'csv'], ['qgc-wpl', 'waypoints']]) {
     await page.selectOption('#mission-format', format);
     await page.fill('#mission-rate', '');
@@ -78,13 +81,14 @@ test('Export: each format downloads what the API answers for the page\'s request
       query.set('home_latitude_deg', String(home.latitude_deg));
       query.set('home_longitude_deg', String(home.longitude_deg));
     }
-    query.set('comments', 'true');
+    query.set('comments', 'false');
     const want = await post(`api/v1/export?${query}`, JSON.stringify(body), 'application/json');
-    assert.equal(got, want.text, `${ext} with comments`);
-    assert.match(got, /^(QGC WPL 110\n)?# heave export: /);
-    assert.match(got, /\n# datum: /);
+    assert.equal(got, want.text, `${ext} without comments`);
+    assert.ok(!got.includes('#'), `${ext} without comments has no '#' line`);
+    if (format === 'csv') assert.match(got, /^time_s,depth_m,/);
+    else for (const line of got.trimEnd().split('\n').slice(1)) assert.equal(line.split('\t').length, 12, line);
   }
-  await page.uncheck('#mission-comments');
+  await page.check('#mission-comments');
   // The downloaded waypoint list keeps the file's positions and home: importing it gives them back.
   await page.selectOption('#mission-format', 'qgc-wpl');
   const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#mission-export')]);

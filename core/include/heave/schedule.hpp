@@ -44,7 +44,7 @@ class Schedule {
 
  private:
   friend struct detail::ScheduleAccess;
-  void append(ScheduledLeg leg) { legs_.push_back(std::move(leg)); }
+  void append(ScheduledLeg leg) { legs_.push_back(leg); }
 
   std::vector<ScheduledLeg> legs_;
 };

@@ -127,7 +127,7 @@ export async function exportMission(format) {
     if (rate.message) errors.push({ field: 'rate_hz', message: rate.message, code: rate.code });
     else if (!rate.empty) query.set('rate_hz', String(rate.value));
   }
-  if ($('mission-comments').checked && (format === 'csv' || format === 'qgc-wpl')) query.set('comments', 'true');
+  if (!$('mission-comments').checked && (format === 'csv' || format === 'qgc-wpl')) query.set('comments', 'false');
   if (errors.length) {
     showProblem(form, banner, { title: 'Export: some inputs cannot be sent', errors }, req.toInput)?.focus();
     said('Export refused: fix the marked inputs first.');

@@ -25,12 +25,11 @@ struct ThrustForm {
 
 std::optional<HeaveModel> read_vehicle(ObjectReader& parent, VehicleForm& form);
 std::optional<ThrustLimits> read_thrust(ObjectReader& parent, ThrustForm& form);
-State read_start(ObjectReader& parent);  // optional; at rest at 0 m when absent
+State read_start(ObjectReader& parent);                        // optional; at rest at 0 m when absent
 std::optional<double> read_speed_limit(ObjectReader& parent);  // "max_speed_m_s"
 
 // The field a core ReturnCode refers to, and a message with the request's own numbers.
-FieldError field_error(ReturnCode code, const VehicleForm& vehicle, const ThrustForm& thrust,
-                       const HeaveModel& model, const Constraints& constraints,
-                       const std::string& request_field = "");
+FieldError field_error(ReturnCode code, const VehicleForm& vehicle, const ThrustForm& thrust, const HeaveModel& model,
+                       const Constraints& constraints, const std::string& request_field = "");
 
 }  // namespace heave::api
