@@ -132,9 +132,14 @@ std::optional<FieldError> add_setpoints(PlannedMission& m, const ExportOptions& 
   return std::nullopt;
 }
 
-void add_times(PlannedMission& m, double start, const Plan& plan) {
+// One leg as the writers see it (its depths, dwell, planned times and speed limit, none when the plan
+// has none), and the instants a CSV must hold: its start and each phase's end.
+void add_leg(PlannedMission& m, const Plan& plan, double dwell, double start, double arrival, double end) {
+  PlannedLeg p{plan.start().depth, plan.target_depth(), dwell, start, arrival, end, std::nullopt, std::nullopt};
+  if (std::isfinite(plan.speed_limit())) p.max_speed = plan.speed_limit();
+  m.legs.push_back(p);
   m.switch_times.push_back(start);
-  for (const Phase& p : plan.phases()) m.switch_times.push_back(start + p.end_time);
+  for (const Phase& ph : plan.phases()) m.switch_times.push_back(start + ph.end_time);
 }
 
 }  // namespace
@@ -162,11 +167,7 @@ Response handle_export(std::string_view body, const QueryParams& query) {
     sched = std::move(std::get<Schedule>(s));
     m.vehicle = vehicle_text(r.model, r.constraints);
     for (const ScheduledLeg& l : sched->legs()) {
-      PlannedLeg p{l.plan.start().depth, l.plan.target_depth(), l.dwell,      l.start_time,
-                   l.arrival_time(),     l.end_time(),          std::nullopt, std::nullopt};
-      if (std::isfinite(l.plan.speed_limit())) p.max_speed = l.plan.speed_limit();
-      m.legs.push_back(p);
-      add_times(m, l.start_time, l.plan);
+      add_leg(m, l.plan, l.dwell, l.start_time, l.arrival_time(), l.end_time());
       m.switch_times.push_back(l.end_time());
     }
     m.duration = sched->duration();
@@ -178,11 +179,7 @@ Response handle_export(std::string_view body, const QueryParams& query) {
     if (auto* e = std::get_if<FieldError>(&pl)) return problem_response(Problem::invalid({*e}));
     plan = std::get<Plan>(pl);
     m.vehicle = vehicle_text(r.model, r.constraints);
-    PlannedLeg p{plan->start().depth, plan->target_depth(), 0,           0, plan->duration(),
-                 plan->duration(),    std::nullopt,         std::nullopt};
-    if (std::isfinite(plan->speed_limit())) p.max_speed = plan->speed_limit();
-    m.legs.push_back(p);
-    add_times(m, 0, *plan);
+    add_leg(m, *plan, 0, 0, plan->duration(), plan->duration());
     m.duration = plan->duration();
   }
 
