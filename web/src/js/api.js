@@ -67,7 +67,8 @@ function errorSlot(el) {
 
 export function clearProblems(root) {
   for (const el of root.querySelectorAll('[aria-invalid="true"]')) el.removeAttribute('aria-invalid');
-  for (const el of root.querySelectorAll('.err')) {
+  // (Only the slots that show a message: a 100-leg table has 400 empty ones, rewritten on every plan.)
+  for (const el of root.querySelectorAll('.err:not([hidden])')) {
     el.textContent = '';
     el.hidden = true;
   }

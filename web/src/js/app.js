@@ -1,10 +1,11 @@
 // The page's entry: wires the form's and the panels' events, restores the inputs (a shared link,
 // else localStorage, else the defaults) and plans them. The modules: page.js (shared elements and
 // state), form.js (form <-> state), notes.js (derived notes), panels.js (actions and results),
-// fields.js + request.js (the request of every action, from the table of request fields).
-import { restoreState, stateToHash, hashToState, defaultState, cloneState } from './state.js';
+// fields.js + request.js (the request of every action, from the table of request fields); the
+// form's keys and focus (formkeys.js), Defaults and Copy link (inputs.js) and the panels' Export
+// buttons (downloads.js) are wired by their own modules.
+import { restoreState, stateToHash, hashToState } from './state.js';
 import { api, ApiProblem, showBanner } from './api.js';
-import { samplesToCsv, download, SERIES_COLUMNS, compareToCsv, bandsToCsv } from './export.js';
 import { $, form, banner, app } from './page.js';
 import { writeForm, populatePresets, applyPreset, persist, onEdit } from './form.js';
 import {
@@ -16,38 +17,14 @@ import { keepVariant, clearVariant } from './variant.js';
 import { buildBrief, printBrief } from './brief.js';
 import { PANELS, plots, groups, run, post, activate, showTabs, afterPlanRender } from './panels.js';
 import { wireMissions } from './missions.js';
+import { wireFormKeys } from './formkeys.js';
+import { wireInputActions } from './inputs.js';
+import { wireDownloads } from './downloads.js';
 
 // ---- wiring -----------------------------------------------------------------------------------
 
 form.addEventListener('input', onEdit);
-// A focused input is never left under the sticky action bar (scroll-padding is not honoured by every
-// focus scroll): the form, or the page on a phone, scrolls it clear.
-// A click's focus is left alone: what was clicked is in view, and scrolling under the pointer between
-// the press and the release would lose the click (a checkbox would not toggle).
-let pressed = false;
-form.addEventListener('pointerdown', () => {
-  pressed = true;
-  setTimeout(() => { pressed = false; }, 0);
-}, true);
-form.addEventListener('focusin', (e) => {
-  if (pressed) return;
-  const bar = $('actions');
-  if (e.target === bar || bar.contains(e.target) || getComputedStyle(bar).position !== 'sticky') return;
-  const r = e.target.getBoundingClientRect(), b = bar.getBoundingClientRect();
-  if (r.bottom <= b.top || r.top >= b.bottom) return;
-  const scroller = form.scrollHeight > form.clientHeight + 1 ? form : document.scrollingElement;
-  scroller.scrollBy(0, r.bottom - b.top + 12);
-});
-// Enter in a field submits the form: it plans, or runs the action of the group the field is in
-// (data-enter: the simulation groups simulate, the Monte-Carlo group runs it).
-// (An implicit submission's submitter is the Plan button, so the group is read on the key.)
-form.addEventListener('keydown', (e) => {
-  if (e.key !== 'Enter' || e.isComposing || !(e.target instanceof HTMLInputElement) || e.target.type === 'checkbox') return;
-  const action = e.target.closest('[data-enter]')?.dataset.enter;
-  if (!action || !PANELS[action]) return;
-  e.preventDefault();
-  run(action);
-});
+wireFormKeys();
 form.addEventListener('submit', (e) => {
   e.preventDefault();
   run('plan');
@@ -93,15 +70,6 @@ $('edit-bar').addEventListener('click', (e) => {
 // On input, before the form's own listener reads the new unit into the state: the values are in the old one.
 for (const id of ['depthUnit', 'timeUnit']) $(id).addEventListener('input', changeUnits);
 $('missionStart').addEventListener('change', checkMissionStart);
-// Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo the legs, except in a text field (its own undo).
-document.addEventListener('keydown', (e) => {
-  if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
-  const t = e.target;
-  if (t instanceof HTMLInputElement && t.type === 'text') return;
-  const key = e.key.toLowerCase();
-  if (key === 'z' && !e.shiftKey) { e.preventDefault(); undo(); }
-  else if ((key === 'z' && e.shiftKey) || key === 'y') { e.preventDefault(); redo(); }
-});
 afterPlanRender.hooks.push(placeHandles);
 // Saved vehicles (garage.js).
 $('save-vehicle').addEventListener('click', saveShown);
@@ -119,69 +87,11 @@ $('keep-variant').addEventListener('click', keepVariant);
 $('clear-variant').addEventListener('click', clearVariant);
 $('print-brief').addEventListener('click', printBrief);
 window.addEventListener('beforeprint', () => buildBrief());
-// Defaults replaces every input; the inputs before it are one Undo away (the note offers it until the next edit).
-function restoreInputs(s) {
-  app.state = s;
-  if (s.vehicleMode === 'preset') applyPreset(s.preset, { thrust: false });
-  writeForm(s);
-  persist();
-  run('plan', { focus: false });
-}
-$('reset-inputs').addEventListener('click', () => {
-  const before = cloneState(app.state);
-  restoreInputs(defaultState());
-  const status = $('link-status');
-  const undo = document.createElement('button');
-  undo.type = 'button';
-  undo.className = 'small';
-  undo.id = 'undo-defaults';
-  undo.textContent = 'Undo';
-  undo.addEventListener('click', () => {
-    status.replaceChildren('Inputs restored.');
-    restoreInputs(before);
-  });
-  status.replaceChildren('Inputs reset to the defaults. ', undo);
-  undo.focus();
-});
-$('copy-link').addEventListener('click', async () => {
-  persist();
-  const status = $('link-status');
-  try {
-    await navigator.clipboard.writeText(location.href);
-    status.textContent = 'Link copied: opening it restores these inputs.';
-  } catch {
-    status.textContent = `Link: ${location.href}`;
-  }
-});
 wireMissions();
+wireInputActions();
+wireDownloads();
+for (const id of ['simulate', 'compare', 'montecarlo']) $(`${id}-reset-zoom`).addEventListener('click', () => groups[id].resetZoom());
 $('reset-zoom').addEventListener('click', () => plots.resetZoom());
-for (const id of ['simulate', 'compare', 'montecarlo']) {
-  $(`${id}-reset-zoom`).addEventListener('click', () => groups[id].resetZoom());
-  $(`${id}-export-json`).addEventListener('click', () => {
-    const res = app.results[id];
-    if (res) download(`heave-${id}.json`, res.text, 'application/json');
-  });
-}
-$('simulate-export-csv').addEventListener('click', () => {
-  const r = app.results.simulate?.response;
-  if (r?.series) download('heave-simulation.csv', samplesToCsv(r.series, SERIES_COLUMNS), 'text/csv');
-});
-$('compare-export-csv').addEventListener('click', () => {
-  const r = app.results.compare?.response;
-  if (r) download('heave-compare.csv', compareToCsv(r), 'text/csv');
-});
-$('montecarlo-export-csv').addEventListener('click', () => {
-  const r = app.results.montecarlo?.response;
-  if (r?.bands) download('heave-montecarlo-bands.csv', bandsToCsv(r.bands), 'text/csv');
-});
-$('export-csv').addEventListener('click', () => {
-  const res = app.results.plan;
-  if (res?.response.samples) download(`heave-${res.result.kind}.csv`, samplesToCsv(res.response.samples), 'text/csv');
-});
-$('export-json').addEventListener('click', () => {
-  const res = app.results.plan;
-  if (res) download(`heave-${res.result.kind}.json`, res.text, 'application/json');
-});
 window.addEventListener('hashchange', () => {
   const s = hashToState(location.hash);
   if (!s || stateToHash(s) === stateToHash(app.state)) return;

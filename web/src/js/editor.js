@@ -45,7 +45,9 @@ function updateUndo() {
 // records once, when it ends) and re-plans.
 // `cell` {index, field}: only that input changed (a drag), so the rows are not rebuilt.
 export function applyLegs(legs, { record = true, focus = null, replan = true, cell = null } = {}) {
-  const { state: s } = readForm();
+  // (One cell of a drag: the state is the form's already, every input event keeps it so; reading the
+  // whole form, 400 leg inputs, at every pointer move would be most of the move's work.)
+  const s = cell ? { ...app.state } : readForm().state;
   s.legs = cloneLegs(legs).slice(0, MAX_LEGS);
   app.state = s;
   if (cell) {
@@ -217,6 +219,8 @@ export function placeHandles(res) {
   showBar();
 }
 
+// A handle's leg time and depth (SI) are properties, not attributes: 200 attribute writes per plan
+// would each be a DOM mutation; its label is rewritten only when it changes.
 function label(b, t, z, text) {
   b.classList.toggle('selected', editor.selected === Number(b.dataset.leg));
   if (b.dataset.label !== text) {
@@ -224,8 +228,8 @@ function label(b, t, z, text) {
     b.setAttribute('aria-label', text);
     b.title = text;
   }
-  b.dataset.t = String(t);
-  b.dataset.z = String(z);
+  b.legT = t;
+  b.legZ = z;
 }
 
 function handle(kind, i) {
@@ -238,6 +242,7 @@ function handle(kind, i) {
   b.addEventListener('keydown', (e) => handleKey(e, kind, i));
   b.addEventListener('focus', () => select(i));
   b.addEventListener('click', (e) => e.stopPropagation());
+  b.addEventListener('mousemove', (e) => { if (editor.drag) e.stopPropagation(); });
   return b;
 }
 
@@ -249,8 +254,9 @@ function positionHandles(u, own) {
   // The plot area's size from uPlot's own numbers (reading the layout would force one).
   const w = u.bbox.width / uPlot.pxRatio, h = u.bbox.height / uPlot.pxRatio;
   const d = editor.drag;
+  const toSI = plotToSI();
   for (const b of own.children) {
-    let x = u.valToPos(Number(b.dataset.t), 'x'), y = u.valToPos(Number(b.dataset.z) / plotToSI(), 'y');
+    let x = u.valToPos(b.legT, 'x'), y = u.valToPos(b.legZ / toSI, 'y');
     // The handle being dragged stays under the pointer while the plans catch up.
     if (d && d.at && Number(b.dataset.leg) === d.leg && b.dataset.kind === d.kind) {
       if (d.kind === 'depth') y = d.at;
@@ -258,9 +264,11 @@ function positionHandles(u, own) {
     }
     // (Before the plot's first draw its scales are not set yet: the draw hook places them then.)
     if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
-    b.hidden = x < -1 || x > w + 1 || y < -1 || y > h + 1;
-    b.style.left = `${x}px`;
-    b.style.top = `${y}px`;
+    // Written only when moved: most handles stay put while one leg is dragged.
+    const off = x < -1 || x > w + 1 || y < -1 || y > h + 1;
+    if (b.hidden !== off) b.hidden = off;
+    if (b.atX !== x) { b.atX = x; b.style.left = `${x}px`; }
+    if (b.atY !== y) { b.atY = y; b.style.top = `${y}px`; }
   }
 }
 
@@ -344,6 +352,9 @@ function startDrag(e, kind, i) {
   e.preventDefault();
   e.stopPropagation();
   e.currentTarget.focus({ preventScroll: true });
+  // The handle holds the pointer for the whole drag, and its moves stop there (handle()): the plots'
+  // cursor and live legends (uPlot listens on the plot) are not redrawn under every step.
+  e.currentTarget.setPointerCapture?.(e.pointerId);
   select(i);
   editor.drag = { leg: i, kind, pointerId: e.pointerId, moved: false };
   app.deferTables = true;
@@ -377,7 +388,7 @@ function dragTo(ev) {
   if (!u) return;
   const box = u.over.getBoundingClientRect();
   const { leg: i, kind } = editor.drag;
-  const legs = legsNow();
+  const legs = app.state.legs;
   const units = unitsOf(app.state);
   const h = layer?.querySelector(`.handle[data-leg="${i}"][data-kind="${kind}"]`);
   if (kind === 'depth') {
@@ -385,7 +396,7 @@ function dragTo(ev) {
     const z = roundTo(u.posToVal(y, 'y') * plotToSI(), units);
     const text = depthText(z, units.depth);
     if (text === legs[i].depth) return;
-    if (h) h.style.top = `${y}px`;
+    if (h) { h.atY = y; h.style.top = `${y}px`; }
     editor.drag.at = y;
     editor.drag.moved = true;
     applyLegs(setLeg(legs, i, { depth: text }), { record: false, cell: { index: i, field: 'depth' } });
@@ -398,7 +409,7 @@ function dragTo(ev) {
     const dwell = Math.max(0, Math.round((t - leg.arrival) * 10) / 10);
     const text = timeText(dwell, units.time);
     if (text === legs[i].dwell) return;
-    if (h) h.style.left = `${x}px`;
+    if (h) { h.atX = x; h.style.left = `${x}px`; }
     editor.drag.at = x;
     editor.drag.moved = true;
     applyLegs(setLeg(legs, i, { dwell: text }), { record: false, cell: { index: i, field: 'dwell' } });

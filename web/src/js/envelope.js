@@ -3,6 +3,7 @@
 // them shaded, and a one-line report of the extremes and the breach for the result cards.
 import { fmt } from './format.js';
 import { DEFAULT_UNITS, shownAs } from './units.js';
+import { setText, setHidden } from './page.js';
 
 export const ENVELOPE_COLORS = { bound: '#b91c1c', outside: 'rgba(185, 28, 28, 0.08)' };
 
@@ -74,7 +75,7 @@ export function renderEnvelopeNote(container, env, u = DEFAULT_UNITS) {
     container.after(note);
   }
   const text = envelopeText(env, u);
-  note.hidden = !text;
-  note.textContent = text ? `Envelope: ${text}` : '';
+  setHidden(note, !text);
+  setText(note, text ? `Envelope: ${text}` : '');
   note.classList.toggle('breach', Boolean(env && (env.breached === true || env.breached_runs > 0)));
 }

@@ -27,3 +27,12 @@ export function done(outcome) {
   document.documentElement.dataset.outcome = outcome;
   document.documentElement.dataset.runs = String(app.runs);
 }
+
+// Writes an element's text, or its hidden flag, only when it changes: an equal write still replaces
+// the text node (a relayout), and the re-plans of an edit rewrite the same notes many times a second.
+export function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
+}
+export function setHidden(el, hidden) {
+  if (el.hidden !== hidden) el.hidden = hidden;
+}

@@ -13,7 +13,7 @@ import {
   renderSimulationSummary, renderGuarantee, renderSimulationMetrics, renderCompareSummary, renderCompareTable,
   renderMonteCarloSummary, renderMonteCarloTable, renderWorst,
 } from './simresults.js';
-import { $, form, banner, app, done } from './page.js';
+import { $, form, banner, app, done, setText, setHidden } from './page.js';
 import { readForm, persist, writeForm } from './form.js';
 import { renderAdvice, applyChanges } from './advice.js';
 import { inDisplayUnits } from './plotunits.js';
@@ -137,7 +137,7 @@ function renderMonteCarloPanel(res) {
 function renderPlanPanel(res) {
   const r = normalize(res.endpoint, res.response);
   res.result = r;
-  $('plan-endpoint').textContent = `POST ${res.endpoint}`;
+  setText($('plan-endpoint'), `POST ${res.endpoint}`);
   const u = unitsOf(res.state);
   renderSummary($('summary'), r, u);
   renderEnvelopeNote($('summary'), res.response.envelope, u);
@@ -145,8 +145,8 @@ function renderPlanPanel(res) {
   const depth = shownAs('depth', u);
   const above = r.legs.filter((l) => l.target < 0).map((l) => `leg ${l.index + 1} (${depth.withUnit(l.target)})`);
   if (r.start.depth_m < 0) above.unshift(`the start (${depth.withUnit(r.start.depth_m)})`);
-  $('plan-warnings').hidden = above.length === 0;
-  $('plan-warnings').textContent = above.length ? `Above the surface (depth < 0): ${above.join(', ')}.` : '';
+  setHidden($('plan-warnings'), above.length === 0);
+  setText($('plan-warnings'), above.length ? `Above the surface (depth < 0): ${above.join(', ')}.` : '');
   // Built in SI, shown in the display units (plotunits.js).
   const specs = inDisplayUnits(withEnvelope(withVariant(trajectoryCharts(r, { actuator: actuatorLimits(res.state) })), res.response.envelope), unitsOf(res.state));
   showVariantNote(res);
@@ -193,15 +193,15 @@ export function showTabs() {
   for (const [id, panel] of Object.entries(PANELS)) {
     const tab = $(`tab-${id}`);
     const on = id === app.active;
-    tab.setAttribute('aria-selected', String(on));
-    tab.tabIndex = on ? 0 : -1;
+    if (tab.getAttribute('aria-selected') !== String(on)) tab.setAttribute('aria-selected', String(on));
+    if (tab.tabIndex !== (on ? 0 : -1)) tab.tabIndex = on ? 0 : -1;
     tab.classList.toggle('has-result', Boolean(app.results[id]));
-    panel.section.hidden = !(on && app.results[id]);
+    setHidden(panel.section, !(on && app.results[id]));
     panel.section.classList.toggle('failed', Boolean(app.failed[id] && app.results[id]));
   }
   const empty = $('empty');
   // A failed run keeps the last good result (dimmed, marked stale) under the list of what failed.
-  empty.hidden = Boolean(app.results[app.active]) && !app.failed[app.active];
+  setHidden(empty, Boolean(app.results[app.active]) && !app.failed[app.active]);
   if (!empty.hidden && app.emptyFor !== app.active) {
     empty.replaceChildren(PANELS[app.active].prompt ?? 'Planning…');
   }
@@ -260,7 +260,9 @@ export async function post(id, req, extra, focus) {
     return;
   }
   const seq = ++app.seq;
-  setBusy(true, id, req.endpoint);
+  // (A re-plan of an edit is drawn in place within a frame or two: no busy note, whose coming and
+  // going would move, and repaint, the whole results column on every step of a drag.)
+  if (!app.editing) setBusy(true, id, req.endpoint);
   try {
     const t0 = performance.now();
     const { data, text } = await api.post(req.endpoint, req.body);
@@ -289,7 +291,7 @@ export async function post(id, req, extra, focus) {
     fail(id, e.problem, req.toInput, focus);
     done('problem');
   } finally {
-    if (seq === app.seq) setBusy(false);
+    if (seq === app.seq && !app.editing) setBusy(false);
   }
 }
 
@@ -297,9 +299,12 @@ export async function post(id, req, extra, focus) {
 function showUnsent(id, unsent) {
   const note = $(`${id}-unsent`);
   if (!note) return;
-  note.hidden = unsent.length === 0;
+  setHidden(note, unsent.length === 0);
+  if (unsent.length === 0) {
+    setText(note, '');
+    return;
+  }
   note.replaceChildren();
-  if (unsent.length === 0) return;
   const labelOf = (u) => (form.elements[u.key]?.labels?.[0]?.textContent ?? u.key).replace(/\s+/g, ' ').trim();
   note.append('Not applied: ', unsent.map((u) => `${labelOf(u)} = ${u.text} (${u.reason})`).join('; '), '.');
 }
@@ -338,7 +343,7 @@ export function updateStale() {
     const res = app.results[id];
     const failed = Boolean(res && app.failed[id]);
     panel.stale.dataset.text ??= panel.stale.textContent;
-    panel.stale.textContent = failed ? 'Not updated: the last request failed (its errors are marked at the inputs); this is the result of earlier inputs' : panel.stale.dataset.text;
-    panel.stale.hidden = !res || (!failed && (res.replay !== undefined || res.hash === hash));
+    setText(panel.stale, failed ? 'Not updated: the last request failed (its errors are marked at the inputs); this is the result of earlier inputs' : panel.stale.dataset.text);
+    setHidden(panel.stale, !res || (!failed && (res.replay !== undefined || res.hash === hash)));
   }
 }

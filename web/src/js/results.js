@@ -50,6 +50,17 @@ export function el(tag, attrs = {}, ...children) {
   return e;
 }
 
+// Puts `nodes` in `container` in place of its children, keeping each child equal to its new node
+// (isEqualNode): a re-plan that changes one figure re-lays out one card, not the row.
+export function patchChildren(container, nodes) {
+  const old = [...container.children];
+  if (old.length !== nodes.length || container.childNodes.length !== old.length) {
+    container.replaceChildren(...nodes);
+    return;
+  }
+  nodes.forEach((n, i) => { if (!old[i].isEqualNode(n)) old[i].replaceWith(n); });
+}
+
 // A card: label, value (full value in data-value and title), optional sub line.
 export function card(key, label, text, value, sub) {
   return el('div', { class: 'card', 'data-card': key },
@@ -80,7 +91,7 @@ export function renderSummary(container, r, u = DEFAULT_UNITS) {
     r.speedLimit !== null ? `limit ${speed.withUnit(r.speedLimit)}` : 'no speed limit'));
   cards.push(card('impulse', 'Energy ∫|u| dt', withUnit(r.energy.impulse, 'N·s'), r.energy.impulse, 'thrust impulse'));
   cards.push(card('squared', 'Energy ∫u² dt', withUnit(r.energy.squared, 'N²·s'), r.energy.squared, 'thrust squared'));
-  container.replaceChildren(...cards);
+  patchChildren(container, cards);
 }
 
 // Per-leg table of a schedule; `onZoom(leg)` zooms the plots to a leg; `extra`: more columns
