@@ -9,6 +9,7 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
+import { dragUrl, dragLeg51, calibrate } from '../test/drag.mjs';
 
 const args = process.argv.slice(2);
 const at = args.indexOf('--rounds');
@@ -19,8 +20,6 @@ if (args.length === 0 || !(rounds >= 1)) {
 }
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-const LEGS = Array.from({ length: 100 }, (_, i) => `${5 + (i % 2) * 20 + (i % 7)}:${i % 3}`).join(',');
-
 async function drag(url) {
   const dir = mkdtempSync(join(tmpdir(), 'heave-bench-'));
   const ctx = await chromium.launchPersistentContext(dir, {
@@ -28,40 +27,13 @@ async function drag(url) {
   });
   try {
     const page = ctx.pages()[0] ?? await ctx.newPage();
-    await page.goto(`${url}#veh=preset&preset=remus-like&thr=actuator&amin=-40&amax=40&margin=10&z0=0&v0=0&vmax=&by=&legs=${LEGS}`);
+    await page.goto(dragUrl(url));
     await page.waitForFunction(() => Number(document.documentElement.dataset.runs ?? 0) > 0);
     await page.waitForTimeout(500);
-    await page.evaluate(() => {
-      window.longTasks = [];
-      new PerformanceObserver((list) => window.longTasks.push(...list.getEntries().map((e) => Math.round(e.duration)))).observe({ type: 'longtask' });
-      window.heave.editor.latencies.length = 0;
-    });
-    const p = await page.evaluate(() => {
-      const r = document.querySelectorAll('#plots .edit-layer .handle-depth')[50].getBoundingClientRect();
-      return { x: r.x + r.width / 2, y: r.y + r.height / 2 };
-    });
-    await page.mouse.move(p.x, p.y);
-    await page.mouse.down();
-    for (let k = 1; k <= 30; k += 1) {
-      await page.mouse.move(p.x, p.y + (k % 10) * 4);
-      await page.waitForTimeout(25);
-    }
-    await page.mouse.up();
-    await page.waitForFunction(() => !window.heave.editor.planning);
-    await page.waitForTimeout(300);
-    const { longTasks, latencies } = await page.evaluate(() => ({ longTasks: window.longTasks, latencies: window.heave.editor.latencies }));
-    const calibration = await page.evaluate(() => {
-      const times = [];
-      for (let k = 0; k < 3; k += 1) {
-        const a = Float64Array.from({ length: 200000 }, (_, i) => Math.sin(i * 12.9898) * 43758.5453 % 1);
-        const t0 = performance.now();
-        a.sort();
-        times.push(performance.now() - t0);
-      }
-      return Math.min(...times);
-    });
+    const { longTasks, latencies } = await dragLeg51(page);
+    const calibration = await calibrate(page);
     const sorted = [...latencies].sort((a, b) => a - b);
-    return { plans: sorted.length, median: sorted[sorted.length >> 1], max: sorted.at(-1), longTasks, calibration };
+    return { plans: sorted.length, median: sorted[sorted.length >> 1], max: sorted.at(-1), longTasks: longTasks.map(Math.round), calibration };
   } finally {
     await ctx.close();
     rmSync(dir, { recursive: true, force: true });

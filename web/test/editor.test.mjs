@@ -7,6 +7,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { dragUrl, dragLeg51, calibrate } from './drag.mjs';
 import { pageErrors, plan, open, setInputs, apiPost, ARTIFACTS, BASE, runs, useBrowser, cardText, cardValue, sig4 } from './lib.mjs';
 
 let page;
@@ -314,50 +315,17 @@ test('the Plan panel follows the display units: cards, legs and feasibility tabl
   await edit(() => page.selectOption('#timeUnit', 's'));
 });
 
-// The machine's speed, recorded beside the long tasks: a fixed piece of work (sorting 200 000 doubles,
-// about 20 ms estimated on an unloaded core, 80 ms measured on the shared build machine at load 21)
-// timed in the page. Long tasks and latencies are measured and written, not asserted: they are
-// wall-clock figures of a shared machine (docs/web.md gives them with this calibration).
-async function calibrate() {
-  return page.evaluate(() => {
-    const times = [];
-    for (let k = 0; k < 3; k += 1) {
-      const a = Float64Array.from({ length: 200000 }, (_, i) => Math.sin(i * 12.9898) * 43758.5453 % 1);
-      const t0 = performance.now();
-      a.sort();
-      times.push(performance.now() - t0);
-    }
-    return Math.min(...times);
-  });
-}
-
+// Long tasks and latencies are measured and written, not asserted: they are wall-clock figures of a
+// shared machine (docs/web.md gives them with the calibration, test/drag.mjs).
 test('dragging a leg of a 100-leg schedule at the default samples: plans drawn during the drag, long tasks measured', async () => {
-  const legs = Array.from({ length: 100 }, (_, i) => `${5 + (i % 2) * 20 + (i % 7)}:${i % 3}`).join(',');
   await page.goto('about:blank');
-  await open(page, `${BASE}#veh=preset&preset=remus-like&thr=actuator&amin=-40&amax=40&margin=10&z0=0&v0=0&vmax=&by=&legs=${legs}`);
+  await open(page, dragUrl(BASE));
   await settled();
   assert.equal((await result()).legs.length, 100);
   assert.equal((await request()).samples, 400, 'the page default');
-  await page.evaluate(() => {
-    window.longTasks = [];
-    new PerformanceObserver((list) => window.longTasks.push(...list.getEntries().map((e) => e.duration))).observe({ type: 'longtask' });
-    window.heave.editor.latencies.length = 0;
-  });
-  const p = await handleAt('depth', 50);
-  await page.mouse.move(p.x, p.y);
-  await page.mouse.down();
-  for (let k = 1; k <= 30; k += 1) {
-    await page.mouse.move(p.x, p.y + (k % 10) * 4);
-    await page.waitForTimeout(25);
-  }
-  await page.mouse.up();
-  await settled();
-  await page.waitForTimeout(200);
-  const { longTasks, latencies, replans } = await page.evaluate(() => ({
-    longTasks: window.longTasks, latencies: window.heave.editor.latencies, replans: window.heave.editor.replans,
-  }));
+  const { longTasks, latencies, replans } = await dragLeg51(page);
   const sorted = [...latencies].sort((a, b) => a - b);
-  const calibration = await calibrate();
+  const calibration = await calibrate(page);
   const figures = {
     legs: 100, samples: 400, pointer_moves: 30, plans_drawn: latencies.length, calibration_ms: calibration,
     edit_to_replot_ms: { median: sorted[Math.floor(sorted.length / 2)], max: sorted[sorted.length - 1] },
