@@ -423,6 +423,7 @@ test('the mission brief prints the profile, the legs with times, feasibility, en
     assert.match(await page.textContent('#brief [data-brief="date"]'), /2026-12-18 10:00 UTC · mission start 09:30/);
     assert.match(await page.textContent('#brief [data-brief="vehicle"]'), /REMUS-like.*designed thrust -30 … 30 N/);
     assert.match(await page.textContent('#brief [data-brief="units"]'), /depths in ft, speeds in ft\/s, times in mm:ss/);
+    assert.doesNotMatch(await page.textContent('#brief'), /null|undefined|NaN/, 'no missing value printed');
     const r = await result();
     // The legs: times since the start and on the clock, in the display units, from the plan's own numbers.
     const cell = (leg, col) => page.textContent(`#brief .brief-legs tr[data-leg="${leg}"] [data-col="${col}"]`);

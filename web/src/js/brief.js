@@ -55,7 +55,8 @@ export function buildBrief(res = app.results.plan, now = new Date()) {
     ? el('img', { class: 'brief-profile', src: depth.ctx.canvas.toDataURL('image/png'), alt: `Depth profile: ${r.legs.length} legs over ${showTime(r.duration, u.time)}${app.variant ? `, with ${variantLabel(app.variant, u)}` : ''}` })
     : el('p', { class: 'note' }, 'No samples were requested: no profile to draw.');
 
-  brief.replaceChildren(
+  // (replaceChildren would write a null as the text "null": only the parts there are)
+  brief.replaceChildren(...[
     el('header', { class: 'brief-head' },
       el('h1', {}, 'heave mission brief'),
       el('p', { 'data-brief': 'date' }, `Planned ${now.toISOString().slice(0, 16).replace('T', ' ')} UTC${u.start ? ` · mission start ${u.start}` : ''}`)),
@@ -65,7 +66,7 @@ export function buildBrief(res = app.results.plan, now = new Date()) {
     el('figure', {}, profile, el('figcaption', {}, `The depth plot as drawn on the page: depth z (${DEPTH_UNITS[u.depth].label}, down is down) against time since the start (${u.time === 'mmss' ? 'm:ss' : 's'}).`)),
     el('h2', {}, 'Feasibility and energy'), figures,
     el('h2', {}, 'Legs'), legs,
-    el('p', { class: 'note', 'data-brief': 'source' }, `POST ${res.endpoint}; the full answer is the page's Export JSON.`));
+    el('p', { class: 'note', 'data-brief': 'source' }, `POST ${res.endpoint}; the full answer is the page's Export JSON.`)].filter(Boolean));
   return true;
 }
 
