@@ -35,6 +35,16 @@ constexpr std::size_t kReadChunk = 64 * 1024;
 constexpr std::chrono::milliseconds kTick{50};  // how often deadlines are checked
 constexpr std::chrono::milliseconds kFreshGrace{1000};  // when stopping, for a connection's first request
 constexpr std::chrono::milliseconds kWakeAfter{1};  // a request waiting this long gets a worker woken for it
+// Whole requests go to the workers after every kFlushEvery events of a turn, not only at its end: with
+// hundreds of connections ready, a turn of 256 reads left the workers idle until it ended (on 2
+// shared cores, 1024 keep-alive clients: 7 000 requests/s against 19 000 to 24 000 with this).
+constexpr int kFlushEvery = 16;
+// Loops when FrontConfig::loops is 0: one per core, but at least this many. Measured on 2 shared
+// cores with wrk's keep-alive clients on /healthz: a loop with more than about 300 busy connections
+// served far less than one with 250 (250: 23 000 requests/s, 400: 12 000, one loop), so 1024
+// connections on 2 loops gave 7 000 to 27 000 requests/s, on 4 loops 21 000 to 40 000
+// (docs/performance.md). An idle loop costs a sleeping thread.
+constexpr int kMinLoops = 4;
 
 void address_of(const sockaddr_storage& a, std::string& ip, int& port) {
   char text[INET6_ADDRSTRLEN] = "";
@@ -76,7 +86,7 @@ class StreamOutput final : public ResponseOutput {
   }
   const std::atomic<bool>& stopping() const override { return stopping_; }
 
-  // Front thread.
+  // The loop's thread.
   std::string take() {
     std::string out;
     {
@@ -143,7 +153,7 @@ struct Connection {
   bool registered = false;
   bool peer_closed = false;  // the client has shut down its side: answer what is whole, then close
   std::size_t lingered = 0;
-  std::size_t accounted = 0;  // in.size() + body.size(), as counted in Impl::buffered
+  std::size_t accounted = 0;  // in.size() + body.size(), as counted in Shared::buffered
   int served = 0;
   std::string remote_ip, local_ip;
   int remote_port = 0, local_port = 0;
@@ -154,7 +164,10 @@ struct Connection {
   std::optional<Clock::time_point> stalled_since;  // bytes to send, and the client took none since
 };
 
+struct Loop;
+
 struct Job {
+  Loop* loop;  // the loop that owns the connection, and takes the answer
   Connection* connection;
   int fd;  // the connection's socket: a worker sends its answer itself (see run_worker)
   FrontRequest request;
@@ -166,39 +179,34 @@ struct Completion {
   std::size_t sent = 0;  // bytes of the response the worker sent itself
 };
 
-}  // namespace
-
-struct ConnectionFront::Impl {
+// What the loops and the workers share: the configuration, the bounds that hold across all
+// connections (their count and the bytes being read) and the one queue of whole requests.
+struct Shared {
+  Shared(FrontConfig c, ConnectionFront::Process p, ConnectionFront::Render r)
+      : config(std::move(c)), process(std::move(p)), render(std::move(r)) {}
   FrontConfig config;
-  Process process;
-  Render render;
-  int epoll_fd = -1, wake_fd = -1;
-  std::thread front;
+  ConnectionFront::Process process;
+  ConnectionFront::Render render;
   std::vector<std::thread> workers;
-
-  std::unordered_map<int, std::unique_ptr<Connection>> connections;  // the front thread's only
   std::atomic<std::size_t> open{0};
-  std::size_t buffered = 0;  // bytes of requests being read, all connections (front thread)
+  std::atomic<std::size_t> buffered{0};  // bytes of requests being read, all connections of all loops
   std::atomic<bool> draining{false}, stopping{false}, started{false}, joined{false};
-  std::optional<Clock::time_point> hard_stop;  // front thread: when stopping, everything ends by then
-  std::optional<Clock::time_point> fresh_until;
-
-  std::mutex adopted_mutex;
-  std::vector<int> adopted;
 
   std::mutex jobs_mutex;
   std::condition_variable jobs_ready;
   std::deque<Job> jobs;
-  std::vector<Job> ready_jobs;  // front thread: made whole in this turn of the loop (flush_jobs)
-  std::atomic<int> busy{0};     // workers answering a request
+  std::atomic<int> busy{0};  // workers answering a request
   int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool workers_stop = false;
+};
 
-  std::mutex done_mutex;
-  std::vector<Completion> done;
-  std::vector<Connection*> outputs;  // streamed pieces written (before the completion of the same)
-
-  Impl(FrontConfig c, Process p, Render r) : config(std::move(c)), process(std::move(p)), render(std::move(r)) {
+// One event loop on a thread of its own, with the connections given to it: it alone reads them,
+// arms them, closes them and checks their deadlines (a worker holding a request only sends its
+// answer on the socket). The loops share the queue of whole requests and the workers.
+struct Loop {
+  explicit Loop(Shared& s)
+      : config(s.config), render(s.render), open(s.open), buffered(s.buffered), draining(s.draining), stopping(s.stopping),
+        jobs_mutex(s.jobs_mutex), jobs_ready(s.jobs_ready), jobs(s.jobs), busy(s.busy), cores(s.cores) {
     epoll_fd = ::epoll_create1(EPOLL_CLOEXEC);
     wake_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
     epoll_event ev{};
@@ -206,18 +214,58 @@ struct ConnectionFront::Impl {
     ev.data.fd = wake_fd;
     ::epoll_ctl(epoll_fd, EPOLL_CTL_ADD, wake_fd, &ev);
   }
-  ~Impl() {
+  ~Loop() {
     ::close(wake_fd);
     ::close(epoll_fd);
   }
+  Loop(const Loop&) = delete;
+  Loop& operator=(const Loop&) = delete;
+
+  const FrontConfig& config;
+  const ConnectionFront::Render& render;
+  std::atomic<std::size_t>& open;
+  std::atomic<std::size_t>& buffered;
+  std::atomic<bool>& draining;
+  std::atomic<bool>& stopping;
+  std::mutex& jobs_mutex;
+  std::condition_variable& jobs_ready;
+  std::deque<Job>& jobs;
+  std::atomic<int>& busy;
+  const int cores;
+
+  int epoll_fd = -1, wake_fd = -1;
+  std::thread thread;
+  std::unordered_map<int, std::unique_ptr<Connection>> connections;  // this loop's thread's only
+  std::optional<Clock::time_point> hard_stop;  // when stopping, everything ends by then
+  std::optional<Clock::time_point> fresh_until;
+
+  struct Adopted {
+    int fd;
+    bool over_limit;  // beyond max_connections when it was accepted: refused at once
+  };
+  std::mutex adopted_mutex;
+  std::vector<Adopted> adopted;
+
+  std::vector<Job> ready_jobs;  // made whole in this turn of the loop (flush_jobs)
+
+  std::mutex done_mutex;
+  std::vector<Completion> done;
+  std::vector<Connection*> outputs;  // streamed pieces written (before the completion of the same)
 
   void wake() {
     const std::uint64_t one = 1;
     [[maybe_unused]] const ssize_t n = ::write(wake_fd, &one, sizeof one);
   }
+  void give(int socket, bool over_limit) {  // any thread
+    {
+      std::lock_guard lock(adopted_mutex);
+      adopted.push_back({socket, over_limit});
+    }
+    wake();
+  }
+  void complete(Completion completion);  // a worker's thread
 
-  void run_front();
-  void run_worker();
+  void run();
   void take_adopted(Clock::time_point now);
   void take_completions(Clock::time_point now);
   void on_event(Connection& c, std::uint32_t events, Clock::time_point now);
@@ -244,6 +292,18 @@ struct ConnectionFront::Impl {
   }
 };
 
+}  // namespace
+
+struct ConnectionFront::Impl : Shared {
+  Impl(FrontConfig c, Process p, Render r) : Shared(std::move(c), std::move(p), std::move(r)) {
+    const int n = config.loops > 0 ? config.loops : std::max(cores, kMinLoops);
+    for (int i = 0; i < n; ++i) loops.push_back(std::make_unique<Loop>(*this));
+  }
+  std::vector<std::unique_ptr<Loop>> loops;
+  std::atomic<unsigned> next_loop{0};
+  void run_worker();
+};
+
 ConnectionFront::ConnectionFront(FrontConfig config, Process process, Render render)
     : impl_(std::make_unique<Impl>(std::move(config), std::move(process), std::move(render))) {}
 
@@ -253,16 +313,15 @@ void ConnectionFront::start() {
   Impl& m = *impl_;
   if (m.started.exchange(true)) return;
   for (int i = 0; i < std::max(m.config.workers, 1); ++i) m.workers.emplace_back([&m] { m.run_worker(); });
-  m.front = std::thread([&m] { m.run_front(); });
+  for (auto& loop : m.loops) loop->thread = std::thread([l = loop.get()] { l->run(); });
 }
 
+// Connections go to the loops in turn (clients' connections cost about the same). They are counted
+// here, in the order they were accepted, so the limit refuses the latest whichever loop takes it.
 void ConnectionFront::adopt(int socket) {
   Impl& m = *impl_;
-  {
-    std::lock_guard lock(m.adopted_mutex);
-    m.adopted.push_back(socket);
-  }
-  m.wake();
+  const bool over_limit = m.open.fetch_add(1) + 1 > m.config.max_connections;
+  m.loops[m.next_loop.fetch_add(1, std::memory_order_relaxed) % m.loops.size()]->give(socket, over_limit);
 }
 
 void ConnectionFront::begin_drain() { impl_->draining = true; }
@@ -272,8 +331,8 @@ void ConnectionFront::shutdown() {
   m.draining = true;
   m.stopping = true;
   if (!m.started || m.joined.exchange(true)) return;
-  m.wake();
-  m.front.join();  // returns once every connection is closed
+  for (auto& loop : m.loops) loop->wake();
+  for (auto& loop : m.loops) loop->thread.join();  // each returns once its connections are closed
   {
     std::lock_guard lock(m.jobs_mutex);
     m.workers_stop = true;
@@ -287,7 +346,7 @@ std::size_t ConnectionFront::open_connections() const { return impl_->open.load(
 // One-shot: each event disarms the connection until the front arms it again (for what it waits for
 // next). So a connection a worker holds stays registered but silent (a hang-up is reported whatever
 // the interest set, once), and handing a request to a worker costs no system call.
-void ConnectionFront::Impl::watch(Connection& c, std::uint32_t events) {
+void Loop::watch(Connection& c, std::uint32_t events) {
   epoll_event ev{};
   ev.events = events | EPOLLONESHOT;
   ev.data.fd = c.fd;
@@ -295,12 +354,12 @@ void ConnectionFront::Impl::watch(Connection& c, std::uint32_t events) {
   c.registered = true;
 }
 
-void ConnectionFront::Impl::unwatch(Connection& c) {
+void Loop::unwatch(Connection& c) {
   if (c.registered) ::epoll_ctl(epoll_fd, EPOLL_CTL_DEL, c.fd, nullptr);
   c.registered = false;
 }
 
-void ConnectionFront::Impl::close(Connection& c) {
+void Loop::close(Connection& c) {
   buffered -= c.accounted;
   unwatch(c);
   ::close(c.fd);
@@ -308,7 +367,7 @@ void ConnectionFront::Impl::close(Connection& c) {
   connections.erase(c.fd);  // c is gone
 }
 
-void ConnectionFront::Impl::reset_request(Connection& c) {
+void Loop::reset_request(Connection& c) {
   c.head.reset();
   c.chunked.reset();
   c.body_pos = 0;
@@ -357,18 +416,22 @@ void ConnectionFront::Impl::run_worker() {
         }
       }
     }
-    bool first = false;
-    {
-      std::lock_guard lock(done_mutex);
-      first = done.empty() && outputs.empty();
-      done.push_back({job.connection, std::move(response), sent});
-    }
-    if (first) wake();  // (otherwise a wake-up is on its way and the front takes them all)
+    job.loop->complete({job.connection, std::move(response), sent});
     if (!streamed) --busy;  // (then back to the queue: the next request may be there already)
   }
 }
 
-void ConnectionFront::Impl::run_front() {
+void Loop::complete(Completion completion) {
+  bool first = false;
+  {
+    std::lock_guard lock(done_mutex);
+    first = done.empty() && outputs.empty();
+    done.push_back(std::move(completion));
+  }
+  if (first) wake();  // (otherwise a wake-up is on its way and the loop takes them all)
+}
+
+void Loop::run() {
   std::vector<epoll_event> events(256);
   Clock::time_point last_check = Clock::now();
   bool requests_waiting = false;
@@ -385,6 +448,9 @@ void ConnectionFront::Impl::run_front() {
       }
       const auto it = connections.find(fd);
       if (it != connections.end()) on_event(*it->second, events[static_cast<std::size_t>(i)].events, now);
+      // Requests go to the workers every few events, not at the end of a long turn: a worker starts
+      // on the first while the loop reads the others.
+      if ((i + 1) % kFlushEvery == 0) flush_jobs(now);
     }
     take_adopted(now);
     take_completions(now);
@@ -426,13 +492,13 @@ void ConnectionFront::Impl::run_front() {
   }
 }
 
-void ConnectionFront::Impl::take_adopted(Clock::time_point now) {
-  std::vector<int> fresh;
+void Loop::take_adopted(Clock::time_point now) {
+  std::vector<Adopted> fresh;
   {
     std::lock_guard lock(adopted_mutex);
     fresh.swap(adopted);
   }
-  for (const int fd : fresh) {
+  for (const auto& [fd, over_limit] : fresh) {
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
     int yes = 1;
     ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
@@ -446,8 +512,7 @@ void ConnectionFront::Impl::take_adopted(Clock::time_point now) {
     c->deadline = now + config.keep_alive_timeout;
     Connection& ref = *c;
     connections.emplace(fd, std::move(c));
-    open.fetch_add(1);
-    if (connections.size() > config.max_connections) {
+    if (over_limit) {
       refuse(ref, {503, "the server has " + std::to_string(config.max_connections) + " connections open, its limit", "", "",
                    ref.remote_ip, 1, {}},  // (nothing of a head read yet)
              now);
@@ -458,7 +523,7 @@ void ConnectionFront::Impl::take_adopted(Clock::time_point now) {
 }
 
 // A worker thread: a stream's first piece since the front last took them.
-void ConnectionFront::Impl::notify_output(Connection& c) {
+void Loop::notify_output(Connection& c) {
   bool first = false;
   {
     std::lock_guard lock(done_mutex);
@@ -468,7 +533,7 @@ void ConnectionFront::Impl::notify_output(Connection& c) {
   if (first) wake();
 }
 
-void ConnectionFront::Impl::take_completions(Clock::time_point now) {
+void Loop::take_completions(Clock::time_point now) {
   std::vector<Completion> finished;
   std::vector<Connection*> written;
   {
@@ -513,7 +578,7 @@ void ConnectionFront::Impl::take_completions(Clock::time_point now) {
   }
 }
 
-void ConnectionFront::Impl::on_event(Connection& c, std::uint32_t events, Clock::time_point now) {
+void Loop::on_event(Connection& c, std::uint32_t events, Clock::time_point now) {
   if (c.phase == Phase::Queued && c.streaming) {
     if (events & (EPOLLERR | EPOLLHUP)) return lose_stream(c);
     if (events & EPOLLOUT) pump(c, now);
@@ -529,7 +594,7 @@ void ConnectionFront::Impl::on_event(Connection& c, std::uint32_t events, Clock:
   }
 }
 
-void ConnectionFront::Impl::read_from(Connection& c, Clock::time_point now) {
+void Loop::read_from(Connection& c, Clock::time_point now) {
   char buffer[kReadChunk];
   for (;;) {
     // A request in the making takes no more than its limits: a head up to one byte past its limit
@@ -586,11 +651,11 @@ void ConnectionFront::Impl::read_from(Connection& c, Clock::time_point now) {
 
 // Parses what has arrived; a whole request goes to the workers. A connection whose client has shut
 // down its side and whose request is not whole is closed.
-void ConnectionFront::Impl::advance(Connection& c, Clock::time_point now) {
+void Loop::advance(Connection& c, Clock::time_point now) {
   if (!try_complete(c, now) && c.peer_closed) close(c);
 }
 
-bool ConnectionFront::Impl::try_complete(Connection& c, Clock::time_point now) {
+bool Loop::try_complete(Connection& c, Clock::time_point now) {
   if (c.in.empty()) return false;
   if (!c.head) {
     HeadParse p = parse_request_head(c.in, config.head);
@@ -664,7 +729,7 @@ bool ConnectionFront::Impl::try_complete(Connection& c, Clock::time_point now) {
   return true;
 }
 
-void ConnectionFront::Impl::dispatch(Connection& c, FrontRequest request, Clock::time_point now) {
+void Loop::dispatch(Connection& c, FrontRequest request, Clock::time_point now) {
   request.close = request.close || draining || c.served + 1 >= config.keep_alive_max_requests;
   if (!c.output) {
     c.output = std::make_unique<StreamOutput>(c, config.max_stream_buffered_bytes, stopping, busy,
@@ -677,14 +742,14 @@ void ConnectionFront::Impl::dispatch(Connection& c, FrontRequest request, Clock:
   c.stalled_since.reset();
   request.output = c.output.get();
   c.phase = Phase::Queued;  // (disarmed: it is not armed again before the answer, see watch)
-  ready_jobs.push_back({&c, c.fd, std::move(request), now});
+  ready_jobs.push_back({this, &c, c.fd, std::move(request), now});
 }
 
 // The requests made whole in one turn of the loop go to the workers together: one lock of the
 // queue, and no worker woken while the front still holds it.
 // Front thread, every turn of the loop: one more worker for the oldest request if it has waited
 // kWakeAfter (the loop turns at least every kWakeAfter while requests wait).
-bool ConnectionFront::Impl::wake_for_waiting(Clock::time_point now) {
+bool Loop::wake_for_waiting(Clock::time_point now) {
   bool waiting = false, late = false;
   {
     std::lock_guard lock(jobs_mutex);
@@ -695,7 +760,7 @@ bool ConnectionFront::Impl::wake_for_waiting(Clock::time_point now) {
   return waiting;
 }
 
-void ConnectionFront::Impl::flush_jobs(Clock::time_point now) {
+void Loop::flush_jobs(Clock::time_point now) {
   if (ready_jobs.empty()) return;
   std::size_t added = 0;
   std::vector<Job> full;
@@ -717,7 +782,8 @@ void ConnectionFront::Impl::flush_jobs(Clock::time_point now) {
   // A request that waits over kWakeAfter all the same gets a worker (wake_for_waiting), so a long
   // computation holding the cores does not hold up a short request.
   const int idle_cores = std::max(cores - busy.load(), 0);
-  for (std::size_t i = 0; i < std::min({added, workers.size(), static_cast<std::size_t>(idle_cores)}); ++i) jobs_ready.notify_one();
+  const auto workers = static_cast<std::size_t>(std::max(config.workers, 1));
+  for (std::size_t i = 0; i < std::min({added, workers, static_cast<std::size_t>(idle_cores)}); ++i) jobs_ready.notify_one();
   for (Job& job : full) {
     refuse(*job.connection, {503, "every worker is busy and " + std::to_string(config.max_queued_requests) + " requests wait; retry later",
                              "", "", job.connection->remote_ip, 1, job.request.bytes},
@@ -725,7 +791,7 @@ void ConnectionFront::Impl::flush_jobs(Clock::time_point now) {
   }
 }
 
-void ConnectionFront::Impl::refuse(Connection& c, FrontRefusal r, Clock::time_point now) {
+void Loop::refuse(Connection& c, FrontRefusal r, Clock::time_point now) {
   c.out = render(r);
   c.out_pos = 0;
   c.close_after = true;
@@ -736,7 +802,7 @@ void ConnectionFront::Impl::refuse(Connection& c, FrontRefusal r, Clock::time_po
   write_to(c, now);
 }
 
-void ConnectionFront::Impl::write_to(Connection& c, Clock::time_point now) {
+void Loop::write_to(Connection& c, Clock::time_point now) {
   while (c.out_pos < c.out.size()) {
     const ssize_t n = ::send(c.fd, c.out.data() + c.out_pos, c.out.size() - c.out_pos, MSG_NOSIGNAL | MSG_DONTWAIT);
     if (n > 0) {
@@ -775,7 +841,7 @@ void ConnectionFront::Impl::write_to(Connection& c, Clock::time_point now) {
   // (otherwise epoll reports the next request: reading now would mostly find nothing)
 }
 
-void ConnectionFront::Impl::pump(Connection& c, Clock::time_point now) {
+void Loop::pump(Connection& c, Clock::time_point now) {
   for (;;) {
     if (c.out_pos == c.out.size()) {
       std::string more = c.output->take();
@@ -807,7 +873,7 @@ void ConnectionFront::Impl::pump(Connection& c, Clock::time_point now) {
 
 // The client of a stream is gone or stopped reading: the worker's writes fail from now on, and the
 // connection is closed once the worker has returned (it still refers to it).
-void ConnectionFront::Impl::lose_stream(Connection& c) {
+void Loop::lose_stream(Connection& c) {
   c.stream_lost = true;
   c.output->lose();
   unwatch(c);
@@ -817,14 +883,20 @@ void ConnectionFront::Impl::lose_stream(Connection& c) {
   c.stalled_since.reset();
 }
 
-void ConnectionFront::Impl::check_deadlines(Clock::time_point now) {
+void Loop::check_deadlines(Clock::time_point now) {
   // Whole requests that waited too long for a worker are refused (503), oldest first.
+  // (The queue is in the order requests were made whole: the late ones are at its head; each loop
+  // takes out its own, whose connections only it may touch.)
   std::vector<Job> late;
   {
     std::lock_guard lock(jobs_mutex);
-    while (!jobs.empty() && now - jobs.front().queued > config.queue_timeout) {
-      late.push_back(std::move(jobs.front()));
-      jobs.pop_front();
+    for (auto it = jobs.begin(); it != jobs.end() && now - it->queued > config.queue_timeout;) {
+      if (it->loop != this) {
+        ++it;
+        continue;
+      }
+      late.push_back(std::move(*it));
+      it = jobs.erase(it);
     }
   }
   for (Job& job : late) {

@@ -5,8 +5,13 @@
 // thread reads requests with epoll, each within a deadline, checks their heads and framing
 // (request_head.hpp), and hands only whole requests (head and body, in a canonical form) to the
 // worker pool; workers run httplib's request processing on those bytes in memory and never touch a
-// socket; the front writes the answers. So a slow, idle or hostile client holds a few kilobytes and
-// no thread, and pipelined requests are answered in order, one at a time.
+// socket but to send their answer; the front does the rest. So a slow, idle or hostile client holds a
+// few kilobytes and no thread, and pipelined requests are answered in order, one at a time.
+//
+// The front is one epoll loop per core, at least 4 (FrontConfig::loops), each on a thread of its own with the
+// connections it was given in turn: a loop alone reads, arms, closes and times out its connections,
+// so the loops share no connection state, only the bounds over all of them (connections, bytes being
+// read) and the queue of whole requests to the one worker pool.
 //
 // A worker may also send its response while it produces it (a stream of server-sent events): it
 // writes pieces to the request's ResponseOutput, the front sends each as it comes, and the worker
@@ -25,6 +30,7 @@ namespace heave::server {
 
 struct FrontConfig {
   int workers = 64;
+  int loops = 0;  // event loops (threads reading and writing connections); 0: one per core, at least 4
   // A whole request, head and body, from its first byte: 408 and the connection closed beyond.
   std::chrono::milliseconds request_timeout{10000};
   std::chrono::milliseconds keep_alive_timeout{5000};  // an idle connection between requests
@@ -93,14 +99,14 @@ class ConnectionFront {
   // On a worker thread. Its response is what it wrote to request.output (if anything), then the
   // bytes it returns.
   using Process = std::function<FrontResponse(FrontRequest&)>;
-  // The whole response to a refusal; on the front thread, or on a worker when its Process threw.
+  // The whole response to a refusal; on a loop's thread, or on a worker when its Process threw.
   using Render = std::function<std::string(const FrontRefusal&)>;
   ConnectionFront(FrontConfig config, Process process, Render render);
   ~ConnectionFront();  // shutdown()
   ConnectionFront(const ConnectionFront&) = delete;
   ConnectionFront& operator=(const ConnectionFront&) = delete;
 
-  void start();           // the front thread and the workers
+  void start();           // the loops' threads and the workers
   void adopt(int socket);  // any thread: a connection just accepted; the front closes it
   // From now on every response says Connection: close and ends its connection.
   void begin_drain();

@@ -7,6 +7,9 @@
 #include <chrono>
 #include <stdexcept>
 #include <memory>
+#include <mutex>
+#include <set>
+#include <thread>
 #include <regex>
 #include <string>
 #include <vector>
@@ -219,6 +222,44 @@ TEST(FrontAlone, AProcessThatThrowsIsAnsweredWithTheRenderedRefusal) {
   EXPECT_TRUE(got.starts_with("HTTP/1.1 500 X\r\n")) << got;
   EXPECT_TRUE(got.ends_with("\r\n\r\n500 GET /x https://planner.example")) << got;
   front.shutdown();
+}
+
+// Connections go to the loops in turn: the refusals of six connections are rendered on three loop
+// threads (the front's own answers are made on the loop that owns the connection).
+TEST(FrontAlone, ConnectionsAreSpreadOverTheLoops) {
+  FrontConfig config;
+  config.workers = 1;
+  config.loops = 3;
+  std::mutex mutex;
+  std::set<std::thread::id> threads;
+  ConnectionFront front(
+      config, [](FrontRequest&) { return FrontResponse{}; },
+      [&](const FrontRefusal& r) {
+        std::lock_guard lock(mutex);
+        threads.insert(std::this_thread::get_id());
+        return "HTTP/1.1 " + std::to_string(r.status) + " X\r\nContent-Length: 0\r\nConnection: close\r\n\r\n";
+      });
+  front.start();
+  std::vector<int> clients;
+  for (int i = 0; i < 6; ++i) {
+    int pair[2];
+    ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair), 0);
+    front.adopt(pair[0]);
+    clients.push_back(pair[1]);
+  }
+  EXPECT_EQ(front.open_connections(), 6u);
+  for (const int fd : clients) {
+    const std::string bad = "GET / HTTP/1.1\r\nX-A : 1\r\n\r\n";  // whitespace before the colon: 400
+    ASSERT_EQ(::write(fd, bad.data(), bad.size()), static_cast<ssize_t>(bad.size()));
+    std::string got;
+    char buffer[256];
+    for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) > 0;) got.append(buffer, static_cast<std::size_t>(n));
+    EXPECT_TRUE(got.starts_with("HTTP/1.1 400 X\r\n")) << got;
+    ::close(fd);
+  }
+  front.shutdown();
+  EXPECT_EQ(threads.size(), 3u);
+  EXPECT_EQ(front.open_connections(), 0u);
 }
 
 }  // namespace
