@@ -95,6 +95,20 @@ export async function setInputs(page, { vehicle, thrust, fields = {}, legs }) {
   for (const [id, v] of Object.entries(fields)) await page.fill(`#${id}`, String(v));
 }
 
+// Sets simulation inputs by id: opens the collapsed group first; selects by value, checkboxes by bool.
+export async function setSimInputs(page, fields) {
+  for (const [id, v] of Object.entries(fields)) {
+    const kind = await page.evaluate((i) => {
+      const e = document.getElementById(i);
+      for (let d = e.closest('details'); d; d = d.parentElement?.closest('details')) d.open = true;
+      return e.tagName === 'SELECT' ? 'select' : e.type;
+    }, id);
+    if (kind === 'select') await page.selectOption(`#${id}`, String(v));
+    else if (kind === 'checkbox') await page.setChecked(`#${id}`, Boolean(v));
+    else await page.fill(`#${id}`, String(v));
+  }
+}
+
 export const cardValue = async (page, key, root = '') => JSON.parse(await page.getAttribute(`${root} [data-card="${key}"] .card-value`.trim(), 'data-value'));
 export const cardText = (page, key, root = '') => page.textContent(`${root} [data-card="${key}"] .card-value`.trim());
 export const sig4 = (x) => String(Number(x.toPrecision(4)));

@@ -6,24 +6,11 @@ import assert from 'node:assert/strict';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  BASE, ARTIFACTS, LAPTOP, pageErrors, launch, firstPage, apiPost, plan, open, setInputs, cardValue, cardText, useBrowser,
+  BASE, ARTIFACTS, LAPTOP, pageErrors, launch, firstPage, apiPost, plan, open, setInputs, cardValue, cardText, useBrowser, setSimInputs,
 } from './lib.mjs';
 
 const MM = 1000;
 
-// Sets simulation inputs by id: opens the collapsed group first; selects by value, checkboxes by bool.
-async function setSim(page, fields) {
-  for (const [id, v] of Object.entries(fields)) {
-    const kind = await page.evaluate((i) => {
-      const e = document.getElementById(i);
-      for (let d = e.closest('details'); d; d = d.parentElement?.closest('details')) d.open = true;
-      return e.tagName === 'SELECT' ? 'select' : e.type;
-    }, id);
-    if (kind === 'select') await page.selectOption(`#${id}`, String(v));
-    else if (kind === 'checkbox') await page.setChecked(`#${id}`, Boolean(v));
-    else await page.fill(`#${id}`, String(v));
-  }
-}
 
 // Clicks an action button and waits for its answer; returns the outcome ('ok' | 'problem').
 const act = (page, id) => plan(page, () => page.click(`#${id}`));
@@ -44,7 +31,7 @@ async function enterSimDive(page, margin) {
   await page.click('label[for="vm-preset"]');
   await page.selectOption('#preset', 'remus-like'); // also sets its suggested actuator limits
   await setInputs(page, { thrust: 'actuator', legs: [[2, 0]], fields: { actMin: -40, actMax: 40, margin, z0: 0, v0: 0, maxSpeed: '', arriveBy: '' } });
-  await setSim(page, SIM_FIELDS);
+  await setSimInputs(page, SIM_FIELDS);
 }
 
 let nominal; // the REMUS-like preset's coefficients, from GET /api/v1/vehicles
@@ -209,7 +196,7 @@ test('Compare: the three durations and each run\'s tracking metrics equal the AP
 let mcResult = null; // the Monte-Carlo response the page shows, for the replay test
 test('Monte-Carlo: the bands plot drawn, P95 of the max error and the counts equal the API\'s', async () => {
   await enterSimDive(page, 20);
-  await setSim(page, { estKind: 'observer', simRate: 200, senNoise: 0.001, mcRuns: 40, mcSeed: 7, mcSampling: 'uniform', mcSpreadA: 30, mcSpreadB: 30, mcSpreadN: '', mcBand: 150, mcWorst: 'max_error_m', mcVaryDist: true, mcVaryNoise: true });
+  await setSimInputs(page, { estKind: 'observer', simRate: 200, senNoise: 0.001, mcRuns: 40, mcSeed: 7, mcSampling: 'uniform', mcSpreadA: 30, mcSpreadB: 30, mcSpreadN: '', mcBand: 150, mcWorst: 'max_error_m', mcVaryDist: true, mcVaryNoise: true });
   assert.equal(await act(page, 'montecarlo'), 'ok');
   const sent = await page.evaluate(() => window.heave.app.results.montecarlo.request);
   const body = simBody(20);
@@ -316,7 +303,7 @@ test('invalid simulation values: the API\'s message next to the field it names, 
     await page.reload();
     await page.waitForFunction(() => Number(document.documentElement.dataset.runs ?? 0) > 0);
     await enterSimDive(page, 20);
-    await setSim(page, { mcRuns: 40, mcBand: 100 });
+    await setSimInputs(page, { mcRuns: 40, mcBand: 100 });
     // Collapse every group: the error must open the one that holds the field.
     await page.evaluate(() => document.querySelectorAll('#mission details').forEach((d) => { d.open = false; }));
     await page.evaluate(([id, v]) => { const e = document.getElementById(id); e.value = String(v); e.dispatchEvent(new Event('input', { bubbles: true })); }, [c.input, Object.values(c.set)[0]]);
@@ -343,7 +330,7 @@ test('invalid simulation values: the API\'s message next to the field it names, 
       `${c.name}: no result shown as current`);
   }
   // Fixed, the marks go.
-  await setSim(page, { mcRuns: 40 });
+  await setSimInputs(page, { mcRuns: 40 });
   assert.equal(await act(page, 'montecarlo'), 'ok');
   assert.equal(await page.locator('[aria-invalid="true"]').count(), 0);
 });
@@ -354,7 +341,7 @@ test('Enter in a simulation field simulates, in the Monte-Carlo group runs it; t
   assert.equal(await plan(page, () => page.keyboard.press('Enter')), 'ok');
   assert.equal(await page.getAttribute('#tab-simulate', 'aria-selected'), 'true');
   assert.equal(await page.evaluate(() => window.heave.app.results.simulate.endpoint), '/api/v1/simulate');
-  await setSim(page, { mcRuns: 20 });
+  await setSimInputs(page, { mcRuns: 20 });
   await page.focus('#mcRuns');
   assert.equal(await plan(page, () => page.keyboard.press('Enter')), 'ok');
   assert.equal(await page.getAttribute('#tab-montecarlo', 'aria-selected'), 'true');
@@ -381,7 +368,7 @@ async function assertKept(p, label) {
 }
 test('simulation inputs survive a reload and a shared link (fresh profile), and simulate the same', async () => {
   await enterSimDive(page, 20);
-  await setSim(page, KEPT);
+  await setSimInputs(page, KEPT);
   assert.equal(await act(page, 'simulate'), 'ok');
   const maxError = await cardValue(page, 'max-error', '#simulate-summary');
   const request = await page.evaluate(() => window.heave.app.results.simulate.request);

@@ -3,7 +3,7 @@
 // page's own table of fields), typed numbers are read as typed or refused at the field.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { pageErrors, launch, firstPage, plan, open, setInputs, sig4, useBrowser, LAPTOP } from './lib.mjs';
+import { pageErrors, launch, firstPage, plan, open, setInputs, sig4, useBrowser, LAPTOP, setSimInputs } from './lib.mjs';
 import { REQUEST_FIELDS } from '../src/js/fields.js';
 
 let page;
@@ -12,16 +12,7 @@ useBrowser(LAPTOP, (p) => { page = p; });
 const act = (id) => plan(page, () => page.click(`#${id}`));
 
 // A simulation input by id, its collapsed group opened first.
-async function setSimField(id, v) {
-  const kind = await page.evaluate((i) => {
-    const e = document.getElementById(i);
-    for (let d = e.closest('details'); d; d = d.parentElement?.closest('details')) d.open = true;
-    return e.tagName === 'SELECT' ? 'select' : e.type;
-  }, id);
-  if (kind === 'select') await page.selectOption(`#${id}`, String(v));
-  else if (kind === 'checkbox') await page.setChecked(`#${id}`, Boolean(v));
-  else await page.fill(`#${id}`, String(v));
-}
+const setSimField = (id, v) => setSimInputs(page, { [id]: v });
 
 // Which inputs an action reads, by the group they are in: Plan the mission and its output; the
 // simulations also the closed-loop groups (Compare and Simulate not the Monte-Carlo group, Compare

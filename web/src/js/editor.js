@@ -372,7 +372,7 @@ function startDrag(e, kind, i) {
     app.deferTables = false;
     persist();
     updateStale();
-    if (app.tablesPending) renderPlanTables(app.tablesPending);
+    if (app.tablesPending) setTimeout(() => { if (app.tablesPending) renderPlanTables(app.tablesPending); }, 0);
     if (moved) {
       editor.history.push(cloneLegs(legsNow()));
       updateUndo();
