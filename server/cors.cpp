@@ -4,14 +4,10 @@
 #include <cctype>
 #include <fmt/format.h>
 
+#include "http_headers.hpp"
+
 namespace heave::server {
 namespace {
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -46,7 +42,7 @@ std::optional<CorsPolicy> CorsPolicy::parse(std::string_view list, std::string& 
   CorsPolicy p;
   while (!list.empty()) {
     const auto comma = list.find(',');
-    const std::string_view entry = trim(list.substr(0, comma));
+    const std::string_view entry = trim_ows(list.substr(0, comma));
     list = comma == std::string_view::npos ? std::string_view() : list.substr(comma + 1);
     if (entry.empty()) continue;
     if (entry == "*") {

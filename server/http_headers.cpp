@@ -7,12 +7,6 @@
 namespace heave::server {
 namespace {
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
-
 bool iequals(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -26,7 +20,7 @@ template <class F>
 void for_each_part(std::string_view s, char sep, F f) {
   while (true) {
     const std::size_t at = s.find(sep);
-    f(trim(s.substr(0, at)));
+    f(trim_ows(s.substr(0, at)));
     if (at == std::string_view::npos) return;
     s.remove_prefix(at + 1);
   }
@@ -39,42 +33,41 @@ std::string_view unquote(std::string_view v) {
 
 }  // namespace
 
-BodyType classify_body_type(std::string_view content_type) {
-  if (trim(content_type).empty()) return BodyType::Missing;
-  bool first = true, json = false, charset_ok = true;
-  for_each_part(content_type, ';', [&](std::string_view part) {
-    if (first) {
-      json = iequals(part, "application/json");
-      first = false;
-      return;
-    }
-    const std::size_t eq = part.find('=');
-    if (eq == std::string_view::npos) return;
-    if (iequals(trim(part.substr(0, eq)), "charset")) {
-      const std::string_view value = unquote(trim(part.substr(eq + 1)));
-      charset_ok = iequals(value, "utf-8") || iequals(value, "utf8");
-    }
-  });
-  if (!json) return BodyType::NotJson;
-  return charset_ok ? BodyType::Json : BodyType::BadCharset;
+std::string_view trim_ows(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
 }
 
-bool is_text_body(std::string_view content_type) {
-  if (trim(content_type).empty()) return true;
-  bool first = true, text = false, charset_ok = true;
+MediaType parse_media_type(std::string_view content_type) {
+  MediaType m;
+  m.present = !trim_ows(content_type).empty();
+  bool first = true;
   for_each_part(content_type, ';', [&](std::string_view part) {
     if (first) {
-      text = iequals(part, "text/plain") || iequals(part, "application/octet-stream");
+      m.type = part;
       first = false;
       return;
     }
     const std::size_t eq = part.find('=');
-    if (eq == std::string_view::npos) return;
-    if (iequals(trim(part.substr(0, eq)), "charset")) {
-      const std::string_view value = unquote(trim(part.substr(eq + 1)));
-      charset_ok = iequals(value, "utf-8") || iequals(value, "utf8") || iequals(value, "us-ascii");
-    }
+    if (eq == std::string_view::npos || !iequals(trim_ows(part.substr(0, eq)), "charset")) return;
+    m.has_charset = true;
+    m.charset = unquote(trim_ows(part.substr(eq + 1)));
   });
+  return m;
+}
+
+BodyType classify_body_type(const MediaType& m) {
+  if (!m.present) return BodyType::Missing;
+  if (!iequals(m.type, "application/json")) return BodyType::NotJson;
+  const bool utf8 = !m.has_charset || iequals(m.charset, "utf-8") || iequals(m.charset, "utf8");
+  return utf8 ? BodyType::Json : BodyType::BadCharset;
+}
+
+bool is_text_body(const MediaType& m) {
+  if (!m.present) return true;
+  const bool text = iequals(m.type, "text/plain") || iequals(m.type, "application/octet-stream");
+  const bool charset_ok = !m.has_charset || iequals(m.charset, "utf-8") || iequals(m.charset, "utf8") || iequals(m.charset, "us-ascii");
   return text && charset_ok;
 }
 
@@ -84,8 +77,8 @@ bool accepts_gzip(std::string_view accept_encoding) {
     std::string_view coding = item;
     double q = 1.0;
     if (const std::size_t semi = item.find(';'); semi != std::string_view::npos) {
-      coding = trim(item.substr(0, semi));
-      const std::string_view param = trim(item.substr(semi + 1));
+      coding = trim_ows(item.substr(0, semi));
+      const std::string_view param = trim_ows(item.substr(semi + 1));
       if (param.size() > 2 && (param[0] == 'q' || param[0] == 'Q') && param[1] == '=') {
         const std::string_view value = param.substr(2);
         if (std::from_chars(value.data(), value.data() + value.size(), q).ec != std::errc()) q = 0;

@@ -8,16 +8,33 @@
 
 namespace heave::server {
 
+// Optional whitespace (spaces and tabs, RFC 9110 section 5.6.3) removed from both ends: how every
+// header value and list element the service reads is trimmed.
+std::string_view trim_ows(std::string_view s);
+
+// A Content-Type value read once: its media type and its charset parameter, unquoted, both as sent
+// (compared case-insensitively by the callers); other parameters are ignored, and of several charsets
+// the last counts.
+struct MediaType {
+  bool present = false;        // the value is not empty or blank
+  std::string_view type;       // "application/json"
+  bool has_charset = false;
+  std::string_view charset;    // "utf-8"
+};
+MediaType parse_media_type(std::string_view content_type);  // views into content_type
+
 enum class BodyType {
   Json,        // application/json, with no charset or charset=utf-8 (JSON is UTF-8, RFC 8259)
   Missing,     // no Content-Type
   NotJson,     // another media type
   BadCharset,  // application/json with a charset other than UTF-8
 };
-BodyType classify_body_type(std::string_view content_type);
+BodyType classify_body_type(const MediaType& media_type);
 // A body a text file may come as: no Content-Type, text/plain or application/octet-stream (what a
-// browser gives a picked file), with no charset or charset=utf-8.
-bool is_text_body(std::string_view content_type);
+// browser gives a picked file), with no charset or charset=utf-8 (or us-ascii).
+bool is_text_body(const MediaType& media_type);
+inline BodyType classify_body_type(std::string_view content_type) { return classify_body_type(parse_media_type(content_type)); }
+inline bool is_text_body(std::string_view content_type) { return is_text_body(parse_media_type(content_type)); }
 
 // Whether `accept_encoding` admits gzip (named or by "*", with q > 0).
 bool accepts_gzip(std::string_view accept_encoding);

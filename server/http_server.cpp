@@ -511,7 +511,8 @@ std::optional<api::Response> HttpServer::Impl::refuse_post(const httplib::Reques
   const std::string encoding = req.get_header_value("Content-Encoding");
   if (!encoding.empty() && encoding != "identity") return unsupported_content_encoding(encoding);
   const std::string type = req.get_header_value("Content-Type");
-  if (const BodyType t = classify_body_type(type); t != BodyType::Json && !(route.accepts_text && is_text_body(type))) {
+  const MediaType media_type = parse_media_type(type);  // (read once for both questions)
+  if (const BodyType t = classify_body_type(media_type); t != BodyType::Json && !(route.accepts_text && is_text_body(media_type))) {
     return unsupported_media_type(t, type);
   }
   bool valid = true;

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <charconv>
 
+#include "http_headers.hpp"
+
 namespace heave::server {
 namespace {
 
@@ -26,18 +28,13 @@ std::string lower(std::string_view s) {
   for (char& c : r) c = lower_ascii(c);
   return r;
 }
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
 // The comma-separated elements of a list field, trimmed, empty ones dropped (RFC 9110 section 5.6.1).
 std::vector<std::string> list_elements(std::string_view value) {
   std::vector<std::string> out;
   std::size_t from = 0;
   while (from <= value.size()) {
     const std::size_t comma = std::min(value.find(',', from), value.size());
-    const std::string_view e = trim(value.substr(from, comma - from));
+    const std::string_view e = trim_ows(value.substr(from, comma - from));
     if (!e.empty()) out.push_back(lower(e));
     from = comma + 1;
   }
@@ -222,7 +219,7 @@ HeadParse parse_request_head(std::string_view bytes, const HeadLimits& limits) {
       return refused(400, "whitespace between a header field name and its colon", head);
     }
     if (!is_token(name)) return refused(400, "a header field name is not a token", head);
-    const std::string_view value = trim(line.substr(colon + 1));
+    const std::string_view value = trim_ows(line.substr(colon + 1));
     if (!valid_field_value(value)) return refused(400, "header field " + std::string(name) + " holds a control byte", head);
     head.fields.emplace_back(std::string(name), std::string(value));
   }
@@ -267,7 +264,7 @@ std::string_view head_field(std::string_view bytes, std::string_view name) {
     if (line.empty()) break;  // the end of the head
     const std::size_t colon = line.find(':');
     if (colon == std::string_view::npos || !iequals(line.substr(0, colon), name)) continue;
-    const std::string_view value = trim(line.substr(colon + 1));
+    const std::string_view value = trim_ows(line.substr(colon + 1));
     return valid_field_value(value) ? value : std::string_view();
   }
   return {};
