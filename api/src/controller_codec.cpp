@@ -130,7 +130,7 @@ void resolve_controller(SimulationRequest& req) {
   }
 }
 
-void write_controller(JsonWriter& w, const SimulationConfig& c, const SettingsForm& f) {
+void write_controller(JsonWriter& w, const SimulationConfig& c, const SettingsForm& /*form*/) {
   using S = SlidingModeController;
   w.begin_object();
   w.field("kind", name(c.controller));
@@ -153,7 +153,16 @@ void write_controller(JsonWriter& w, const SimulationConfig& c, const SettingsFo
     w.key("pid").begin_object();
     w.field("kp_n_per_m", p.kp).field("ki_n_per_m_s", p.ki).field("kd_n_s_per_m", p.kd);
     w.field("anti_windup", name(p.anti_windup));
-    if (f.tracking_gain) w.field("tracking_gain_per_s", p.tracking_gain);
+    // With back-calculation, the tracking gain the controller uses, given or defaulted as PidController's
+    // constructor does (core/src/pid.cpp): sqrt(ki/kd), else ki/kp. Omitted when it is 0 or above the
+    // request's 1e6 1/s: the replay's default is then the same value again.
+    if (p.anti_windup == PidController::AntiWindup::BackCalculation) {
+      const double kt = p.tracking_gain > 0      ? p.tracking_gain
+                        : p.kd > 0 && p.ki > 0   ? std::sqrt(p.ki / p.kd)
+                        : p.kp > 0               ? p.ki / p.kp
+                                                 : 0.0;
+      if (kt > 0 && kt <= 1e6) w.field("tracking_gain_per_s", kt);
+    }
     w.field("hover_feedforward", p.hover_feedforward).field("trajectory_feedforward", p.trajectory_feedforward);
     w.end_object();
   }

@@ -154,7 +154,7 @@ std::optional<long long> ObjectReader::integer(std::string_view key, Need need, 
     return v;
   }
   if (j->is_number_unsigned() && j->get<unsigned long long>() > static_cast<unsigned long long>(hi)) {
-    error(key, "must be " + range, InputCode::Range);
+    error(key, "must be " + range + " (got " + std::to_string(j->get<unsigned long long>()) + ")", InputCode::Range);
     return std::nullopt;
   }
   const long long v = j->get<long long>();

@@ -62,7 +62,9 @@ ReferencePoint QuinticReference::at(double t) const {
 
 ReferencePoint FilteredStepReference::at(double t) const {
   const double d = target_depth - start_depth;
-  if (t <= 0 || d == 0) return {t <= 0 ? start_depth : target_depth, 0.0, 0.0};
+  // At t = 0 itself the values just after the step (the acceleration jumps from 0 to D w^2 there), as
+  // a plan gives its first phase's: the first tick's command carries the push.
+  if (t < 0 || d == 0) return {t < 0 ? start_depth : target_depth, 0.0, 0.0};
   const double w = natural_frequency;
   const double x = w * t;
   const double e = std::exp(-x);

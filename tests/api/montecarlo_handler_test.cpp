@@ -90,6 +90,29 @@ TEST(MonteCarloHandler, ShardsMergeIntoTheUnshardedAnswer) {
   EXPECT_EQ(field(big), "/monte_carlo/runs");
 }
 
+// Back-calculation's tracking gain is echoed in the settings when it defaulted (sqrt(ki/kd) from the
+// tuned gains, ki/kp without kd) or was given, so the settings say which controller flew; the
+// settings, sent again, replay the same runs.
+TEST(MonteCarloHandler, BackCalculationEchoesTheTrackingGainItUsed) {
+  json req = noisy_request();
+  req["monte_carlo"] = {{"runs", 2}, {"band_points", 0}};
+  req["controller"] = {{"kind", "pid"}, {"pid", {{"anti_windup", "back_calculation"}}}};
+  const json res = test::answer(handle_montecarlo, req);
+  const json& pid = res["settings"]["controller"]["pid"];
+  ASSERT_TRUE(pid.contains("tracking_gain_per_s")) << pid.dump();
+  EXPECT_DOUBLE_EQ(pid["tracking_gain_per_s"].get<double>(),
+                   std::sqrt(pid["ki_n_per_m_s"].get<double>() / pid["kd_n_s_per_m"].get<double>()));
+  json again = req;
+  again["controller"] = res["settings"]["controller"];
+  EXPECT_EQ(test::answer(handle_montecarlo, again)["summary"], res["summary"]);
+  req["controller"]["pid"] = {{"anti_windup", "back_calculation"}, {"kp_n_per_m", 400}, {"ki_n_per_m_s", 60}};
+  EXPECT_EQ(test::answer(handle_montecarlo, req)["settings"]["controller"]["pid"]["tracking_gain_per_s"], 60.0 / 400.0);
+  req["controller"]["pid"]["tracking_gain_per_s"] = 0.75;
+  EXPECT_EQ(test::answer(handle_montecarlo, req)["settings"]["controller"]["pid"]["tracking_gain_per_s"], 0.75);
+  req["controller"]["pid"] = {{"anti_windup", "clamping"}};
+  EXPECT_FALSE(test::answer(handle_montecarlo, req)["settings"]["controller"]["pid"].contains("tracking_gain_per_s"));
+}
+
 TEST(MonteCarloHandler, AnswerEqualsRunMonteCarloBitForBit) {
   const json res = test::answer(handle_montecarlo, noisy_request());
   MonteCarloConfig mc;
@@ -237,7 +260,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadField{"truth", j(R"({"truth": {"inertia_kg": 70}})"), "/truth", "not_applicable", "monte_carlo.spread"},
         BadField{"no_runs", j(R"({"monte_carlo": {"runs": 0}})"), "/monte_carlo/runs", "range", "10000"},
-        BadField{"too_many_runs", j(R"({"monte_carlo": {"runs": 10001}})"), "/monte_carlo/runs", "range"},
+        BadField{"too_many_runs", j(R"({"monte_carlo": {"runs": 10001}})"), "/monte_carlo/runs", "range", "(got 10001)"},
         BadField{"seed_negative", j(R"({"monte_carlo": {"seed": -3}})"), "/monte_carlo/seed", "range"},
         BadField{"sampling_unknown", j(R"({"monte_carlo": {"sampling": "sobol"}})"), "/monte_carlo/sampling", "choice"},
         BadField{"spread_whole", j(R"({"monte_carlo": {"spread": {"inertia_fraction": 1}}})"),

@@ -61,6 +61,50 @@ TEST(Conservation, ExactModelAndSensingReproduceThePlanAndTheSchedule) {
   }
 }
 
+// The filtered step's acceleration jumps from 0 to D w^2 at t = 0; the reference gives the value just
+// after it (as a plan gives its first phase's), so the first command carries the push. Checked against
+// the plant integrated in the test (RK4 at 1 ms under the held commands, each computed from the test's
+// own closed form of z_d = z0 + D (1 - (1 + w t) e^{-w t})): the loop's depth at every tick agrees, and
+// without the push (the first command N alone) the vehicle would lag by millimetres.
+TEST(FilteredStep, FirstCommandCarriesTheInitialPushAndTheRunMatchesAnIntegration) {
+  const FilteredStepReference f = fastest_filtered_step(kRemusModel, {-20, 20}, 0.0, 2.0, 0.01).reference;
+  const double d = f.target_depth - f.start_depth, w = f.natural_frequency;
+  const Reference ref(f);
+  EXPECT_DOUBLE_EQ(ref.at(0.0).acceleration, d * w * w);
+  EXPECT_EQ(ref.at(-1e-9).acceleration, 0.0);
+  SimulationConfig c = perfect(ControllerKind::Feedforward);
+  c.sync_to_reference = false;
+  c.settle_time = 0.0;
+  c.horizon = 8.0;
+  const SimulationGrid g = grid(ref, c);
+  c.series_points = static_cast<int>(g.controller_ticks) + 1;  // every tick and the end
+  const SimulationResult r = simulate(ref, c);
+  ASSERT_TRUE(r.ok()) << message(r.code);
+  const HeaveModel& m = kRemusModel;
+  const auto command = [&](double t) {  // a z_d'' + b z_d'|z_d'| + N, right-hand values
+    const double x = w * t, e = std::exp(-x);
+    const double v = d * w * x * e, a = d * w * w * (1.0 - x) * e;
+    return m.inertia * a + m.drag * v * std::abs(v) + m.net_buoyancy;
+  };
+  EXPECT_NEAR(r.series.thrust_command.front(), m.inertia * d * w * w + m.net_buoyancy, 1e-9);
+  EXPECT_GT(m.inertia * d * w * w, 5.0);  // the push is several newtons
+  const double period = 1.0 / c.controller_rate;
+  State x{0, 0}, lagging{0, 0};
+  double worst = 0, lag = 0;
+  for (std::size_t k = 0; k + 1 < r.series.time.size(); ++k) {
+    const double t = r.series.time[k];
+    ASSERT_NEAR(t, static_cast<double>(k) * period, 1e-12);
+    EXPECT_NEAR(r.series.depth[k], x.depth, 1e-9) << "tick " << k;
+    worst = std::max(worst, std::abs(r.series.depth[k] - x.depth));
+    lag = std::max(lag, std::abs(lagging.depth - x.depth));
+    const double dt = std::min(period, r.series.time[k + 1] - t);
+    x = test::integrate(m, x, command(t), dt, c.plant_step);
+    lagging = test::integrate(m, lagging, k == 0 ? m.net_buoyancy : command(t), dt, c.plant_step);
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(lag, 1e-3);  // the push matters: a loop without it misses by more than a millimetre
+}
+
 TEST(Conservation, WithoutSynchronisationASwitchBetweenTicksIsLate) {
   // The plan switches at 32.538 s; a 100 Hz feedforward switches at 32.54 s, 1.8 ms late: the velocity
   // is then off by about (u2 - u1)/a * 1.8 ms = 1.1 mm/s, and the open loop never recovers it.
