@@ -30,6 +30,9 @@ add_executable(heave_core_tests
 )
 target_link_libraries(heave_core_tests PRIVATE heave_core heave_test_support heave_warnings
   nlohmann_json::nlohmann_json GTest::gtest_main)
+# The loop's internals (core/src: the lanes and the disturbance's recurrence) are tested directly too.
+target_include_directories(heave_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_compile_options(heave_core_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 gtest_discover_tests(heave_core_tests DISCOVERY_TIMEOUT 60)
 
 # The online planner's tests replace operator new (to count allocations): their own executable.

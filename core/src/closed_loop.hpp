@@ -61,6 +61,7 @@ class Loop {
       n_[l] = c.plant.net_buoyancy;
       series_.reserve(out[l]->series);
     }
+    sample_period_ = grid.controller_period * static_cast<double>(grid.ticks_per_sample);
     half_ = 0.5 * grid.plant_step;
     decay_half_ = thruster_.decay(half_);
     saturation_tolerance_ = 1e-9 * std::max(std::abs(cfg_.actuator.min), std::abs(cfg_.actuator.max));
@@ -144,7 +145,10 @@ class Loop {
         if (first) {
           est.start(measured_[l], ref_now_.velocity);
         } else {
-          est.correct(measured_[l], t - last_sample_);
+          // A regular sample interval is the sensor period: the grid's tick times differ from it by an
+          // ulp or so, and the observer would recompute its gains (an expm1) at every sample.
+          const double elapsed = t - last_sample_;
+          est.correct(measured_[l], std::abs(elapsed - sample_period_) <= 1e-9 * sample_period_ ? sample_period_ : elapsed);
         }
       }
       est.set_true_velocity(v_[l]);
@@ -212,12 +216,12 @@ class Loop {
     const Lanes<W> c = command_;
     // The state in locals over the hold: the compiler keeps them in registers.
     Lanes<W> z = z_, v = v_, d = d_;
-    const Lanes<W> inv_a = inv_a_, b = b_, nb = n_;
+    const Rk4Constants<Lanes<W>> plant(h, inv_a_, b_, n_);
     if (constant_force_) {
       // Ideal thruster and a constant disturbance: the force is constant over the hold.
       const Lanes<W> f = c + d;
       for (std::int64_t j = 1; j <= n; ++j) {
-        rk4_step(z, v, h, f, f, f, inv_a, b, nb);
+        rk4_step(z, v, plant, f, f, f);
         const double te = end_of(j);
         ref_now_ = observe(te, h, z, reference_at(j, te));
       }
@@ -239,17 +243,20 @@ class Loop {
           std::memcpy(&tm, mid, sizeof tm);
           std::memcpy(&t1, end, sizeof t1);
         }
-        const Lanes<W> dm = disturbance_.advance(ts + half);
-        const Lanes<W> d1 = disturbance_.advance(te);
-        rk4_step(z, v, h, thrust + d, tm + dm, t1 + d1, inv_a, b, nb);
-        // Simpson's rule on the stage values of the applied thrust.
-        metrics_.thrust(h6 * (magnitude<W>(thrust) + 4.0 * magnitude<W>(tm) + magnitude<W>(t1)),
-                        h6 * (thrust * thrust + 4.0 * tm * tm + t1 * t1));
+        Lanes<W> dm, d1;
+        disturbance_.advance_step(ts + half, te, dm, d1);
+        rk4_step(z, v, plant, thrust + d, tm + dm, t1 + d1);
+        // Simpson's rule on the stage values of the applied thrust (an ideal thruster's is c: below).
+        if (!ideal) {
+          metrics_.thrust(h6 * (magnitude<W>(thrust) + 4.0 * magnitude<W>(tm) + magnitude<W>(t1)),
+                          h6 * (thrust * thrust + 4.0 * tm * tm + t1 * t1));
+        }
         thrust = t1;
         d = d1;
         ref_now_ = observe(te, h, z, reference_at(j, te));
         ts = te;
       }
+      if (ideal) metrics_.thrust((tb - ta) * magnitude<W>(c), (tb - ta) * c * c);
       thrust_ = thrust;
     }
     z_ = z;
@@ -305,6 +312,7 @@ class Loop {
   double saturation_tolerance_ = 0;  // [N]
   bool constant_force_ = false;  // ideal thruster and constant disturbance: the fast path of hold()
   double half_ = 0, decay_half_ = 0;
+  double sample_period_ = 0;  // [s] the sensor's period, as the estimators were built with
   std::int64_t until_sample_ = 1;  // ticks to the next depth sample
 
   // Plant, thruster and disturbance of each lane, and the reference, at the current time.

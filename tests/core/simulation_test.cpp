@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <set>
@@ -10,6 +11,7 @@
 
 #include "heave/limits.hpp"
 #include "heave/simulation.hpp"
+#include "disturbance_lanes.hpp"
 #include "plant.hpp"
 #include "simulation_cases.hpp"
 
@@ -287,6 +289,45 @@ TEST(Disturbance, PhasorsFollowTheDirectEvaluationAndStayWithinTheBound) {
   EXPECT_NEAR(std::sqrt(sum2 / n), 0.8, 0.08);
   EXPECT_LE(peak, a.bound());
   EXPECT_NE(a.at(12.3), other.at(12.3));
+}
+
+// The loop's sinusoids (core/src/disturbance_lanes.hpp: Reinsch's recurrence over the stage times)
+// against sin() itself over two re-anchoring spans, 8 lanes of different seeds and frequencies up to
+// the fastest a 1 ms step allows (100 Hz); each lane of the 8 is bit for bit the same lane alone.
+TEST(Disturbance, LaneRecurrenceFollowsTheSinusoidsAndDoesNotDependOnTheWidth) {
+  constexpr int W = 8;
+  std::array<DisturbanceModel, W> models;
+  std::array<const DisturbanceModel*, W> of{};
+  for (int l = 0; l < W; ++l) {
+    DisturbanceModel::Config cfg;
+    cfg.constant = 0.5;
+    cfg.sine = {2.0, l == W - 1 ? 100.0 : 0.1 + 0.05 * l, 0.3 * l};
+    cfg.random = {1.0, 0.05, l == W - 2 ? 100.0 : 0.5, 16, static_cast<std::uint64_t>(42 + l)};
+    models[static_cast<std::size_t>(l)] = DisturbanceModel(cfg);
+    of[static_cast<std::size_t>(l)] = &models[static_cast<std::size_t>(l)];
+  }
+  const double half = 5e-4;
+  DisturbanceLanes<W> lanes(of);
+  lanes.anchor(0.0, half);
+  std::array<DisturbanceLanes<1>, W> alone{
+      DisturbanceLanes<1>({of[0]}), DisturbanceLanes<1>({of[1]}), DisturbanceLanes<1>({of[2]}), DisturbanceLanes<1>({of[3]}),
+      DisturbanceLanes<1>({of[4]}), DisturbanceLanes<1>({of[5]}), DisturbanceLanes<1>({of[6]}), DisturbanceLanes<1>({of[7]})};
+  for (auto& a : alone) a.anchor(0.0, half);
+  double worst = 0;
+  for (int i = 1; i <= DisturbanceModel::kReanchorTicks * 10 * 2; i += 2) {
+    const double tm = i * half, te = (i + 1) * half;
+    Lanes<W> dm, de;
+    lanes.advance_step(tm, te, dm, de);
+    for (int l = 0; l < W; ++l) {
+      const DisturbanceModel& m = models[static_cast<std::size_t>(l)];
+      worst = std::max({worst, std::abs(dm[l] - m.at(tm)) / m.bound(), std::abs(de[l] - m.at(te)) / m.bound()});
+      Lanes<1> am, ae;
+      alone[static_cast<std::size_t>(l)].advance_step(tm, te, am, ae);
+      ASSERT_EQ(am[0], dm[l]) << "lane " << l << " at " << tm;
+      ASSERT_EQ(ae[0], de[l]) << "lane " << l << " at " << te;
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
 }
 
 TEST(Disturbance, ThePlantFeelsItAsAForce) {
