@@ -27,15 +27,6 @@ void write_band(JsonWriter& w, const PercentileBand& b) {
   w.end_object();
 }
 
-bool finite(const PercentileBand& b) {
-  for (const std::vector<double>* v : {&b.p5, &b.p50, &b.p95}) {
-    for (const double x : *v) {
-      if (!std::isfinite(x)) return false;
-    }
-  }
-  return true;
-}
-
 void write_monte_carlo_settings(JsonWriter& w, const MonteCarloConfig& mc) {
   w.begin_object();
   w.field("runs", static_cast<long long>(mc.runs)).field("seed", mc.seed).field("sampling", name(mc.sampling));
@@ -144,17 +135,6 @@ std::optional<FieldError> check_monte_carlo(const MonteCarloRequest& req, const 
   }
   if (const ConfigCheck k = validate(ref, req.config); !k.ok()) return config_error(k.field, k.code, req.simulation, ref);
   return std::nullopt;
-}
-
-bool finite(const MonteCarloResult& r) {
-  for (const MonteCarloRun& run : r.runs) {
-    if (!finite(run.metrics)) return false;
-  }
-  if (!finite(r.worst.sliding_mode)) return false;
-  for (const double t : r.bands.time) {
-    if (!std::isfinite(t)) return false;
-  }
-  return finite(r.bands.depth) && finite(r.bands.error) && finite(r.bands.thrust_applied);
 }
 
 std::string monte_carlo_response(const MonteCarloRequest& req, const Reference& ref, const MonteCarloResult& r) {

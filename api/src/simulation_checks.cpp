@@ -85,36 +85,6 @@ std::optional<FieldError> check_run(const SimulationRequest& req, const Referenc
   return std::nullopt;
 }
 
-bool finite(const Metrics& m) {
-  for (const double v : {m.reference_duration, m.overshoot, m.max_error, m.rms_error, m.steady_state_error,
-                         m.max_sliding, m.time_saturated, m.chattering, m.thrust_impulse, m.thrust_squared,
-                         m.max_velocity_estimate_error}) {
-    if (!std::isfinite(v)) return false;
-  }
-  return !m.arrived || std::isfinite(m.arrival_time);
-}
-
-bool finite(const SlidingModeReport& s) {
-  for (const double v : {s.gain_required, s.gain_max, s.error_bound, s.feedforward_min, s.feedforward_max,
-                         s.margin_low, s.margin_high}) {
-    if (!std::isfinite(v)) return false;
-  }
-  return true;
-}
-
-bool finite(const SimulationResult& r) {
-  if (!finite(r.metrics) || !finite(r.sliding_mode) || !std::isfinite(r.disturbance_bound)) return false;
-  const TimeSeries& t = r.series;
-  for (const std::vector<double>* col : {&t.time, &t.depth, &t.reference_depth, &t.velocity, &t.reference_velocity,
-                                         &t.thrust_command, &t.thrust_applied, &t.error, &t.sliding, &t.measured_depth,
-                                         &t.estimated_velocity}) {
-    for (const double v : *col) {
-      if (!std::isfinite(v)) return false;
-    }
-  }
-  return true;
-}
-
 FieldError diverged_error(const SimulationRequest& req) {
   const SimulationConfig& c = req.config;
   const HeaveModel& p = c.plant;

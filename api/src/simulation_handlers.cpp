@@ -46,8 +46,8 @@ Response handle_simulate(std::string_view body) {
   const Reference& ref = std::get<Reference>(made);
   if (auto e = check_run(req, ref)) return invalid(*e);
   const SimulationResult r = simulate(ref, req.config);
+  if (r.code == ReturnCode::SimulationDiverged) return invalid(diverged_error(req));  // found by the loop
   if (!r.ok()) return invalid(config_error(r.field, r.code, req, ref));
-  if (!finite(r)) return invalid(diverged_error(req));
   JsonWriter w;
   w.begin_object();
   w.key("reference");
@@ -76,11 +76,9 @@ Response handle_compare(std::string_view body) {
     if (auto e = check_run(req, ref, "the " + std::string(name(kind)) + " run")) return invalid(*e);
   }
   const TrackingComparison t = track_references(refs[0].second, refs[1].second, refs[2].second, req.config);
+  if (t.code == ReturnCode::SimulationDiverged) return invalid(diverged_error(req));  // found by the loop
   if (!t.ok()) return invalid(config_error(t.field, t.code, req, refs[0].second));
   const SimulationResult* runs[] = {&t.time_optimal, &t.quintic, &t.filtered_step};
-  for (const SimulationResult* r : runs) {
-    if (!finite(*r)) return invalid(diverged_error(req));
-  }
   JsonWriter w;
   w.begin_object();
   w.key("durations").begin_object();
@@ -117,8 +115,8 @@ Response handle_montecarlo(std::string_view body) {
   req.config.base = sim.config;
   if (auto e = check_monte_carlo(req, ref)) return invalid(*e);
   const MonteCarloResult r = run_monte_carlo(ref, req.config);
+  if (r.code == ReturnCode::SimulationDiverged) return invalid(diverged_error(sim));  // found by the loop
   if (!r.ok()) return invalid(config_error(r.field, r.code, sim, ref));
-  if (!finite(r)) return invalid(diverged_error(sim));
   if (req.sharded) return {200, "application/json", monte_carlo_partial(req, Json::parse(body), r)};
   return {200, "application/json", monte_carlo_response(req, ref, r)};
 }

@@ -162,6 +162,10 @@ class Loop {
       in.saturated = saturated_[l];
       const ControlOutput o = ctl_[l]->update(in);
       raw_[l] = o.thrust;
+      // Divergence is found here, once per tick: a non-finite plant state or command (NaN compares false).
+      if (!(std::abs(z_[l]) <= kDivergedBeyond && std::abs(v_[l]) <= kDivergedBeyond && std::abs(raw_[l]) <= kDivergedBeyond)) {
+        diverged_[l] = true;
+      }
       const double c = thruster_.saturate(raw_[l]);
       // Clipped by more than rounding: a command designed at the limit itself is not "saturated".
       saturated_[l] = std::abs(raw_[l] - c) > saturation_tolerance_;
@@ -286,6 +290,10 @@ class Loop {
     for (int l = 0; l < W; ++l) {
       SimulationResult& o = *out_[l];
       metrics_.finish(l, ref_, grid_.horizon, z_[l], o.metrics);
+      if (diverged_[l] || !(std::abs(z_[l]) <= kDivergedBeyond && std::abs(v_[l]) <= kDivergedBeyond)) {
+        o.code = ReturnCode::SimulationDiverged;
+        o.field = "plant_step";
+      }
       o.plant_steps = steps_;
       o.controller_ticks = ticks_;
       o.disturbance_bound = models_[l].bound();
@@ -321,7 +329,8 @@ class Loop {
   // Controller side.
   Lanes<W> command_{}, raw_{}, sliding_{}, measured_{};
   double last_tick_ = 0, last_sample_ = 0;
-  std::array<bool, W> saturated_{}, any_saturated_{};
+  std::array<bool, W> saturated_{}, any_saturated_{}, diverged_{};
+  static constexpr double kDivergedBeyond = 1.7976931348623157e308;  // the largest double: infinities and NaN fail
   std::int64_t ticks_ = 0, steps_ = 0;
   Lanes<W> first_sliding_{}, first_error_{}, gain_max_{};
 };

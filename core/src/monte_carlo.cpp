@@ -250,7 +250,9 @@ MonteCarloResult run_monte_carlo(const Reference& reference, const MonteCarloCon
   for (std::size_t k = 0; k < n; ++k) {
     if (codes[k] != ReturnCode::Ok) {
       out.code = codes[k];
-      out.field = codes[k] == ReturnCode::BandsOutOfRange ? "band_points" : "spread";
+      out.field = codes[k] == ReturnCode::BandsOutOfRange ? "band_points"
+                  : codes[k] == ReturnCode::SimulationDiverged ? "plant_step"
+                                                                : "spread";
       return out;
     }
   }

@@ -118,6 +118,10 @@ std::string message(ReturnCode code) {
              "points with strictly increasing thrust, a disk area and a water density must be above 0 and an "
              "efficiency in (0, 1]";
     case ReturnCode::PowerTableTooNarrow: return "the power table must cover the whole thrust range it is used over";
+    case ReturnCode::SimulationDiverged:
+      return "the simulation diverged (its state became non-finite): the plant step is too long for the drag at the "
+             "speeds reached (explicit RK4 needs h b |v| / a well below 1.4), or the estimate drove the command past any "
+             "finite value";
   }
   return "unknown error";
 }
@@ -166,6 +170,7 @@ std::string_view name(ReturnCode code) {
     case ReturnCode::EnvelopeViolated: return "envelope_violated";
     case ReturnCode::PowerModelInvalid: return "power_model_invalid";
     case ReturnCode::PowerTableTooNarrow: return "power_table_too_narrow";
+    case ReturnCode::SimulationDiverged: return "simulation_diverged";
   }
   return "unknown";
 }

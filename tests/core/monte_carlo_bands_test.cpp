@@ -213,9 +213,9 @@ TEST(MonteCarloBands, AreBoundedInPointsAndInRunsTimesPoints) {
   EXPECT_NE(message(ReturnCode::BandsOutOfRange).find(std::to_string(lim.max_band_samples)), std::string::npos);
 }
 
-TEST(MonteCarlo, ADivergingIntegrationGivesNaNThatSortsLastInsteadOfBreakingTheSort) {
+TEST(MonteCarlo, ADivergingIntegrationIsFoundByTheLoopNotSortedAsNaN) {
   // A stiff vehicle (b/a = 2.5e4 per metre) at a 1 ms plant step: RK4 is unstable and the state
-  // overflows. The statistics must still be computed without undefined behaviour.
+  // overflows. The loop finds it (every lane, with bands on) and the campaign answers its code.
   const HeaveModel stiff{2.0, 5e4, 0.0};
   const Reference ref(TimeOptimalPlanner(stiff, Constraints{{-1e6, 1e6}}).plan({0, 0}, 10).plan);
   MonteCarloConfig mc;
@@ -229,9 +229,8 @@ TEST(MonteCarlo, ADivergingIntegrationGivesNaNThatSortsLastInsteadOfBreakingTheS
   mc.band_points = 20;
   mc.spread = {0.3, 0.3, 0.0};
   const MonteCarloResult r = run_monte_carlo(ref, mc);
-  ASSERT_TRUE(r.ok()) << name(r.code) << " " << r.field;
-  EXPECT_TRUE(std::isnan(r.summary[static_cast<std::size_t>(Metric::RmsError)].max));
-  EXPECT_EQ(r.bands.size(), 20u);
+  EXPECT_EQ(r.code, ReturnCode::SimulationDiverged);
+  EXPECT_EQ(r.field, "plant_step");
 }
 
 }  // namespace

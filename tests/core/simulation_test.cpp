@@ -10,6 +10,7 @@
 #include <string>
 
 #include "heave/limits.hpp"
+#include "heave/monte_carlo.hpp"
 #include "heave/simulation.hpp"
 #include "disturbance_lanes.hpp"
 #include "plant.hpp"
@@ -595,6 +596,38 @@ TEST(Series, IsBoundedAndDoesNotChangeTheMetrics) {
   c.series_points = 100000;
   const SimulationResult all = simulate(ref, c);
   EXPECT_EQ(static_cast<std::int64_t>(all.series.size()), all.grid.controller_ticks + 1);
+}
+
+// b/a = 2.5e4 per metre: explicit RK4 at 1 ms is unstable above a few mm/s. The loop finds the
+// non-finite state itself and says so (ReturnCode::SimulationDiverged at "plant_step"), in simulate()
+// and in a Monte-Carlo; the same vehicle at a 10 us step, with the true velocity, runs.
+TEST(Divergence, TheLoopFindsANonFiniteStateAndReturnsItsCode) {
+  const HeaveModel stiff{2.0, 5e4, 0.0};
+  const Plan plan = TimeOptimalPlanner(stiff, Constraints{{-1e6, 1e6}}).plan({0, 0}, 10.0).plan;
+  const Reference ref(plan);
+  SimulationConfig c;
+  c.plant = stiff;
+  c.nominal = stiff;
+  c.actuator = {-1e6, 1e6, 0, 0};
+  c.sliding_mode.uncertainty = Uncertainty::relative(stiff, 0.3, 0.0);
+  c.series_points = 0;
+  const SimulationResult r = simulate(ref, c);
+  EXPECT_EQ(r.code, ReturnCode::SimulationDiverged);
+  EXPECT_EQ(r.field, "plant_step");
+  MonteCarloConfig mc;
+  mc.base = c;
+  mc.runs = 3;
+  mc.spread = ParameterSpread::relative(stiff, 0.1);
+  const MonteCarloResult m = run_monte_carlo(ref, mc);
+  EXPECT_EQ(m.code, ReturnCode::SimulationDiverged);
+  EXPECT_EQ(m.field, "plant_step");
+  c.plant_step = 1e-5;
+  c.controller_rate = 1000;
+  c.horizon = 1.0;
+  c.estimator.kind = VelocityEstimator::Kind::TrueVelocity;
+  const SimulationResult fine = simulate(ref, c);
+  EXPECT_TRUE(fine.ok()) << message(fine.code);
+  EXPECT_TRUE(std::isfinite(fine.metrics.max_error));
 }
 
 TEST(Validation, EveryNewCodeHasAMessageAndAUniqueName) {

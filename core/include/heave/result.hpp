@@ -54,10 +54,12 @@ enum class ReturnCode {
                              // points or thrusts not strictly increasing, a disk area or density not > 0, an
                              // efficiency outside (0, 1]
   PowerTableTooNarrow,       // the power table does not cover the thrust range it is asked for
+  // Found while simulating (not a bad input by itself): the closed loop's state became non-finite.
+  SimulationDiverged,        // the true depth or velocity, or the controller's command, became NaN or infinite
 };
 
 // The last code: tests iterate over [Ok, kLastReturnCode].
-inline constexpr ReturnCode kLastReturnCode = ReturnCode::PowerTableTooNarrow;
+inline constexpr ReturnCode kLastReturnCode = ReturnCode::SimulationDiverged;
 
 // The one status shape of every result: each core answer (PlanResult, ScheduleResult, SimulationResult,
 // MonteCarloResult, ...) is a Status with its value beside it, so a caller checks ok() and reads code and

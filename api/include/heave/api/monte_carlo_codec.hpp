@@ -26,9 +26,6 @@ void read_monte_carlo(ObjectReader& root, MonteCarloRequest& req);
 // The request's cost bounds (plant steps of all runs, band samples), then the core's validate().
 std::optional<FieldError> check_monte_carlo(const MonteCarloRequest& req, const Reference& reference);
 
-// Every number of the result finite (statistics that are infinite by definition excepted).
-bool finite(const MonteCarloResult& r);
-
 std::string monte_carlo_response(const MonteCarloRequest& req, const Reference& reference, const MonteCarloResult& r);
 
 }  // namespace heave::api

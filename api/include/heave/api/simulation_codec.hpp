@@ -96,11 +96,8 @@ double weighted_steps(const SimulationConfig& config, const Reference& reference
 FieldError cost_error(const SimulationRequest& req, const Reference& reference, std::int64_t runs,
                       std::int64_t limit, const std::string& run = "");
 
-// A response with a non-finite number would be a lie: the integration diverged (an RK4 step or an
-// observer period too long for the vehicle's drag-to-inertia ratio). The problem says so.
-bool finite(const Metrics& m);  // every metric finite, the arrival time of a run that never arrived excepted
-bool finite(const SlidingModeReport& r);
-bool finite(const SimulationResult& r);
+// The problem for a run the core loop found diverging (ReturnCode::SimulationDiverged: an RK4 step or an
+// observer period too long for the vehicle's drag-to-inertia ratio): it names plant_step_s and says why.
 FieldError diverged_error(const SimulationRequest& req);
 
 // Writers: each writes one JSON value at the writer's position, except *_fields, which write fields
