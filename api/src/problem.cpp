@@ -1,5 +1,7 @@
 #include "heave/api/problem.hpp"
 
+#include <algorithm>
+
 #include "heave/api/json_writer.hpp"
 
 namespace heave::api {
@@ -66,8 +68,11 @@ std::string_view name(InputCode code) {
 std::vector<std::string_view> error_codes() {
   std::vector<std::string_view> out;
   for (int c = 0; c <= static_cast<int>(kLastInputCode); ++c) out.push_back(name(static_cast<InputCode>(c)));
+  const std::size_t inputs = out.size();
   for (int c = static_cast<int>(ReturnCode::Ok) + 1; c <= static_cast<int>(kLastReturnCode); ++c) {
-    out.push_back(heave::name(static_cast<ReturnCode>(c)));
+    // A core code the API answers under a reader's code of the same name (simulation_diverged) once.
+    const std::string_view n = heave::name(static_cast<ReturnCode>(c));
+    if (std::find(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(inputs), n) == out.begin() + static_cast<std::ptrdiff_t>(inputs)) out.push_back(n);
   }
   return out;
 }

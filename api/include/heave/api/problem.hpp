@@ -80,7 +80,8 @@ class ErrorCode {
  private:
   std::string_view name_;  // a literal of api::name or heave::name
 };
-// Every field code: the InputCode names, then every ReturnCode name but ok, in enum order.
+// Every field code: the InputCode names, then every ReturnCode name but ok, in enum order; a ReturnCode
+// the API answers under an InputCode of the same name (simulation_diverged) is listed once, as the InputCode.
 std::vector<std::string_view> error_codes();
 
 struct FieldError {
