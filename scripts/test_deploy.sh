@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Deployment tests, run by scripts/test.sh after the C++ suites; each part can also run alone:
-#   scripts/test_deploy.sh [nginx] [image] [compose] [manifests]     (no argument: all of them)
+#   scripts/test_deploy.sh [nginx] [image] [shards] [compose] [manifests]     (no argument: all of them)
 # nginx  Debian's nginx with docker/nginx.conf in front of two `heave serve` built from the tree, on
 #        127.0.0.1: requests are spread over both, gzip, the page cache, and no client request fails
 #        while one replica is stopped with SIGTERM in the middle of a client loop.
@@ -10,6 +10,10 @@
 # compose  docker/compose.yaml brought up with its one command (Debian's docker-compose against
 #        `podman system service`): three replicas behind nginx, requests spread over all three,
 #        the hostile-client suite (tools/hostile) through it, every replica exits with status 0 on `stop`.
+# shards The sharded Monte-Carlo as containers of the image: the shell commands of
+#        docker/k8s/montecarlo/job.yaml (one container per JOB_COMPLETION_INDEX, in parallel, a shared
+#        results directory) and merge-job.yaml, on its campaign cut to 400 runs; the merge must be the
+#        single container's answer, identical except "threads".
 # manifests  docker/k8s/*.yaml against the Kubernetes API schemas and the deployment's own rules
 #        (scripts/deploy/validate_k8s.mjs), docker/compose.yaml against the compose schema; offline.
 # Everything listens on free ports of 127.0.0.1 (scripts/lib.sh); every loop is bounded in count and time.
@@ -17,7 +21,7 @@ source "$(dirname "$0")/lib.sh"
 source "$HEAVE_ROOT/scripts/lib_containers.sh"
 
 PARTS=("$@")
-[ ${#PARTS[@]} -gt 0 ] || PARTS=(nginx image compose manifests)
+[ ${#PARTS[@]} -gt 0 ] || PARTS=(nginx image shards compose manifests)
 
 CONTAINER_PORT=
 IMAGE=localhost/heave:test
@@ -443,6 +447,54 @@ test_compose() {
 }
 
 # ------------------------------------------------------------------------------------------------
+# The Indexed Job's shards and the merge Job, as containers of the image with the manifests' own commands.
+test_shards() {
+  apt_ensure "${HEAVE_CONTAINER_PACKAGES[@]}" debootstrap python3-yaml
+  podman_usable "the Monte-Carlo shards did not run as containers" || return 0
+  build_image
+  local d="$WORK/shards" k8s="$HEAVE_ROOT/docker/k8s/montecarlo"
+  mkdir -p "$d/campaign" "$d/results"
+  chmod 0777 "$d/results"  # the containers' user 10001 writes there
+  python3 - "$k8s/campaign.json" > "$d/campaign/campaign.json" <<'END'
+import json, sys
+r = json.load(open(sys.argv[1]))
+r["monte_carlo"]["runs"] = 400
+print(json.dumps(r))
+END
+  # The command and the shard count of the Job, the command of the merge Job.
+  local spec; spec=$(python3 - "$k8s/job.yaml" "$k8s/merge-job.yaml" <<'END'
+import sys, yaml
+job, merge = (yaml.safe_load(open(p))["spec"]["template"]["spec"]["containers"][0] for p in sys.argv[1:3])
+shards = next(e["value"] for e in job["env"] if e["name"] == "HEAVE_SHARDS")
+assert job["command"][:2] == ["/bin/sh", "-c"] and merge["command"][:2] == ["/bin/sh", "-c"]
+print(shards); print(job["command"][2]); print(merge["command"][2])
+END
+  ) || fail "docker/k8s/montecarlo: cannot read the Job's and the merge Job's commands"
+  local count shard_cmd merge_cmd
+  { read -r count; read -r shard_cmd; read -r merge_cmd; } <<<"$spec"
+  local run=(podman run --rm --read-only --cap-drop ALL --security-opt no-new-privileges --network none
+    -v "$d/campaign:/campaign:ro" -v "$d/results:/results" --entrypoint /bin/sh "$IMAGE" -c)
+  local i pids=() t0=$SECONDS
+  for ((i = 0; i < count; i++)); do
+    "${run[@]:0:2}" -e "JOB_COMPLETION_INDEX=$i" -e "HEAVE_SHARDS=$count" "${run[@]:2}" "$shard_cmd" 2>"$d/shard-$i.log" &
+    pids+=($!)
+  done
+  for i in "${!pids[@]}"; do wait "${pids[$i]}" || { cat "$d/shard-$i.log" >&2; fail "shard $i/$count in a container failed"; }; done
+  "${run[@]}" "$merge_cmd" >"$d/merged.json" 2>"$d/merge.log" || { cat "$d/merge.log" >&2; fail "the merge Job's command failed"; }
+  "${run[@]}" 'heave montecarlo /campaign/campaign.json' >"$d/whole.json" 2>"$d/whole.log" ||
+    { cat "$d/whole.log" >&2; fail "the whole campaign in one container failed"; }
+  python3 - "$d/whole.json" "$d/merged.json" "$d/results/result.json" <<'END' || fail "the $count container shards merged to another answer than one container's"
+import json, sys
+docs = [json.load(open(p)) for p in sys.argv[1:4]]
+for d in docs:
+    d.pop("threads", None)
+sys.exit(0 if docs[0] == docs[1] == docs[2] and docs[0]["runs"] == 400 else 1)
+END
+  pass "the Indexed Job's $count shards and its merge Job, as containers ($((SECONDS - t0)) s): the single container's answer but threads"
+  passed=$((passed + 1))
+}
+
+# ------------------------------------------------------------------------------------------------
 test_manifests() {
   apt_ensure docker-compose
   command -v node >/dev/null && command -v npm >/dev/null || apt_ensure nodejs npm
@@ -464,9 +516,10 @@ for part in "${PARTS[@]}"; do
   case "$part" in
     nginx) test_nginx ;;
     image) test_image ;;
+    shards) test_shards ;;
     compose) test_compose ;;
     manifests) test_manifests ;;
-    *) fail "unknown part '$part' (nginx, image, compose, manifests)" ;;
+    *) fail "unknown part '$part' (nginx, image, shards, compose, manifests)" ;;
   esac
 done
 echo "deploy: parts took $((SECONDS - t_all)) s"
