@@ -19,6 +19,7 @@ add_library(heave_http STATIC
   request_head.cpp
   routes.cpp
   setpoint_emitter.cpp
+  stream_route.cpp
   transport_problems.cpp
 )
 target_include_directories(heave_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -31,6 +31,8 @@ struct ServeOptions {
   std::string log_format = "text";
   double drain_delay_s = 0;  // /readyz answers 503 this long before the listener closes
   std::string cors_origins;  // parsed into server.cors (checked by the option)
+  // Concurrent POST /api/v1/stream responses; each holds a worker, so always fewer than the threads.
+  int max_streams = heave::api::kDefaultMaxStreams;
 };
 
 // Serves until SIGTERM or SIGINT, which a dedicated thread receives with sigwait: the shutdown then
@@ -55,7 +57,7 @@ int serve(ServeOptions options) {
   options.server.version = HEAVE_VERSION;
   std::string cors_error;
   options.server.cors = CorsPolicy::parse(options.cors_origins, cors_error).value_or(CorsPolicy{});
-  HttpServer server(options.server, api_routes(), log);
+  HttpServer server(options.server, api_routes(options.max_streams), log);
   if (!server.bind()) {
     log.logger->error(LogLine(format, "bind_failed")
                           .field("address", options.server.host + ":" + std::to_string(options.server.port))
@@ -125,7 +127,8 @@ int main(int argc, char** argv) {
   std::optional<double> stream_rate;
   bool stream_no_wait = false;
   CLI::App* stream_cmd = app.add_subcommand(
-      "stream", "Print the set-points of a plan or schedule request, one JSON line each, in real time");
+      "stream", "Print the set-points of a plan or schedule request, one JSON line each, in real time "
+                "(POST /api/v1/stream as server-sent events)");
   stream_cmd->add_option("request", input, "Plan or schedule document (JSON file, or - for standard input)")->required();
   stream_cmd->add_option("--rate", stream_rate, "Set-points per second [Hz], above 0 to " +
                                                     heave::api::format_number(heave::api::kMaxSetpointRateHz) +
@@ -224,11 +227,30 @@ int main(int argc, char** argv) {
         std::string error;
         return heave::server::CorsPolicy::parse(list, error) ? std::string() : error;
       });
+  CLI::Option* max_streams =
+      serve_cmd->add_option("--max-streams", serve_options.max_streams,
+                            "Concurrent POST /api/v1/stream responses, each holding a worker thread for its "
+                            "duration; fewer than --threads (default: " +
+                                std::to_string(heave::api::kDefaultMaxStreams) +
+                                ", at most --threads - 1); one more is answered 503")
+          ->envname("HEAVE_MAX_STREAMS")->check(CLI::Range(0, 1023));
   serve_cmd->footer("Every option can also be given by the environment variable shown (Env:...). "
                     "Limits: request body " + std::to_string(heave::api::kMaxBodyBytes) + " bytes, JSON nesting " +
                     std::to_string(heave::api::kMaxJsonDepth) + ", " + std::to_string(heave::api::kMaxSamples) +
                     " samples, " + std::to_string(heave::kValidRange.max_legs) + " legs.");
-  serve_cmd->callback([&] { std::exit(serve(serve_options)); });
+  serve_cmd->callback([&] {
+    // Streams must leave a worker to every other request: a --max-streams given is refused when it is
+    // not below --threads, the default is lowered to --threads - 1.
+    if (serve_options.max_streams >= config.threads) {
+      if (max_streams->count() > 0) {
+        std::cerr << "--max-streams: " << serve_options.max_streams << " must be below --threads ("
+                  << config.threads << "): each stream holds a worker thread\n";
+        std::exit(2);
+      }
+      serve_options.max_streams = config.threads - 1;
+    }
+    std::exit(serve(serve_options));
+  });
 
   app.add_subcommand("vehicles", "List the vehicle presets (GET /api/v1/vehicles)")->callback([&] {
     std::exit(heave::cli::print_response(heave::api::handle_vehicles(), pretty));

@@ -7,7 +7,7 @@
 namespace heave::server {
 
 // The /api/v1 endpoints. HttpServer adds the operational ones (/healthz, /readyz, /metrics) and the
-// static files of --web-root.
-std::vector<Route> api_routes();
+// static files of --web-root. `max_streams`: concurrent POST /api/v1/stream responses (stream_route.hpp).
+std::vector<Route> api_routes(int max_streams = api::kDefaultMaxStreams);
 
 }  // namespace heave::server

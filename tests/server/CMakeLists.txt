@@ -19,6 +19,7 @@ add_executable(heave_server_tests
   shutdown_test.cpp
   signal_test.cpp
   static_files_test.cpp
+  stream_test.cpp
   stream_transport_test.cpp
 )
 target_link_libraries(heave_server_tests PRIVATE heave_http heave_test_http_client heave_test_support heave_warnings

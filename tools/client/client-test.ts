@@ -247,6 +247,15 @@ async function main(): Promise<void> {
   assert.match(exported.data ?? '', /^time_s,depth_m,velocity_m_s,acceleration_m_s2,thrust_n\n0,0,0,/);
   // @ts-expect-error an export needs its format
   void (() => client.POST('/api/v1/export', { params: { query: {} }, body: examples.schedule }));
+  // The set-points as server-sent events (text/event-stream), read whole here (no_wait: no pacing).
+  const { samples: _samples, ...move } = examples.plan;  // a stream's set-points follow from rate_hz
+  const streamed = await client.POST('/api/v1/stream', { body: { ...move, rate_hz: 1, no_wait: true }, parseAs: 'text' });
+  assert.equal(streamed.response.status, 200, String(streamed.error));
+  assert.equal(streamed.response.headers.get('content-type'), 'text/event-stream');
+  const events = (streamed.data ?? '').split('\n\n').filter((e) => e !== '');
+  assert.match(events[0] ?? '', /^event: start\ndata: \{"kind":"plan"/);
+  assert.equal(events.filter((e) => e.startsWith('event: setpoint\n')).length + 2, events.length);
+  assert.match(events.at(-1) ?? '', /^event: end\ndata: \{"count":\d+,"complete":true,"reason":"done"\}$/);
 
   const vehicles = await client.GET('/api/v1/vehicles');
   assert.ok(vehicles.data);
