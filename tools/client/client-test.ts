@@ -244,7 +244,8 @@ async function main(): Promise<void> {
     params: { query: { format: 'csv', rate_hz: 2 } }, body: examples.schedule, parseAs: 'text',
   });
   assert.equal(exported.response.status, 200, String(exported.error));
-  assert.match(exported.data ?? '', /^time_s,depth_m,velocity_m_s,acceleration_m_s2,thrust_n\n0,0,0,/);
+  // The export states its datum, sign convention and planned times in '#' lines above the header (f51dc19).
+  assert.match(exported.data ?? '', /^(# [^\n]*\n)+time_s,depth_m,velocity_m_s,acceleration_m_s2,thrust_n\n0,0,0,/);
   // @ts-expect-error an export needs its format
   void (() => client.POST('/api/v1/export', { params: { query: {} }, body: examples.schedule }));
   // The set-points as server-sent events (text/event-stream), read whole here (no_wait: no pacing).
