@@ -7,6 +7,7 @@ add_library(heave_api
   src/controller_codec.cpp
   src/envelope_codec.cpp
   src/guarantee_advice.cpp
+  src/power_codec.cpp
   src/handlers.cpp
   src/json_writer.cpp
   src/mavlink_items.cpp

@@ -16,6 +16,8 @@ add_library(heave_core
   src/online_planner.cpp
   src/pid.cpp
   src/plan.cpp
+  src/power.cpp
+  src/least_energy.cpp
   src/presets.cpp
   src/planner.cpp
   src/reference.cpp

@@ -10,7 +10,7 @@ work="$(mktemp -d)" log="$(mktemp)"
 trap 'heave_serve_stop "${HEAVE_SERVE_PID:-}"; rm -rf "$work" "$log"' EXIT
 fail() { echo "heave: montecarlo shards: $*" >&2; exit 1; }
 
-# Section 5's campaign, 300 runs with bands.
+# Section 5's campaign, 300 runs with bands, with a power model (energy_wh percentiles).
 cat > "$work/campaign.json" <<'END'
 {"vehicle": {"preset": "remus-like"}, "thrust": {"min_n": -20, "max_n": 20}, "target_depth_m": 10,
  "actuator": {"min_n": -40, "max_n": 40},
@@ -18,6 +18,7 @@ cat > "$work/campaign.json" <<'END'
  "sensor": {"noise_m": 0.002}, "estimator": {"kind": "observer", "bandwidth_rad_s": 8},
  "simulation": {"controller_rate_hz": 100},
  "envelope": {"max_depth_m": 10.015, "max_breach_probability": 0.05},
+ "power": {"hotel_w": 40, "thrusters": {"disk_area_m2": 0.005, "efficiency": 0.5}},
  "monte_carlo": {"runs": 300, "seed": 1, "band_points": 20}, "series_points": 0}
 END
 same() {  # same JSON except "threads"
@@ -30,6 +31,9 @@ sys.exit(0 if a == b else 1)
 END
 }
 "$heave" montecarlo "$work/campaign.json" > "$work/whole.json" || fail "the campaign was refused"
+# The energy percentiles (issue 15) are part of the answer the merges must give.
+python3 -c 'import json,sys; e=json.load(open(sys.argv[1]))["energy_wh"]; sys.exit(0 if e["min"] < e["max"] else 1)' \
+  "$work/whole.json" || fail "the campaign's answer has no energy_wh percentiles"
 for k in 3 4; do
   "$HEAVE_ROOT/scripts/montecarlo_shards.sh" "$work/campaign.json" "$k" "$work/cli-$k" > "$work/merged-$k.json" ||
     fail "$k processes did not merge"

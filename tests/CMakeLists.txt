@@ -27,6 +27,7 @@ add_executable(heave_core_tests
   core/monte_carlo_test.cpp
   core/monte_carlo_bands_test.cpp
   core/envelope_test.cpp
+  core/energy_test.cpp
 )
 target_link_libraries(heave_core_tests PRIVATE heave_core heave_test_support heave_warnings
   nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -57,6 +58,7 @@ add_executable(heave_api_tests
   api/mission_import_test.cpp
   api/mission_export_test.cpp
   api/guarantee_advice_test.cpp
+  api/energy_handler_test.cpp
 )
 target_link_libraries(heave_api_tests PRIVATE heave_api heave_test_support heave_warnings GTest::gtest_main)
 # The validation test reads the core's sources for every field name its checks can return.

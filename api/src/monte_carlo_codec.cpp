@@ -175,6 +175,15 @@ std::string monte_carlo_response(const MonteCarloRequest& req, const Reference& 
     write_band(w, r.bands.thrust_applied);
     w.end_object();
   }
+  if (req.config.base.power) {
+    // The energy's percentiles over the runs, with the envelope's rule (rank p (n - 1)).
+    std::vector<double> energy;
+    for (const MonteCarloRun& run : r.runs) energy.push_back(run.metrics.energy_wh.value_or(0.0));
+    const DepthPercentiles e = percentiles(energy);
+    w.key("energy_wh").begin_object();
+    w.field("min", e.min).field("p5", e.p5).field("p50", e.p50).field("p95", e.p95).field("max", e.max);
+    w.end_object();
+  }
   if (const auto& env = req.simulation.mission.envelope) {
     w.key("envelope");
     write_monte_carlo_envelope(w, *env, envelope_statistics(env->envelope, r.runs, env->max_breach_probability));

@@ -37,7 +37,8 @@ void write_json(JsonWriter& w, const Json& v) {
   }
 }
 
-// The inverse of write_metrics (every field written; arrival_time_s only for a run that arrived).
+// The inverse of write_metrics (every field written; arrival_time_s only for a run that arrived,
+// energy_wh only with a power model).
 std::optional<Metrics> read_metrics(const Json& j) {
   if (!j.is_object()) return std::nullopt;
   Metrics m;
@@ -59,6 +60,12 @@ std::optional<Metrics> read_metrics(const Json& j) {
         num("max_velocity_estimate_error_m_s", m.max_velocity_estimate_error) &&
         num("shallowest_depth_m", m.shallowest_depth) && num("deepest_depth_m", m.deepest_depth))) {
     return std::nullopt;
+  }
+  // With a power model every run has its energy (write_metrics writes it then, and only then).
+  if (j.contains("energy_wh")) {
+    double e = 0;
+    if (!num("energy_wh", e)) return std::nullopt;
+    m.energy_wh = e;
   }
   return m;
 }

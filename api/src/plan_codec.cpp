@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "heave/api/limits.hpp"
+#include "heave/least_energy.hpp"
 #include "heave/limits.hpp"
 
 namespace heave::api {
@@ -70,8 +71,10 @@ std::variant<PlanRequest, Problem> read_plan_request(const Json& doc) {
   req.arrive_by = root.number("arrive_by_s", Need::Optional, {0}, {R.duration}, "s");
   req.samples = read_samples(root);
   req.envelope = read_envelope(root, false);
+  read_energy(root, req.energy, true, true);
   root.no_other_fields();
   if (errors.empty()) check_mission(mission, errors);
+  if (errors.empty()) check_power_range(req.energy, mission.constraints->thrust, "the designed thrust range", errors);
   if (!errors.empty()) return Problem::invalid(std::move(errors));
   take_mission(mission, req);
   req.target_depth = *target;
@@ -87,8 +90,10 @@ std::variant<ScheduleRequest, Problem> read_schedule_request(const Json& doc) {
   req.legs = read_legs(root);
   req.samples = read_samples(root);
   req.envelope = read_envelope(root, false);
+  read_energy(root, req.energy, false, true, "applies to /plan (one depth change): a schedule is planned for time");
   root.no_other_fields();
   if (errors.empty()) check_mission(mission, errors);
+  if (errors.empty()) check_power_range(req.energy, mission.constraints->thrust, "the designed thrust range", errors);
   if (!errors.empty()) return Problem::invalid(std::move(errors));
   take_mission(mission, req);
   return req;
@@ -114,8 +119,14 @@ std::vector<Leg> read_legs(ObjectReader& root) {
 
 std::variant<Plan, FieldError> make_plan(const PlanRequest& r) {
   const TimeOptimalPlanner planner(r.model, r.constraints);
-  PlanResult res = r.arrive_by ? planner.plan_arrive_by(r.start, r.target_depth, *r.arrive_by)
-                               : planner.plan(r.start, r.target_depth);
+  PlanResult res;
+  if (r.energy.objective == Objective::Energy && r.energy.power) {
+    LeastEnergyResult least = plan_least_energy(planner, *r.energy.power, r.start, r.target_depth, r.arrive_by);
+    res.code = least.code;
+    res.plan = std::move(least.plan);
+  } else {
+    res = r.arrive_by ? planner.plan_arrive_by(r.start, r.target_depth, *r.arrive_by) : planner.plan(r.start, r.target_depth);
+  }
   if (res.ok() && r.envelope) {
     if (auto e = envelope_error(r.envelope->envelope, res.plan, "/target_depth_m")) return *e;
   }
@@ -184,7 +195,7 @@ std::variant<Schedule, FieldError> make_schedule(const ScheduleRequest& r) {
   return e;
 }
 
-void write_plan(JsonWriter& w, const Plan& plan) {
+void write_plan(JsonWriter& w, const Plan& plan, const PowerModel* power) {
   w.begin_object();
   w.field("duration_s", plan.duration());
   w.field("kind", name(plan.kind()));
@@ -192,6 +203,7 @@ void write_plan(JsonWriter& w, const Plan& plan) {
   w.field("peak_speed_m_s", plan.peak_speed());
   if (std::isfinite(plan.speed_limit())) w.field("speed_limit_m_s", plan.speed_limit());
   write_energy_fields(w, plan.energy());
+  if (power) w.field("energy_wh", energy_wh(*power, plan));
   w.key("start").begin_object().field("depth_m", plan.start().depth).field("velocity_m_s", plan.start().velocity).end_object();
   w.field("target_depth_m", plan.target_depth());
   w.key("phases").begin_array();
@@ -200,13 +212,17 @@ void write_plan(JsonWriter& w, const Plan& plan) {
     w.field("kind", name(p.kind)).field("start_s", p.start_time).field("end_s", p.end_time).field("thrust_n", p.thrust);
     w.field("start_depth_m", p.start.depth).field("start_velocity_m_s", p.start.velocity);
     w.field("end_depth_m", p.end.depth).field("end_velocity_m_s", p.end.velocity);
+    if (power) {
+      w.field("power_w", power->power(p.thrust)).field("energy_wh", energy_wh(*power, p.thrust, p.end_time - p.start_time));
+    }
     w.end_object();
   }
   w.end_array();
   w.end_object();
 }
 
-void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c, const ThrustForm& thrust) {
+void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c, const ThrustForm& thrust,
+                       const EnergyRequest* energy, std::span<const double> legs_wh) {
   w.begin_object();
   w.field("hover_thrust_n", f.hover_thrust).field("length_scale_m", f.length_scale);
   w.key("designed_thrust").begin_object().field("min_n", c.thrust.min).field("max_n", c.thrust.max).end_object();
@@ -217,13 +233,21 @@ void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c
   write_direction(w, f.descent);
   w.key("ascent");
   write_direction(w, f.ascent);
+  if (energy && energy->power) {
+    w.field("hover_power_w", energy->power->power(f.hover_thrust));
+    if (energy->battery_wh) {
+      w.key("battery");
+      write_battery(w, *energy->battery_wh, energy->reserve_fraction, legs_wh);
+    }
+  }
   w.end_object();
 }
 
-void write_schedule(JsonWriter& w, const Schedule& s) {
+void write_schedule(JsonWriter& w, const Schedule& s, const PowerModel* power) {
   w.begin_object();
   w.field("duration_s", s.duration());
   write_energy_fields(w, s.energy());
+  if (power) w.field("energy_wh", energy_wh(*power, s));
   w.key("legs").begin_array();
   for (const ScheduledLeg& leg : s.legs()) {
     w.begin_object();
@@ -231,8 +255,9 @@ void write_schedule(JsonWriter& w, const Schedule& s) {
     w.field("dwell_s", leg.dwell).field("target_depth_m", leg.plan.target_depth());
     if (leg.arrive_by) w.field("arrive_by_s", *leg.arrive_by);
     write_energy_fields(w, leg.energy());
+    if (power) w.field("energy_wh", energy_wh(*power, leg));
     w.key("plan");
-    write_plan(w, leg.plan);
+    write_plan(w, leg.plan, power);
     w.end_object();
   }
   w.end_array();
@@ -242,12 +267,23 @@ void write_schedule(JsonWriter& w, const Schedule& s) {
 std::string plan_response(const PlanRequest& req, const Plan& plan) {
   JsonWriter w;
   w.begin_object();
+  const PowerModel* power = req.energy.power ? &*req.energy.power : nullptr;
   w.key("plan");
-  write_plan(w, plan);
+  write_plan(w, plan, power);
+  if (power && req.energy.objective == Objective::Energy) {
+    // The time-optimal plan beside the least-energy one (under the request's own speed limit).
+    const Plan fastest = TimeOptimalPlanner(req.model, req.constraints).plan(req.start, req.target_depth).plan;
+    w.field("objective", "energy");
+    w.key("time_optimal").begin_object();
+    w.field("duration_s", fastest.duration()).field("energy_wh", energy_wh(*power, fastest));
+    w.field("peak_speed_m_s", fastest.peak_speed());
+    w.end_object();
+  }
   // For an arrive-by plan, the report is of the speed limit the planner chose.
   const Constraints used{req.constraints.thrust, plan.speed_limit()};
+  const double legs_wh[] = {power ? energy_wh(*power, plan) : 0.0};
   w.key("feasibility");
-  write_feasibility(w, TimeOptimalPlanner(req.model, used).feasibility(), used, req.thrust_form);
+  write_feasibility(w, TimeOptimalPlanner(req.model, used).feasibility(), used, req.thrust_form, &req.energy, legs_wh);
   if (req.envelope) {
     w.key("envelope");
     write_planned_envelope(w, *req.envelope, depth_extremes(plan));
@@ -263,10 +299,16 @@ std::string plan_response(const PlanRequest& req, const Plan& plan) {
 std::string schedule_response(const ScheduleRequest& req, const Schedule& s) {
   JsonWriter w;
   w.begin_object();
+  const PowerModel* power = req.energy.power ? &*req.energy.power : nullptr;
   w.key("schedule");
-  write_schedule(w, s);
+  write_schedule(w, s, power);
+  std::vector<double> legs_wh;
+  if (power) {
+    for (const ScheduledLeg& leg : s.legs()) legs_wh.push_back(energy_wh(*power, leg));
+  }
   w.key("feasibility");
-  write_feasibility(w, TimeOptimalPlanner(req.model, req.constraints).feasibility(), req.constraints, req.thrust_form);
+  write_feasibility(w, TimeOptimalPlanner(req.model, req.constraints).feasibility(), req.constraints, req.thrust_form,
+                    &req.energy, legs_wh);
   if (req.envelope) {
     w.key("envelope");
     write_planned_envelope(w, *req.envelope, depth_extremes(s));

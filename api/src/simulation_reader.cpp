@@ -63,6 +63,10 @@ void read_mission_part(ObjectReader& root, Endpoint endpoint, SimulationRequest&
                              InputCode::Range});
   }
   m.envelope = read_envelope(root, endpoint == Endpoint::MonteCarlo);
+  read_energy(root, m.energy, !compare, false, "compare flies each reference at its fastest: the objective is time");
+  if (m.energy.objective == Objective::Energy && (root.has("legs") || m.reference != ReferenceChoice::TimeOptimal)) {
+    root.error("objective", "energy applies to the time_optimal reference of one depth change (target_depth_m)", InputCode::NotApplicable);
+  }
   if (root.errors().empty()) check_mission(mission, root.errors());
   if (mission.model) m.model = *mission.model;
   if (mission.constraints) m.constraints = *mission.constraints;
@@ -201,6 +205,14 @@ void read_simulation(ObjectReader& root, Endpoint endpoint, SimulationRequest& r
   req.config.nominal = req.mission.model;
   read_truth(root, endpoint, req);
   read_actuator(root, req);
+  req.config.power = req.mission.energy.power;
+  if (root.errors().empty()) {
+    check_power_range(req.mission.energy, req.mission.constraints.thrust, "the designed thrust range", root.errors());
+  }
+  if (root.errors().empty()) {
+    check_power_range(req.mission.energy, {req.config.actuator.min, req.config.actuator.max}, "the actuator range",
+                      root.errors());
+  }
   read_disturbance(root, req);
   read_sensing(root, req);
   read_controller(root, req);

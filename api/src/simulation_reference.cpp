@@ -23,14 +23,14 @@ std::variant<Reference, FieldError> make_reference(SimulationRequest& req) {
       if (!m.legs.empty()) {
         ScheduleRequest s{.model = m.model, .constraints = m.constraints, .start = m.start, .legs = m.legs,
                           .samples = 0, .vehicle_form = m.vehicle_form, .thrust_form = m.thrust_form,
-                          .envelope = m.envelope};
+                          .envelope = m.envelope, .energy = {.power = m.energy.power}};
         auto schedule = make_schedule(s);
         if (auto* e = std::get_if<FieldError>(&schedule)) return *e;
         ref = Reference(std::get<Schedule>(schedule));
       } else {
         PlanRequest p{.model = m.model, .constraints = m.constraints, .start = m.start, .target_depth = *m.target_depth,
                       .arrive_by = m.arrive_by, .samples = 0, .vehicle_form = m.vehicle_form, .thrust_form = m.thrust_form,
-                      .envelope = m.envelope};
+                      .envelope = m.envelope, .energy = m.energy};
         auto plan = make_plan(p);
         if (auto* e = std::get_if<FieldError>(&plan)) return *e;
         ref = Reference(std::get<Plan>(plan));

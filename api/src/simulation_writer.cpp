@@ -31,6 +31,7 @@ void write_metrics(JsonWriter& w, const Metrics& m) {
   w.field("thrust_impulse_n_s", m.thrust_impulse).field("thrust_squared_n2_s", m.thrust_squared);
   w.field("max_velocity_estimate_error_m_s", m.max_velocity_estimate_error);
   w.field("shallowest_depth_m", m.shallowest_depth).field("deepest_depth_m", m.deepest_depth);
+  if (m.energy_wh) w.field("energy_wh", *m.energy_wh);
   w.end_object();
 }
 
@@ -90,10 +91,10 @@ void write_reference(JsonWriter& w, ReferenceChoice kind, const Reference& ref, 
   write_range(w, ref.feedforward_range(req.config.nominal));
   if (const Plan* p = ref.plan()) {
     w.key("plan");
-    write_plan(w, *p);
+    write_plan(w, *p, req.mission.energy.power ? &*req.mission.energy.power : nullptr);
   } else if (const Schedule* s = ref.schedule()) {
     w.key("schedule");
-    write_schedule(w, *s);
+    write_schedule(w, *s, req.mission.energy.power ? &*req.mission.energy.power : nullptr);
   } else if (const FilteredStepReference* f = ref.filtered_step()) {
     w.field("natural_frequency_rad_s", f->natural_frequency);
     w.field("tolerance_m", req.config.metrics.arrival_tolerance);
@@ -134,6 +135,7 @@ void write_mission_fields(JsonWriter& w, const MissionRequest& m, bool with_refe
   if (m.arrive_by) w.field("arrive_by_s", *m.arrive_by);
   if (with_reference) w.field("reference", name(m.reference));
   if (m.envelope) write_envelope_fields(w, *m.envelope);
+  write_power_request(w, m.energy);
 }
 
 void write_settings_fields(JsonWriter& w, const SimulationConfig& c, const SettingsForm& form, bool with_truth) {

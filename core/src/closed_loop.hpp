@@ -230,6 +230,7 @@ class Loop {
         ref_now_ = observe(te, h, z, reference_at(j, te));
       }
       metrics_.thrust((tb - ta) * magnitude<W>(c), (tb - ta) * c * c);
+      if (metrics_.has_power()) metrics_.power_hold(tb - ta, c);
       thrust_ = c;
     } else {
       // A thruster without lag or rate limit jumps to the new command at the start of the hold.
@@ -254,13 +255,17 @@ class Loop {
         if (!ideal) {
           metrics_.thrust(h6 * (magnitude<W>(thrust) + 4.0 * magnitude<W>(tm) + magnitude<W>(t1)),
                           h6 * (thrust * thrust + 4.0 * tm * tm + t1 * t1));
+          if (metrics_.has_power()) metrics_.power_step(h6, thrust, tm, t1);
         }
         thrust = t1;
         d = d1;
         ref_now_ = observe(te, h, z, reference_at(j, te));
         ts = te;
       }
-      if (ideal) metrics_.thrust((tb - ta) * magnitude<W>(c), (tb - ta) * c * c);
+      if (ideal) {
+        metrics_.thrust((tb - ta) * magnitude<W>(c), (tb - ta) * c * c);
+        if (metrics_.has_power()) metrics_.power_hold(tb - ta, c);
+      }
       thrust_ = thrust;
     }
     z_ = z;

@@ -4,10 +4,12 @@
 // and over the holds (saturated_for, thrust). Per lane the arithmetic is that of a single run.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "heave/limits.hpp"
 #include "heave/metrics.hpp"
+#include "heave/power.hpp"
 #include "heave/reference.hpp"
 #include "heave/simulation.hpp"
 #include "lanes.hpp"
@@ -37,6 +39,7 @@ class MetricsAccumulator {
     inside_since_ = broadcast<W>(-1.0);
     shallowest_ = broadcast<W>(kInfinity);
     deepest_ = broadcast<W>(-kInfinity);
+    power_ = config.power;
   }
 
   // The sample at time t, the end of a plant step of length h (0 at the start), true depths z, the
@@ -75,6 +78,20 @@ class MetricsAccumulator {
     squared_ += squared;
   }
 
+  bool has_power() const { return power_.has_value(); }
+  // With a power model, every lane: the applied thrust's electrical energy over a plant step of
+  // h = 6 h6 with stage thrusts t0, tm, t1 (Simpson's rule), or over `duration` at a constant thrust t.
+  // P(u) is a table look-up or a power 1.5, so it is evaluated lane by lane.
+  void power_step(double h6, const Lanes<W>& t0, const Lanes<W>& tm, const Lanes<W>& t1) {
+    for (int l = 0; l < W; ++l) {
+      thruster_energy_[l] +=
+          h6 * (power_->thruster_power(t0[l]) + 4.0 * power_->thruster_power(tm[l]) + power_->thruster_power(t1[l]));
+    }
+  }
+  void power_hold(double duration, const Lanes<W>& t) {
+    for (int l = 0; l < W; ++l) thruster_energy_[l] += duration * power_->thruster_power(t[l]);
+  }
+
   // The metrics of lane l's run of `horizon` [s] ending at true depth z_end.
   void finish(int l, const Reference& reference, double horizon, double z_end, Metrics& m) const {
     m.arrived = inside_since_[l] >= 0;
@@ -92,6 +109,7 @@ class MetricsAccumulator {
     m.max_velocity_estimate_error = max_velocity_error_[l];
     m.shallowest_depth = shallowest_[l];
     m.deepest_depth = deepest_[l];
+    if (power_) m.energy_wh = (power_->hotel * horizon + thruster_energy_[l]) / kJoulesPerWattHour;
   }
 
  private:
@@ -107,6 +125,8 @@ class MetricsAccumulator {
   Lanes<W> max_error_{}, error_squared_{}, overshoot_{}, inside_since_{}, steady_sum_{};
   Lanes<W> max_sliding_{}, time_saturated_{}, variation_{}, impulse_{}, squared_{}, max_velocity_error_{};
   Lanes<W> shallowest_{}, deepest_{};  // true depth extremes [m]
+  std::optional<PowerModel> power_;
+  Lanes<W> thruster_energy_{};         // [J]
 };
 
 }  // namespace heave

@@ -36,14 +36,19 @@ void expect_band(const json& j, const PercentileBand& b) {
 
 // POST /montecarlo with "shard" answers a partial; merge_montecarlo() of the K partials (any order) is
 // the unsharded answer except "threads", for K = 1, 2, 5 and 24 (one run each), envelope statistics
-// included (breaches and depth percentiles come from every run's metrics); the shard's cost is its own
-// runs; bad shards are refused at their field.
+// and energy percentiles included (breaches, depth and energy percentiles come from every run's
+// metrics); the shard's cost is its own runs; bad shards are refused at their field.
 TEST(MonteCarloHandler, ShardsMergeIntoTheUnshardedAnswer) {
   json campaign = noisy_request();
   campaign["envelope"] = {{"max_depth_m", 2.004}, {"max_breach_probability", 0.5}};
+  // A power model: every run's energy_wh goes through the partials and its percentiles through the merge.
+  campaign["power"] = {{"hotel_w", 40},
+                       {"thrusters", {{"disk_area_m2", 0.005}, {"efficiency", 0.5}}}};
   json whole = test::answer(handle_montecarlo, campaign);
   whole.erase("threads");
   ASSERT_TRUE(whole.contains("envelope"));
+  ASSERT_TRUE(whole.contains("energy_wh"));
+  EXPECT_LT(whole["energy_wh"]["min"].get<double>(), whole["energy_wh"]["max"].get<double>());
   const json& breached = whole["envelope"]["breached_runs"];
   ASSERT_TRUE(breached.is_number_integer());
   EXPECT_GT(breached.get<int>(), 0);  // some runs breach and some do not: the merge must count them

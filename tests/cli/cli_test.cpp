@@ -152,6 +152,43 @@ TEST(Cli, ScheduleWithPerLegSpeedLimitsAndDeadlines) {
   EXPECT_EQ(p["errors"][0]["code"], "deadline_too_short");
 }
 
+// The energy question from the command line: the least-energy plan with a battery, its energy recomputed
+// from the printed phases with the table interpolated here, and a table too narrow exits 2 at its field.
+TEST(Cli, PlanTheLeastEnergyAndTheBatteryReport) {
+  const std::string table = R"([[-40,420],[-20,160],[0,0],[20,110],[40,300]])";
+  const std::string req = R"({"vehicle":{"preset":"remus-like"},"thrust":{"min_n":-40,"max_n":40},"target_depth_m":25,
+    "samples":0,"objective":"energy","battery_wh":5,"battery_reserve_fraction":0.2,
+    "power":{"hotel_w":40,"thrusters":{"table":)" + table + "}}}";
+  const CliRun ok = heave("plan -", req);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const json res = json::parse(ok.out);
+  const json t = json::parse(table);
+  const auto power = [&](double u) {
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      const double u0 = t[i - 1][0], p0 = t[i - 1][1], u1 = t[i][0], p1 = t[i][1];
+      if (u <= u1) return p0 + (u - u0) * (p1 - p0) / (u1 - u0);
+    }
+    return t.back()[1].get<double>();
+  };
+  double wh = 0;
+  for (const json& ph : res["plan"]["phases"]) {
+    wh += (40 + power(ph["thrust_n"])) * (ph["end_s"].get<double>() - ph["start_s"].get<double>()) / 3600;
+  }
+  EXPECT_NEAR(res["plan"]["energy_wh"].get<double>(), wh, 1e-12 * wh);
+  EXPECT_EQ(res["objective"], "energy");
+  EXPECT_LT(wh, res["time_optimal"]["energy_wh"].get<double>());
+  EXPECT_GT(res["plan"]["duration_s"].get<double>(), res["time_optimal"]["duration_s"].get<double>());
+  const json& b = res["feasibility"]["battery"];
+  EXPECT_EQ(b["fits"].get<bool>(), wh <= 4.0);
+  EXPECT_NEAR(b["remaining_wh"].get<double>(), 5 - wh, 1e-12);
+  const CliRun narrow = heave("plan -", R"({"vehicle":{"preset":"remus-like"},"thrust":{"min_n":-40,"max_n":40},
+    "target_depth_m":25,"power":{"thrusters":{"table":[[-40,420],[30,200]]}}})");
+  EXPECT_EQ(narrow.exit_code, 2);
+  const json p = json::parse(narrow.err);
+  EXPECT_EQ(p["errors"][0]["field"], "/power/thrusters/table") << narrow.err;
+  EXPECT_EQ(p["errors"][0]["code"], "power_table_too_narrow");
+}
+
 const char* kSimulation = R"({"vehicle":{"preset":"remus-like"},"thrust":{"min_n":-20,"max_n":20},
   "actuator":{"min_n":-40,"max_n":40},"target_depth_m":2,"series_points":5,"simulation":{"settle_time_s":1}})";
 

@@ -166,6 +166,19 @@ TEST_F(OpenApi, ValidRangesEqualTheCoreLimits) {
   expect_range("Leg", "arrive_by_s", 0, R.duration);
   EXPECT_EQ(prop("Leg", "max_speed_m_s").at("exclusiveMinimum").get<double>(), 0);
   EXPECT_EQ(prop("Leg", "max_speed_m_s").at("maximum").get<double>(), R.velocity);
+  // The power model and the battery (issue 15).
+  expect_range("PowerModel", "hotel_w", 0, R.power);
+  EXPECT_EQ(prop("MomentumTheory", "disk_area_m2").at("maximum").get<double>(), R.disk_area);
+  EXPECT_EQ(prop("MomentumTheory", "water_density_kg_m3").at("maximum").get<double>(), R.water_density);
+  EXPECT_EQ(prop("MomentumTheory", "water_density_kg_m3").at("default").get<double>(), PowerModel{}.water_density);
+  EXPECT_EQ(prop("PowerModel", "hotel_w").at("default").get<double>(), PowerModel{}.hotel);
+  const json& table = prop("PowerTable", "table");
+  EXPECT_EQ(table.at("maxItems").get<std::size_t>(), api::kMaxPowerTablePoints);
+  EXPECT_EQ(table.at("items").at("prefixItems").at(0).at("maximum").get<double>(), R.force);
+  EXPECT_EQ(table.at("items").at("prefixItems").at(1).at("maximum").get<double>(), R.power);
+  for (const char* request : {"PlanRequest", "ScheduleRequest"}) {
+    EXPECT_EQ(prop(request, "battery_wh").at("maximum").get<double>(), R.energy) << request;
+  }
   for (const char* request : {"PlanRequest", "ScheduleRequest"}) {
     EXPECT_EQ(prop(request, "max_speed_m_s").at("exclusiveMinimum").get<double>(), 0) << request;
     EXPECT_EQ(prop(request, "max_speed_m_s").at("maximum").get<double>(), R.velocity) << request;

@@ -301,6 +301,43 @@ cases.push(
   { name: 'montecarlo against an envelope', method: 'POST', path: MC, status: 200,
     ...json({ ...dive, monte_carlo: { runs: 20, band_points: 10 }, envelope: { max_depth_m: 2.0001, max_breach_probability: 0.001 } }) },
 
+  // Energy (issue 15): power models, the battery report, the energy objective, and their refusals.
+  ...(() => {
+    const table = { hotel_w: 30, thrusters: { table: [[-40, 420], [-20, 160], [0, 0], [20, 110], [40, 300]] } };
+    const disk = { thrusters: { disk_area_m2: 0.01, efficiency: 0.5, water_density_kg_m3: 1000 } };
+    const legs = [{ target_depth_m: 5, dwell_s: 10 }, { target_depth_m: 1 }];
+    const sched = { ...plan, target_depth_m: undefined, legs };
+    const sim = { ...dive, thrust: { min_n: -40, max_n: 40 } };
+    return [
+      { name: 'plan with a power table', method: 'POST', path: '/api/v1/plan', ...json({ ...plan, thrust: { min_n: -40, max_n: 40 }, power: table }), status: 200 },
+      { name: 'plan least energy by a deadline', method: 'POST', path: '/api/v1/plan', status: 200,
+        ...json({ ...plan, power: disk, objective: 'energy', arrive_by_s: 60, battery_wh: 1, battery_reserve_fraction: 0.5 }) },
+      { name: 'plan least energy under a speed limit', method: 'POST', path: '/api/v1/plan', status: 200, ...json({ ...plan, power: disk, objective: 'energy', max_speed_m_s: 0.2 }) },
+      { name: 'schedule with a battery', method: 'POST', path: '/api/v1/schedule', ...json({ ...sched, power: disk, battery_wh: 0.01 }), status: 200 },
+      { name: 'simulate with a power table', method: 'POST', path: SIM, ...json({ ...sim, power: table }), status: 200 },
+      { name: 'simulate the least-energy reference', method: 'POST', path: SIM, ...json({ ...dive, power: disk, objective: 'energy' }), status: 200 },
+      { name: 'compare with a power model', method: 'POST', path: CMP, ...json({ ...dive, power: disk }), status: 200 },
+      { name: 'montecarlo with a power model', method: 'POST', path: MC, status: 200, ...json({ ...sim, power: table, monte_carlo: { runs: 10, band_points: 0 } }) },
+      refused('plan a table too narrow', '/api/v1/plan', { ...plan, power: { thrusters: { table: [[-20, 1], [30, 2]] } } }, '/power/thrusters/table', 'power_table_too_narrow', false),
+      refused('plan a table not increasing', '/api/v1/plan', { ...plan, power: { thrusters: { table: [[-30, 1], [-40, 2], [30, 3]] } } }, '/power/thrusters/table/1/0', 'power_model_invalid', false),
+      refused('plan a negative table power', '/api/v1/plan', { ...plan, power: { thrusters: { table: [[-30, 1], [30, -2]] } } }, '/power/thrusters/table/1/1', 'range', true),
+      refused('plan a one-point table', '/api/v1/plan', { ...plan, power: { thrusters: { table: [[-30, 1]] } } }, '/power/thrusters/table', 'size', true),
+      refused('plan a negative hotel load', '/api/v1/plan', { ...plan, power: { ...disk, hotel_w: -1 } }, '/power/hotel_w', 'range', true),
+      refused('plan an efficiency above 1', '/api/v1/plan', { ...plan, power: { thrusters: { disk_area_m2: 0.01, efficiency: 1.5 } } }, '/power/thrusters/efficiency', 'range', true),
+      refused('plan a table and a disk', '/api/v1/plan', { ...plan, power: { thrusters: { table: [[-30, 1], [30, 2]], disk_area_m2: 0.01 } } }, '/power/thrusters/disk_area_m2', 'not_applicable', true),
+      refused('plan energy without a power model', '/api/v1/plan', { ...plan, objective: 'energy' }, '/objective', 'required', false),
+      refused('plan a battery without a power model', '/api/v1/plan', { ...plan, battery_wh: 10 }, '/battery_wh', 'required', false),
+      refused('plan a reserve without a battery', '/api/v1/plan', { ...plan, power: disk, battery_reserve_fraction: 0.1 }, '/battery_reserve_fraction', 'not_applicable', false),
+      refused('plan a reserve of 1', '/api/v1/plan', { ...plan, power: disk, battery_wh: 10, battery_reserve_fraction: 1 }, '/battery_reserve_fraction', 'range', true),
+      refused('plan an unknown objective', '/api/v1/plan', { ...plan, power: disk, objective: 'fuel' }, '/objective', 'choice', true),
+      refused('schedule the energy objective', '/api/v1/schedule', { ...sched, power: disk, objective: 'energy' }, '/objective', 'not_applicable', true),
+      refused('simulate a battery', SIM, { ...dive, power: disk, battery_wh: 10 }, '/battery_wh', 'not_applicable', true),
+      refused('simulate energy with a baseline', SIM, { ...dive, power: disk, objective: 'energy', reference: 'quintic' }, '/objective', 'not_applicable', true),
+      refused('simulate an actuator beyond the table', SIM, { ...sim, power: table, actuator: { min_n: -50, max_n: 40 } }, '/power/thrusters/table', 'power_table_too_narrow', false),
+      refused('compare the energy objective', CMP, { ...dive, power: disk, objective: 'energy' }, '/objective', 'not_applicable', true),
+    ];
+  })(),
+
   { name: 'vehicles', method: 'GET', path: '/api/v1/vehicles', status: 200 },
   { name: 'openapi', method: 'GET', path: '/api/v1/openapi.json', status: 200 },
   { name: 'healthz', method: 'GET', path: '/healthz', status: 200 },
@@ -327,7 +364,7 @@ for (const [path, item] of Object.entries(doc.paths)) {
 }
 
 // What a simulation answer says reproduces it: POSTed to /api/v1/simulate, the same metrics.
-const MISSION_FIELDS = ['vehicle', 'thrust', 'start', 'target_depth_m', 'legs', 'max_speed_m_s', 'arrive_by_s', 'reference'];
+const MISSION_FIELDS = ['vehicle', 'thrust', 'start', 'target_depth_m', 'legs', 'max_speed_m_s', 'arrive_by_s', 'reference', 'power', 'objective'];
 async function replays(base, request, metrics, sliding, what) {
   validate({ $ref: '#/components/schemas/SimulateRequest' }, request, `${what}: a valid simulate request`);
   const res = await fetch(`${base}${SIM}`, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(request) });

@@ -20,6 +20,8 @@ struct ValidRange {
   int max_legs = 1000;               // legs in one schedule
   double power = 1.0e7;              // hotel load and thruster power [W]
   double energy = 1.0e9;             // battery capacity [Wh]
+  double disk_area = 1.0e4;          // thruster disk area of a momentum-theory power model [m^2]
+  double water_density = 2.0e4;      // water density of a momentum-theory power model [kg/m^3]
 };
 
 inline constexpr ValidRange kValidRange{};

@@ -19,8 +19,11 @@
 //   thrust_squared      integral of T^2 dt [N^2 s].
 //   max_velocity_estimate_error  max |v_hat - z'| at the controller ticks [m/s].
 //   shallowest_depth, deepest_depth  min z and max z over the samples [m] (the envelope's extremes).
+//   energy_wh           with a power model (SimulationConfig::power): (hotel * horizon + integral of P_thr(T) dt)
+//                       / 3600 [Wh], T the applied thrust, Simpson's rule on each plant step's stage values.
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -49,6 +52,7 @@ struct Metrics {
   double max_velocity_estimate_error = 0;  // [m/s]
   double shallowest_depth = 0;         // [m]
   double deepest_depth = 0;            // [m]
+  std::optional<double> energy_wh;     // [Wh], with a power model
 };
 
 // The metrics as an enumeration, for Monte-Carlo statistics.

@@ -26,6 +26,7 @@
 // the loop is a template instantiated once per controller type; the series is decimated by a counter and
 // its columns are allocated once. Every request is bounded by kSimulationLimits (validate()).
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
 #include "heave/actuator.hpp"
@@ -33,6 +34,7 @@
 #include "heave/disturbance.hpp"
 #include "heave/metrics.hpp"
 #include "heave/model.hpp"
+#include "heave/power.hpp"
 #include "heave/reference.hpp"
 #include "heave/result.hpp"
 #include "heave/sensor.hpp"
@@ -67,6 +69,7 @@ struct SimulationConfig {
   PidController::Config pid;
 
   MetricsConfig metrics;
+  std::optional<PowerModel> power;  // with one, metrics.energy_wh: hotel load and the applied thrust's power
   std::int64_t series_points = 1000;  // at most this many time-series samples; 0: none
 };
 

@@ -12,6 +12,7 @@ inline constexpr int kDefaultSamples = 200;     // samples of a trajectory when 
 inline constexpr int kMaxSamples = 20000;       // per trajectory in one response
 inline constexpr int kMaxJsonDepth = 16;        // nesting of a request document
 inline constexpr std::size_t kMaxBodyBytes = 1 << 20;  // request body [bytes] (HTTP 413 beyond)
+inline constexpr std::size_t kMaxPowerTablePoints = 1000;  // points of a thruster power table
 
 // Mission files (heave import, POST /api/v1/import; docs/missions.md): what one file may hold.
 inline constexpr std::size_t kMaxMissionFileBytes = kMaxBodyBytes;

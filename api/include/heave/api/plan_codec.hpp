@@ -7,6 +7,7 @@
 #include "heave/api/envelope_codec.hpp"
 #include "heave/api/json_writer.hpp"
 #include "heave/api/mission_codec.hpp"
+#include "heave/api/power_codec.hpp"
 #include "heave/schedule.hpp"
 
 namespace heave::api {
@@ -21,6 +22,7 @@ struct PlanRequest {
   VehicleForm vehicle_form;
   ThrustForm thrust_form;
   std::optional<EnvelopeRequest> envelope;  // a plan that leaves it is refused
+  EnergyRequest energy;                     // power model, battery, objective
 };
 
 struct ScheduleRequest {
@@ -32,6 +34,7 @@ struct ScheduleRequest {
   VehicleForm vehicle_form;
   ThrustForm thrust_form;
   std::optional<EnvelopeRequest> envelope;  // a schedule that leaves it is refused
+  EnergyRequest energy;                     // power model and battery (objective: time only)
 };
 
 std::variant<PlanRequest, Problem> read_plan_request(const Json& doc);
@@ -57,11 +60,14 @@ MissionRead read_mission(ObjectReader& root);
 void check_mission(const MissionRead& m, std::vector<FieldError>& errors);
 
 // Writers: each writes one JSON value (an object) at the writer's position.
-void write_plan(JsonWriter& w, const Plan& plan);
+// With a power model, energy_wh in the plan and in each phase (and in each leg and the schedule).
+void write_plan(JsonWriter& w, const Plan& plan, const PowerModel* power = nullptr);
 // `thrust` says whether the request gave actuator limits, which are then echoed beside the designed
 // bounds.
-void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c, const ThrustForm& thrust);
-void write_schedule(JsonWriter& w, const Schedule& s);
+// With battery_wh, "battery": the report of write_battery over `legs_wh`.
+void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c, const ThrustForm& thrust,
+                       const EnergyRequest* energy = nullptr, std::span<const double> legs_wh = {});
+void write_schedule(JsonWriter& w, const Schedule& s, const PowerModel* power = nullptr);
 // Uniform samples over [t0, t1] inclusive (count >= 2; one sample when t1 == t0) of any function
 // t -> Sample, as columns.
 template <class At>

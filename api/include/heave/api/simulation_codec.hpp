@@ -40,6 +40,7 @@ struct MissionRequest {
   std::optional<double> arrive_by;     // [s]
   ReferenceChoice reference = ReferenceChoice::TimeOptimal;
   std::optional<EnvelopeRequest> envelope;  // the reference must stay inside; runs are reported against it
+  EnergyRequest energy;                     // power model (metrics.energy_wh) and the reference's objective
 };
 
 // What the request gave itself rather than left to a default: to resolve the defaults, to point errors

@@ -1,0 +1,256 @@
+// Energy in watt-hours (heave/power.hpp) and the energy objective (heave/least_energy.hpp) against
+// independent computations: a power table interpolated here, the plant replayed by RK4, and a brute-force
+// scan over speed limits.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "families.hpp"
+#include "heave/least_energy.hpp"
+#include "heave/power.hpp"
+#include "heave/schedule.hpp"
+#include "heave/simulation.hpp"
+#include "plant.hpp"
+
+namespace heave {
+namespace {
+
+const HeaveModel kRemus{65.979, 131.0, 7.0};
+
+PowerModel table_model(double hotel) {
+  PowerModel p;
+  p.hotel = hotel;
+  p.kind = PowerModel::Thrusters::Table;
+  // An asymmetric thruster: reverse thrust costs more.
+  p.table = {{-40, 420}, {-20, 160}, {-5, 22}, {0, 0}, {5, 15}, {20, 110}, {40, 300}};
+  return p;
+}
+
+// Piecewise-linear interpolation written independently of the library's.
+double table_power(const std::vector<PowerPoint>& t, double u) {
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (u <= t[i].thrust) return t[i - 1].power + (u - t[i - 1].thrust) * (t[i].power - t[i - 1].power) / (t[i].thrust - t[i - 1].thrust);
+  }
+  return t.back().power;
+}
+
+TEST(Power, MomentumTheoryIsTheIdealDiskFormula) {
+  PowerModel p;
+  p.hotel = 0;
+  p.disk_area = 0.01;
+  p.efficiency = 0.5;
+  // P = |u|^1.5 / (eta sqrt(2 rho A)) = 1000 / (0.5 sqrt(20.5)) at 100 N.
+  EXPECT_NEAR(p.thruster_power(100), 1000.0 / (0.5 * std::sqrt(20.5)), 1e-9);
+  EXPECT_EQ(p.thruster_power(-100), p.thruster_power(100));
+  EXPECT_EQ(p.thruster_power(0), 0.0);
+  EXPECT_EQ(p.validate({-30, 30}), ReturnCode::Ok);
+  p.efficiency = 1.5;
+  EXPECT_EQ(p.validate({-30, 30}), ReturnCode::PowerModelInvalid);
+  p.efficiency = 0.5;
+  p.disk_area = kValidRange.disk_area * 1.5;
+  EXPECT_EQ(p.validate({-30, 30}), ReturnCode::PowerModelInvalid);
+  p.disk_area = 0.01;
+  p.water_density = kValidRange.water_density * 1.5;
+  EXPECT_EQ(p.validate({-30, 30}), ReturnCode::PowerModelInvalid);
+}
+
+TEST(Power, TablesAreValidatedAndMustCoverTheRange) {
+  PowerModel p = table_model(40);
+  EXPECT_EQ(p.validate({-30, 30}), ReturnCode::Ok);
+  EXPECT_EQ(p.validate({-30, 50}), ReturnCode::PowerTableTooNarrow);
+  p.table[2].thrust = -25;  // not increasing
+  EXPECT_EQ(p.validate({-30, 30}), ReturnCode::PowerModelInvalid);
+  p = table_model(40);
+  p.table[1].power = -1;
+  EXPECT_EQ(p.validate({-30, 30}), ReturnCode::PowerModelInvalid);
+  p = table_model(-1);
+  EXPECT_EQ(p.validate({-30, 30}), ReturnCode::PowerModelInvalid);
+  for (double u = -40; u <= 40; u += 0.37) EXPECT_NEAR(p.thruster_power(u), table_power(p.table, u), 1e-9) << u;
+}
+
+TEST(Power, PlanEnergyIsTheIntegralOfPowerAlongAnRk4Replay) {
+  const PowerModel p = table_model(35);
+  test::Family f(1502);
+  for (int i = 0; i < 40; ++i) {
+    const HeaveModel m = kRemus;
+    const State start{f.uniform(0, 10), f.uniform(-0.5, 0.5)};
+    const double target = f.uniform(-5, 30);
+    const PlanResult r = TimeOptimalPlanner(m, Constraints{{-30, 30}, f.coin() ? 0.3 : kInfinity}).plan(start, target);
+    ASSERT_TRUE(r.ok());
+    // The replay's own clock and thrust: energy = sum of (hotel + P(u)) over its steps.
+    double joules = 0, t_prev = 0;
+    for (const Phase& ph : r.plan.phases()) {
+      const double u = ph.thrust;
+      test::integrate(m, ph.start, u, ph.end_time - ph.start_time, 1e-3, [&](double tau, const State&) {
+        joules += (35 + table_power(p.table, u)) * (ph.start_time + tau - t_prev);
+        t_prev = ph.start_time + tau;
+      });
+    }
+    EXPECT_NEAR(energy_wh(p, r.plan), joules / 3600.0, 1e-9 * (1 + joules / 3600.0)) << i;
+  }
+}
+
+TEST(Power, ScheduleEnergyAddsTheDwellsAtHoverPower) {
+  const PowerModel p = table_model(40);
+  const TimeOptimalPlanner planner(kRemus, Constraints{{-30, 30}});
+  const Leg legs[] = {{10.0, 30.0}, {2.0, 5.0}};
+  const Schedule s = plan_schedule(planner, {0, 0}, legs).schedule;
+  const double hover = 40 + table_power(p.table, 7.0);  // u = N = 7 N
+  double expected = 0;
+  for (const ScheduledLeg& leg : s.legs()) expected += energy_wh(p, leg.plan) + hover * leg.dwell / 3600.0;
+  EXPECT_NEAR(energy_wh(p, s), expected, 1e-12 * expected);
+}
+
+// The least energy over speed limits by brute force: every limit of a fine log grid.
+double brute_force_energy(const HeaveModel& m, const ThrustLimits& t, const PowerModel& p, const State& s, double target,
+                          double v_lo, double v_hi, double deadline) {
+  double best = kInfinity;
+  const int n = 4000;
+  for (int i = 0; i <= n; ++i) {
+    const double v = std::exp(std::log(v_lo) + (std::log(v_hi) - std::log(v_lo)) * i / n);
+    const PlanResult r = TimeOptimalPlanner(m, Constraints{t, v}).plan(s, target);
+    if (!r.ok() || r.plan.duration() > deadline) continue;
+    best = std::min(best, energy_wh(p, r.plan));
+  }
+  const PlanResult fastest = TimeOptimalPlanner(m, Constraints{t}).plan(s, target);
+  if (fastest.plan.duration() <= deadline) best = std::min(best, energy_wh(p, fastest.plan));
+  return best;
+}
+
+TEST(LeastEnergy, BruteForceOverSpeedLimitsFindsNothingBetter) {
+  test::Family f(1503);
+  int interior = 0;
+  for (int i = 0; i < 24; ++i) {
+    const HeaveModel m = f.vehicle();
+    const ThrustLimits t = f.thrust(m);
+    PowerModel p;
+    p.hotel = f.log_uniform(1, 500);
+    p.disk_area = f.log_uniform(0.002, 0.2);
+    p.efficiency = f.uniform(0.2, 0.8);
+    const State start{0, 0};
+    const double target = (f.coin() ? 1 : -1) * f.log_uniform(0.5, 300);
+    const TimeOptimalPlanner planner(m, Constraints{t});
+    const LeastEnergyResult r = plan_least_energy(planner, p, start, target);
+    ASSERT_TRUE(r.ok());
+    EXPECT_LE(r.energy_wh, r.time_optimal_energy_wh);
+    EXPECT_NEAR(r.energy_wh, energy_wh(p, r.plan), 1e-12 * r.energy_wh);
+    const double peak = r.time_optimal.peak_speed();
+    const double brute = brute_force_energy(m, t, p, start, target, peak * 1e-4, peak, kInfinity);
+    EXPECT_LE(r.energy_wh, brute * (1 + 1e-9)) << i;
+    if (r.plan.peak_speed() < 0.999 * peak) ++interior;
+  }
+  EXPECT_GT(interior, 5);  // the family has interior optima: the hotel load makes slow cruising costly
+}
+
+TEST(LeastEnergy, WithADeadlineItArrivesInTimeAndBruteForceFindsNothingBetter) {
+  PowerModel p;
+  p.hotel = 5;  // a small hotel load: the slowest plan that still arrives is the cheapest
+  p.disk_area = 0.01;
+  p.efficiency = 0.5;
+  const TimeOptimalPlanner planner(kRemus, Constraints{{-30, 30}});
+  const double t_min = planner.plan({0, 0}, 20).plan.duration();
+  for (const double slack : {1.0, 1.1, 1.5, 3.0}) {
+    const double deadline = t_min * slack;
+    const LeastEnergyResult r = plan_least_energy(planner, p, {0, 0}, 20, deadline);
+    ASSERT_TRUE(r.ok());
+    EXPECT_LE(r.plan.duration(), deadline * (1 + 1e-12));
+    const double brute = brute_force_energy(kRemus, {-30, 30}, p, {0, 0}, 20, 1e-3, 1.0, deadline);
+    EXPECT_LE(r.energy_wh, brute * (1 + 1e-9)) << slack;
+  }
+  EXPECT_EQ(plan_least_energy(planner, p, {0, 0}, 20, 0.5 * t_min).code, ReturnCode::DeadlineTooShort);
+}
+
+// The family with partial thrusts (least_energy.hpp): a brute force over the accelerate and brake
+// thrusts and the cruise speed (the planner's plans on a log grid of each) finds nothing lower, and on a
+// short move a gentle brake beats the designed thrust's family clearly.
+constexpr double kMinThrustFraction = 0.01;  // least_energy.cpp's lower bound on the thrust fractions
+
+double brute_force_partial(const HeaveModel& m, const ThrustLimits& t, const PowerModel& p, const State& s, double target) {
+  double best = kInfinity;
+  const double n = m.net_buoyancy;
+  for (int i = 0; i <= 14; ++i) {
+    for (int j = 0; j <= 14; ++j) {
+      const double x_lo = std::pow(kMinThrustFraction, i / 14.0), x_hi = std::pow(kMinThrustFraction, j / 14.0);
+      const ThrustLimits r{n - x_lo * (n - t.min), n + x_hi * (t.max - n)};
+      const PlanResult fastest = TimeOptimalPlanner(m, Constraints{r}).plan(s, target);
+      if (!fastest.ok()) continue;
+      best = std::min(best, energy_wh(p, fastest.plan));
+      const double peak = fastest.plan.peak_speed();
+      for (int k = 0; k <= 300; ++k) {
+        const PlanResult q = TimeOptimalPlanner(m, Constraints{r, peak * std::pow(1e-3, k / 300.0)}).plan(s, target);
+        if (q.ok()) best = std::min(best, energy_wh(p, q.plan));
+      }
+    }
+  }
+  return best;
+}
+
+TEST(LeastEnergy, PartialThrustsBruteForceFindsNothingBetter) {
+  PowerModel p;
+  p.hotel = 40;
+  p.disk_area = 0.01;
+  p.efficiency = 0.5;
+  const TimeOptimalPlanner planner(kRemus, Constraints{{-30, 30}});
+  for (const double target : {2.0, 10.0, -6.0}) {
+    const LeastEnergyResult r = plan_least_energy(planner, p, {0, 0}, target);
+    ASSERT_TRUE(r.ok());
+    EXPECT_NEAR(r.energy_wh, energy_wh(p, r.plan), 1e-12 * r.energy_wh);
+    for (const Phase& ph : r.plan.phases()) {
+      EXPECT_GE(ph.thrust, -30.0 - 1e-12);
+      EXPECT_LE(ph.thrust, 30.0 + 1e-12);
+    }
+    EXPECT_LE(r.energy_wh, brute_force_partial(kRemus, {-30, 30}, p, {0, 0}, target) * (1 + 1e-9)) << target;
+  }
+  // A 2 m dive: braking gently (buoyancy and drag brake for free) saves more than 2 % against the designed
+  // thrusts' best cruise speed.
+  const LeastEnergyResult r = plan_least_energy(planner, p, {0, 0}, 2.0);
+  const double designed = brute_force_energy(kRemus, {-30, 30}, p, {0, 0}, 2.0, 1e-3, r.time_optimal.peak_speed(), kInfinity);
+  EXPECT_LT(r.energy_wh, 0.98 * designed);
+  EXPECT_GT(r.plan.phases().back().thrust, -30.0 + 1.0);  // the brake is gentler than the designed -30 N
+}
+
+TEST(LeastEnergy, TheCruiseOptimumMatchesTheClosedForm) {
+  // N = 0, momentum theory: the cruise costs (h + c (b v^2)^1.5) D / v per metre... minimised at
+  // v* = (h / (2 c b^1.5))^(1/3), c = 1/(eta sqrt(2 rho A)); on a long move the optimum tends to it.
+  const HeaveModel m{65.979, 131.0, 0.0};
+  PowerModel p;
+  p.hotel = 20;
+  p.disk_area = 0.01;
+  p.efficiency = 0.5;
+  const double c = 1.0 / (p.efficiency * std::sqrt(2 * p.water_density * p.disk_area));
+  const double v_star = std::cbrt(p.hotel / (2 * c * std::pow(m.drag, 1.5)));
+  const LeastEnergyResult r = plan_least_energy(TimeOptimalPlanner(m, Constraints{{-30, 30}}), p, {0, 0}, 5000);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.plan.kind(), PlanKind::AccelerateCruiseBrake);
+  EXPECT_NEAR(r.plan.speed_limit(), v_star, 1e-2 * v_star);
+}
+
+TEST(SimulationEnergy, IntegratesTheAppliedThrustsPower) {
+  const PowerModel p = table_model(40);
+  const Plan plan = TimeOptimalPlanner(kRemus, Constraints{{-20, 20}}).plan({0, 0}, 5).plan;
+  SimulationConfig c;
+  c.plant = kRemus;
+  c.nominal = kRemus;
+  c.actuator = {-40, 40, 0.2, 0};  // a lagged thruster: the applied thrust is smooth
+  c.series_points = 20000;
+  c.power = p;
+  const SimulationResult r = simulate(Reference(plan), c);
+  ASSERT_TRUE(r.ok());
+  ASSERT_TRUE(r.metrics.energy_wh.has_value());
+  // Trapezoids over the recorded series of the applied thrust, with the test's own interpolation.
+  const TimeSeries& s = r.series;
+  double joules = 0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const double dt = s.time[i] - s.time[i - 1];
+    joules += 0.5 * dt * (table_power(p.table, s.thrust_applied[i]) + table_power(p.table, s.thrust_applied[i - 1]));
+  }
+  joules += 40 * s.time.back();
+  EXPECT_NEAR(*r.metrics.energy_wh, joules / 3600.0, 2e-3 * joules / 3600.0);
+  // Without a power model there is no energy.
+  c.power.reset();
+  EXPECT_FALSE(simulate(Reference(plan), c).metrics.energy_wh.has_value());
+}
+
+}  // namespace
+}  // namespace heave
