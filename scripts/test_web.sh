@@ -17,4 +17,4 @@ url="$HEAVE_SERVE_URL"
 
 echo "heave: browser tests against $url/" >&2
 cd "$HEAVE_ROOT/web"
-HEAVE_URL="$url/" HEAVE_ARTIFACTS="$HEAVE_ROOT/artifacts" node --test --test-concurrency=1 test/fields.test.mjs test/page.test.mjs test/simulation.test.mjs test/truth.test.mjs test/editor.test.mjs test/missions.test.mjs test/a11y.test.mjs
+HEAVE_URL="$url/" HEAVE_ARTIFACTS="$HEAVE_ROOT/artifacts" node --test --test-concurrency=1 test/fields.test.mjs test/page.test.mjs test/simulation.test.mjs test/truth.test.mjs test/editor.test.mjs test/missions.test.mjs test/a11y.test.mjs test/energy.test.mjs

@@ -115,7 +115,7 @@ test('every request field is a field of the OpenAPI request schema of each actio
         const at = schemasAt(openapi.components.schemas[name], pointerTokens(row.pointer.replace('*', '0')));
         assert.ok(at.length > 0, `${row.pointer} (${row.key}) is not a field of ${name}`);
         const types = typesOf(at);
-        const want = { number: ['number', 'integer'], choice: ['string'], bool: ['boolean'], flag: ['boolean'], derived: ['number'] }[row.type];
+        const want = { number: ['number', 'integer'], choice: ['string'], bool: ['boolean'], flag: ['boolean'], derived: ['number'], pairs: ['array'] }[row.type];
         assert.ok(want.some((t) => types.has(t)), `${row.pointer} in ${name}: ${[...types]} is not ${row.type}`);
       }
     }

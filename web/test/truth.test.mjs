@@ -63,6 +63,7 @@ async function checkAction(action, legs) {
   for (const [p, v] of Object.entries(expected)) {
     if (p.startsWith('/truth/')) continue;
     if (p === '/reference' && v === 'time_optimal') continue; // the default reference is left out
+    if (p === '/objective' && v === 'time') continue; // the default objective is left out
     if (p === '/simulation/sync_to_reference' && v === false) continue; // sent only when on
     const want = /^\/monte_carlo\/spread\/(inertia|drag)_fraction$/.test(p) ? v / 100 : v;
     assert.equal(sent[p], want, `${action}: ${p} is shown as ${v}, sent as ${sent[p]}`);
@@ -397,7 +398,7 @@ test('every field refuses a wrong input at the field, with its reason, and nothi
         invalid: document.getElementById(i).getAttribute('aria-invalid'),
         err: document.getElementById(`${i}-err`)?.textContent ?? '',
       }), id);
-      if (outcome !== 'problem' || r.invalid !== 'true' || !/not a (number|time|whole number)/.test(r.err)) missed.push(`${id} (${action}): ${outcome}, aria-invalid ${r.invalid}, "${r.err}"`);
+      if (outcome !== 'problem' || r.invalid !== 'true' || !/not a (number|time|whole number|thrust:power pair)/.test(r.err)) missed.push(`${id} (${action}): ${outcome}, aria-invalid ${r.invalid}, "${r.err}"`);
       await page.fill(`#${id}`, old);
     }
   };

@@ -11,7 +11,8 @@
 //   pointer  where it goes in the request; '/legs/*/...' for a field of every leg
 //   type     'number' (typed text, parsed by parseNumber; empty = left out, the API's default applies),
 //            'choice' (a select's value, sent as the string), 'bool' (a checkbox, sent as true/false),
-//            'flag' (a checkbox sent only when on), 'derived' (built from several inputs: request.js)
+//            'flag' (a checkbox sent only when on), 'derived' (built from several inputs: request.js),
+//            'pairs' (typed "a:b, c:d" pairs, sent as an array of [a, b]: energy.js parsePowerTable)
 //   actions  the actions that send it: 'plan' (POST /plan or /schedule), 'simulate', 'compare', 'montecarlo'
 //   legs     'one': only in a request of a single leg; 'many': only in a schedule (several legs)
 //   when     the choices under which it applies, ['ctrl=pid', 'pidAw=back_calculation']; index.html
@@ -79,6 +80,22 @@ export const REQUEST_FIELDS = Object.freeze([
   n('envSeabed', '/envelope/seabed_depth_m', ALL, { unit: 'depth' }),
   n('envAltitude', '/envelope/min_altitude_m', ALL, { unit: 'depth' }),
   n('envRisk', '/envelope/max_breach_probability', ['montecarlo']),
+  // Energy (issue 15): the power model, sent as typed (the API refuses a hotel load or a battery without
+  // thrusters at their fields); the table is typed as thrust:power pairs (energy.js). The battery is the
+  // plan's and the schedule's; the energy objective that of one depth change (/plan, the time_optimal
+  // reference of a simulation).
+  n('hotel', '/power/hotel_w', ALL),
+  { key: 'powerTable', pointer: '/power/thrusters/table', type: 'pairs', actions: ALL },
+  n('diskArea', '/power/thrusters/disk_area_m2', ALL),
+  n('efficiency', '/power/thrusters/efficiency', ALL),
+  n('waterDensity', '/power/thrusters/water_density_kg_m3', ALL),
+  n('battery', '/battery_wh', ['plan']),
+  n('batteryReserve', '/battery_reserve_fraction', ['plan'], { scale: 0.01 }),
+  c('objective', '/objective', MISSION_FLIGHTS, {
+    legs: 'one',
+    omit: 'time',
+    unsent: { compare: 'Compare flies each reference at its fastest: the energy objective is not applied' },
+  }),
 
   // The closed loop: Simulate, Compare, Monte-Carlo.
   c('simRef', '/reference', ['simulate'], { omit: 'time_optimal' }),

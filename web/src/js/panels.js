@@ -6,6 +6,7 @@ import { buildRequest } from './request.js';
 import { api, ApiProblem, clearProblems, showProblem, hideBanner } from './api.js';
 import { createPlotGroup, trajectoryCharts, trackingCharts, comparisonCharts, monteCarloCharts } from './plots.js';
 import { renderEnvelopeNote, withEnvelope } from './envelope.js';
+import { renderEnergyNote, withEnergy } from './energy.js';
 import { normalize, renderSummary, renderLegs, renderFeasibility } from './results.js';
 import { legColumns } from './times.js';
 import { withVariant, showVariantNote } from './variant.js';
@@ -95,6 +96,7 @@ function renderSimulatePanel(res) {
   }
   renderSimulationSummary($('simulate-summary'), r, unitsOf(res.state));
   renderEnvelopeNote($('simulate-summary'), r.envelope, unitsOf(res.state));
+  renderEnergyNote($('simulate-summary'), r, unitsOf(res.state));
   renderPlots('simulate', inDisplayUnits(withEnvelope(trackingCharts(r), r.envelope), unitsOf(res.state)), 'No series was requested (series points = 0): nothing to plot.');
   $('simulate-guarantee-section').hidden = false;
   renderGuarantee($('simulate-guarantee'), r.sliding_mode, unitsOf(res.state));
@@ -127,6 +129,7 @@ function renderMonteCarloPanel(res) {
   $('montecarlo-endpoint').textContent = `POST ${res.endpoint}`;
   renderMonteCarloSummary($('montecarlo-summary'), r, unitsOf(res.state));
   renderEnvelopeNote($('montecarlo-summary'), r.envelope, unitsOf(res.state));
+  renderEnergyNote($('montecarlo-summary'), r, unitsOf(res.state));
   renderPlots('montecarlo', inDisplayUnits(withEnvelope(monteCarloCharts(r), r.envelope), unitsOf(res.state)), 'No bands were requested (band points = 0): nothing to plot.');
   renderMonteCarloTable($('montecarlo-table'), r, unitsOf(res.state));
   renderWorst($('montecarlo-worst'), r, nominalVehicle(res.state, app.vehicles), unitsOf(res.state));
@@ -141,6 +144,7 @@ function renderPlanPanel(res) {
   const u = unitsOf(res.state);
   renderSummary($('summary'), r, u);
   renderEnvelopeNote($('summary'), res.response.envelope, u);
+  renderEnergyNote($('summary'), res.response, u);
   // Depth is positive down: a target (or the start) above the surface plans, but is no mission.
   const depth = shownAs('depth', u);
   const above = r.legs.filter((l) => l.target < 0).map((l) => `leg ${l.index + 1} (${depth.withUnit(l.target)})`);
@@ -148,7 +152,7 @@ function renderPlanPanel(res) {
   setHidden($('plan-warnings'), above.length === 0);
   setText($('plan-warnings'), above.length ? `Above the surface (depth < 0): ${above.join(', ')}.` : '');
   // Built in SI, shown in the display units (plotunits.js).
-  const specs = inDisplayUnits(withEnvelope(withVariant(trajectoryCharts(r, { actuator: actuatorLimits(res.state) })), res.response.envelope), unitsOf(res.state));
+  const specs = inDisplayUnits(withEnergy(withEnvelope(withVariant(trajectoryCharts(r, { actuator: actuatorLimits(res.state) })), res.response.envelope), res.response), unitsOf(res.state));
   showVariantNote(res);
   if (specs.length > 0) {
     // The same plots with new data while the profile is edited (cheap); otherwise new plots.

@@ -9,6 +9,7 @@
 import { REQUEST_FIELDS, applies, parseNumber, stateText, expandLegs } from './fields.js';
 import { nominalVehicle, truthFromErrors } from './state.js';
 import { unitsOf, readQuantity } from './units.js';
+import { parsePowerTable } from './energy.js';
 
 const ENDPOINTS = { simulate: '/api/v1/simulate', compare: '/api/v1/compare', montecarlo: '/api/v1/montecarlo' };
 
@@ -57,13 +58,18 @@ export function buildRequest(action, s, ctx = {}) {
       if (!applies(row, s, action)) {
         const reason = row.unsent?.[action];
         const text = String(stateText(s, row.key)).trim();
-        if (reason && text !== '' && applies(row, s, row.actions[0])) unsent.push({ key: row.key, field: row.input ?? row.pointer, text, reason });
+        if (reason && text !== '' && text !== row.omit && applies(row, s, row.actions[0])) unsent.push({ key: row.key, field: row.input ?? row.pointer, text, reason });
         continue;
       }
       const text = stateText(s, row.key);
       if (row.type === 'choice') { if (text !== row.omit) setAt(body, row.pointer, text); }
       else if (row.type === 'bool') setAt(body, row.pointer, text === '1');
       else if (row.type === 'flag') { if (text === '1') setAt(body, row.pointer, true); }
+      else if (row.type === 'pairs') {
+        const r = parsePowerTable(text);
+        if (r.message) errors.push({ field: row.pointer, message: r.message, code: r.code });
+        else if (!r.empty) setAt(body, row.pointer, r.value);
+      }
       else if (row.type === 'number') {
         const r = row.unit ? readQuantity(text, row.unit, units) : parseNumber(text);
         if (r.message) errors.push({ field: row.pointer, message: r.message, code: r.code });

@@ -47,6 +47,10 @@ export const SIM_FIELDS = Object.freeze({
   mcVaryNoise: { hash: 'vn', def: '1', choices: ['1', '0'] },
   envMin: { hash: 'emin', def: '' }, envMax: { hash: 'emax', def: '' }, envSeabed: { hash: 'ebed', def: '' },
   envAltitude: { hash: 'ealt', def: '' }, envRisk: { hash: 'erisk', def: '' },
+  hotel: { hash: 'pw', def: '' }, powerTable: { hash: 'ptab', def: '' }, diskArea: { hash: 'pda', def: '' },
+  efficiency: { hash: 'peff', def: '' }, waterDensity: { hash: 'prho', def: '' },
+  battery: { hash: 'bat', def: '' }, batteryReserve: { hash: 'bres', def: '' },
+  objective: { hash: 'obj', def: 'time', choices: ['time', 'energy'] },
 });
 
 export const DEFAULTS = Object.freeze({
@@ -104,6 +108,9 @@ export function defaultState() {
   return cloneState(DEFAULTS);
 }
 
+// The longest text a field keeps (64 characters but the power table's up to 1000 thrust:power pairs).
+const MAX_TEXT = { powerTable: 24000 };
+
 // Copies the known, well-typed fields of `raw` over the defaults; anything else is dropped.
 export function sanitize(raw) {
   const s = defaultState();
@@ -111,7 +118,7 @@ export function sanitize(raw) {
   for (const k of Object.keys(HASH_KEYS)) {
     if (typeof raw[k] !== 'string') continue;
     if (ENUMS[k] && !ENUMS[k].includes(raw[k])) continue;
-    s[k] = raw[k].slice(0, 64);
+    s[k] = raw[k].slice(0, MAX_TEXT[k] ?? 64);
   }
   if (Array.isArray(raw.legs) && raw.legs.length > 0) {
     s.legs = raw.legs.slice(0, MAX_LEGS).map(legOf);

@@ -1,0 +1,99 @@
+// The page's energy inputs and figure (issue 15): the power table typed as thrust:power pairs is sent as
+// typed or refused at its field, the least-energy plan with a battery is drawn as its cumulative energy
+// against time, whose end is the API's energy_wh, and a schedule's dwells count at hover power.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { pageErrors, launch, removeProfiles, firstPage, plan, open, setInputs, apiPost, ARTIFACTS } from './lib.mjs';
+import { parsePowerTable, powerPieces, cumulativeEnergy, energyText } from '../src/js/energy.js';
+
+const TABLE = '-40:420, -20:160, 0:0, 20:110, 40:300';
+const PAIRS = [[-40, 420], [-20, 160], [0, 0], [20, 110], [40, 300]];
+
+test('a power table is read as typed or refused with the point at fault', () => {
+  assert.deepEqual(parsePowerTable(TABLE).value, PAIRS);
+  assert.deepEqual(parsePowerTable('-40:420; 40:300\n').value, [[-40, 420], [40, 300]]);
+  assert.deepEqual(parsePowerTable('  '), { empty: true });
+  assert.match(parsePowerTable('-40:420, 0').message, /point 2 "0" is not a thrust:power pair/);
+  assert.match(parsePowerTable('-40:420, 0:x').message, /point 2 "0:x": is not a number/);
+  assert.match(parsePowerTable('-40:420, 40:').message, /a number is missing/);
+  assert.equal(parsePowerTable('-40:4.2e2, 4e1:300').value[0][1], 420);
+});
+
+test('the cumulative energy is exact for piecewise-constant power', () => {
+  const pieces = [{ from: 0, to: 2, power_w: 3600 }, { from: 2, to: 5, power_w: 1800 }];
+  assert.deepEqual(cumulativeEnergy(pieces, [0, 1, 2, 3.5, 5, 6]), [0, 1, 2, 2.75, 3.5, 3.5]);
+});
+
+test('the figure ends at the API energy of a plan and of a schedule with dwells (hover power)', async () => {
+  const mission = { vehicle: { preset: 'remus-like' }, thrust: { min_n: -30, max_n: 30 }, power: { hotel_w: 30, thrusters: { table: PAIRS } } };
+  const one = await apiPost('/api/v1/plan', { ...mission, target_depth_m: 12, objective: 'energy', samples: 0 });
+  assert.equal(one.status, 200);
+  const p = one.body.plan;
+  assert.ok(Math.abs(cumulativeEnergy(powerPieces(one.body), [p.duration_s])[0] - p.energy_wh) <= 1e-12 * p.energy_wh);
+  // The note's cruise speed and time-optimal duration follow the display units (energies stay in Wh).
+  const feet = energyText(one.body, { depth: 'ft', time: 'mmss', start: '' });
+  const cruiseFt = Number(feet.match(/cruise ([\d.]+) ft\/s/)?.[1]);
+  assert.ok(Math.abs(cruiseFt - p.speed_limit_m_s / 0.3048) <= 1e-3 * cruiseFt, feet);
+  assert.match(feet, /time-optimal [\d.]+ Wh in \d+:\d\d(\.\d)?(?!\d* s)/);
+  assert.match(energyText(one.body), /cruise [\d.]+ m\/s/);
+  const legs = [{ target_depth_m: 5, dwell_s: 30 }, { target_depth_m: 1, dwell_s: 20 }];
+  const many = await apiPost('/api/v1/schedule', { ...mission, legs, samples: 0, battery_wh: 5 });
+  assert.equal(many.status, 200);
+  const s = many.body.schedule;
+  const ends = cumulativeEnergy(powerPieces(many.body), s.legs.map((l) => l.end_s));
+  let sum = 0;
+  s.legs.forEach((l, i) => {
+    sum += l.energy_wh;
+    assert.ok(Math.abs(ends[i] - sum) <= 1e-12 * sum, `leg ${i}: ${ends[i]} != ${sum}`);
+    assert.ok(Math.abs(many.body.feasibility.battery.remaining_after_legs_wh[i] - (5 - sum)) <= 1e-12);
+  });
+  assert.equal(many.body.feasibility.battery.fits, sum <= 5);
+  assert.match(energyText(many.body), sum <= 5 ? /battery fits/ : /battery does NOT fit/);
+});
+
+let ctx, page;
+before(async () => {
+  ctx = await launch();
+  page = await firstPage(ctx);
+  await open(page);
+});
+after(async () => {
+  await ctx?.close();
+  removeProfiles();
+  assert.deepEqual(pageErrors, []);
+});
+
+test('the page sends the power model and the battery, draws the energy and says what fits', async () => {
+  await setInputs(page, { legs: [[25, 0]], fields: { hotel: '40', powerTable: TABLE, battery: '5', batteryReserve: '20' } });
+  await page.selectOption('#objective', 'energy');
+  assert.equal(await plan(page), 'ok');
+  const res = await page.evaluate(() => window.heave.app.results.plan);
+  assert.deepEqual(res.request.power, { hotel_w: 40, thrusters: { table: PAIRS } });
+  assert.equal(res.request.battery_wh, 5);
+  assert.equal(res.request.battery_reserve_fraction, 0.2);
+  assert.equal(res.request.objective, 'energy');
+  assert.equal(res.response.objective, 'energy');
+  assert.ok(res.response.plan.energy_wh < res.response.time_optimal.energy_wh);
+  assert.equal(await page.locator('figure.plot[data-key="energy"]').count(), 1, 'the energy figure');
+  const note = await page.textContent('.energy-note');
+  assert.match(note, /least energy: (cruise|no cruise phase)/);
+  assert.match(note, /battery fits/);
+  await page.locator('figure.plot[data-key="energy"]').screenshot({ path: `${ARTIFACTS}/web-energy.png` });
+  // Without a power model there is neither figure nor note.
+  await setInputs(page, { fields: { hotel: '', powerTable: '', battery: '', batteryReserve: '' } });
+  await page.selectOption('#objective', 'time');
+  assert.equal(await plan(page), 'ok');
+  assert.equal(await page.locator('figure.plot[data-key="energy"]').count(), 0);
+  assert.equal(await page.locator('.energy-note').isHidden(), true);
+});
+
+test('a bad table is refused at its field before any request; the API refuses one too narrow at it', async () => {
+  await setInputs(page, { fields: { powerTable: '-40:420, 40' } });
+  assert.equal(await plan(page), 'problem');
+  assert.equal(await page.isVisible('#powerTable-err'), true);
+  assert.match(await page.textContent('#powerTable-err'), /point 2 "40" is not a thrust:power pair/);
+  await setInputs(page, { fields: { powerTable: '-0.5:100, 0.5:100' } });
+  assert.equal(await plan(page), 'problem');
+  assert.match(await page.textContent('#powerTable-err'), /not the designed thrust range/);
+  await setInputs(page, { fields: { powerTable: '' } });
+});
