@@ -32,6 +32,25 @@ double Trajectory::tau(int p) const {
   return p == divisions ? 1.0 : static_cast<double>(p) / divisions;
 }
 
+double EnergyObjective::thruster_power(double u) const {
+  return coefficient * (std::pow(u * u + smoothing * smoothing, 0.75) - std::pow(smoothing, 1.5));
+}
+
+namespace {
+
+constexpr double kSecondsPerHour = 3600.0;
+
+double thruster_power_du(const EnergyObjective& e, double u) {
+  return 1.5 * e.coefficient * u * std::pow(u * u + e.smoothing * e.smoothing, -0.25);
+}
+
+double thruster_power_du2(const EnergyObjective& e, double u) {
+  const double s = u * u + e.smoothing * e.smoothing;
+  return 1.5 * e.coefficient * (0.5 * u * u + e.smoothing * e.smoothing) * std::pow(s, -1.25);
+}
+
+}  // namespace
+
 std::vector<Problem> problem_set() {
   const HeaveModel remus{30.479 + 35.5, 131.0, 7.0};  // heave-model.md section 8
   const Constraints remus_thrust{{-30.0, 30.0}};
@@ -129,6 +148,18 @@ CollocationNlp::CollocationNlp(const Problem& problem, const Trajectory& start, 
       eps_(drag_smoothing) {
   if (start.points() != points_ || start.intervals < 1) throw std::invalid_argument("trajectory layout");
   const double n = intervals_;
+  weights_.assign(static_cast<std::size_t>(points_), 0.0);
+  for (int k = 0; k < intervals_; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (method_ == Method::Trapezoidal) {
+      weights_[i] += 0.5 / n;
+      weights_[i + 1] += 0.5 / n;
+    } else {
+      weights_[2 * i] += 1.0 / (6.0 * n);
+      weights_[2 * i + 1] += 4.0 / (6.0 * n);
+      weights_[2 * i + 2] += 1.0 / (6.0 * n);
+    }
+  }
   for (int k = 0; k < intervals_; ++k) {
     if (method_ == Method::Trapezoidal) {
       const int a = k, b = k + 1;
@@ -208,6 +239,16 @@ void CollocationNlp::constraints(const double* x, double* g) const {
   }
 }
 
+double CollocationNlp::objective(const double* x) const {
+  if (!problem_.energy) return x[tf_index()];
+  const EnergyObjective& e = *problem_.energy;
+  double sum = 0;
+  for (int p = 0; p < points_; ++p) {
+    sum += weights_[static_cast<std::size_t>(p)] * (e.hotel + e.thruster_power(x[u_index(p)]));
+  }
+  return x[tf_index()] * sum / kSecondsPerHour;
+}
+
 bool CollocationNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                                   Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
   n = variables();
@@ -237,7 +278,7 @@ bool CollocationNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::
   x_l[z_index(points_ - 1)] = x_u[z_index(points_ - 1)] = problem_.target;
   x_l[v_index(points_ - 1)] = x_u[v_index(points_ - 1)] = 0.0;
   x_l[tf_index()] = 1e-3;  // tf > 0; never active on these problems
-  x_u[tf_index()] = 1e5;
+  x_u[tf_index()] = problem_.energy ? problem_.energy->deadline : 1e5;
   (void)n;
   for (Ipopt::Index r = 0; r < m; ++r) g_l[r] = g_u[r] = 0.0;
   return true;
@@ -254,13 +295,25 @@ bool CollocationNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Numb
 }
 
 bool CollocationNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) {
-  obj_value = x[tf_index()];
+  obj_value = objective(x);
   return true;
 }
 
-bool CollocationNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number*, bool, Ipopt::Number* grad_f) {
+bool CollocationNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) {
   std::fill(grad_f, grad_f + n, 0.0);
-  grad_f[tf_index()] = 1.0;
+  if (!problem_.energy) {
+    grad_f[tf_index()] = 1.0;
+    return true;
+  }
+  const EnergyObjective& e = *problem_.energy;
+  const double tf = x[tf_index()];
+  double sum = 0;
+  for (int p = 0; p < points_; ++p) {
+    const double w = weights_[static_cast<std::size_t>(p)], u = x[u_index(p)];
+    sum += w * (e.hotel + e.thruster_power(u));
+    grad_f[u_index(p)] = tf * w * thruster_power_du(e, u) / kSecondsPerHour;
+  }
+  grad_f[tf_index()] = sum / kSecondsPerHour;
   return true;
 }
 
@@ -298,11 +351,11 @@ bool CollocationNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipop
   return true;
 }
 
-bool CollocationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number, Ipopt::Index,
+bool CollocationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
                             const Ipopt::Number* lambda, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
                             Ipopt::Index* jCol, Ipopt::Number* values) {
-  // Entry 3p: (v_p, v_p); 3p+1: (tf, v_p); 3p+2: (tf, u_p). The objective is linear: obj_factor
-  // does not appear.
+  // Entry 3p: (v_p, v_p); 3p+1: (tf, v_p); 3p+2: (tf, u_p); with an energy objective 3P+p: (u_p, u_p).
+  // The minimum-time objective is linear: obj_factor appears only with an energy objective.
   if (values == nullptr) {
     for (int p = 0; p < points_; ++p) {
       iRow[3 * p] = v_index(p);
@@ -311,6 +364,10 @@ bool CollocationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::N
       jCol[3 * p + 1] = v_index(p);
       iRow[3 * p + 2] = tf_index();
       jCol[3 * p + 2] = u_index(p);
+      if (problem_.energy) {
+        iRow[3 * points_ + p] = u_index(p);
+        jCol[3 * points_ + p] = u_index(p);
+      }
     }
     return true;
   }
@@ -330,6 +387,15 @@ bool CollocationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::N
       } else {
         values[3 * p + 1] += l * q.weight;
       }
+    }
+  }
+  if (problem_.energy) {
+    // The objective's part: (u_p, u_p) and (tf, u_p).
+    const EnergyObjective& e = *problem_.energy;
+    for (int p = 0; p < points_; ++p) {
+      const double w = weights_[static_cast<std::size_t>(p)] * obj_factor / kSecondsPerHour, u = x[u_index(p)];
+      values[3 * points_ + p] += tf * w * thruster_power_du2(e, u);
+      values[3 * p + 2] += w * thruster_power_du(e, u);
     }
   }
   values[3 * (points_ / 2) + 1] += hessian_fault_;  // (tf, v_mid): zero unless a fault is injected
@@ -416,6 +482,12 @@ NlpSize nlp_size(Method method, int intervals) {
   const Problem p = problem_set().front();
   CollocationNlp nlp(p, t);
   return {nlp.variables(), nlp.rows(), nlp.jacobian_nonzeros(), nlp.hessian_nonzeros()};
+}
+
+double objective(const Problem& problem, const Trajectory& trajectory) {
+  CollocationNlp nlp(problem, trajectory);
+  const std::vector<double> x = nlp.pack(trajectory);
+  return nlp.objective(x.data());
 }
 
 std::vector<double> defects(const Problem& problem, const Trajectory& trajectory) {

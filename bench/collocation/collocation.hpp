@@ -11,6 +11,7 @@
 // collocation.cpp for the formulas).
 //
 // This header hides IPOPT: the runner and the tests see plain structs.
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,14 +23,29 @@ namespace heave::collocation {
 enum class Method { Trapezoidal, HermiteSimpson };
 std::string_view name(Method method);  // "trapezoidal", "hermite-simpson"
 
+// The minimum-energy objective (docs/collocation.md, "Least energy"): minimise
+//     E = integral over [0, tf] of (hotel + c |u|^1.5) dt / 3600   [Wh]
+// (heave-model.md section 12, momentum-theory thrusters, c = 1 / (efficiency sqrt(2 rho A))) by the
+// quadrature of the collocation method, with tf free (or at most `deadline`). |u|^1.5 is C^1 with an
+// unbounded second derivative at u = 0; the NLP uses (u^2 + eps^2)^0.75 - eps^1.5, which differs from it
+// by less than eps^1.5 everywhere (1e-3 N^1.5 at eps = 0.01 N: 4e-4 W at c = 0.44).
+struct EnergyObjective {
+  double hotel = 0;             // [W]
+  double coefficient = 0;       // c [W / N^1.5]
+  double smoothing = 1e-2;      // eps [N]
+  double deadline = 1e5;        // tf <= deadline [s]
+  double thruster_power(double u) const;  // the smoothed c |u|^1.5 [W]
+};
+
 // One minimum-time problem: a vehicle, its designed thrust range and optional speed limit, a start
-// state and the target depth (arrival at rest).
+// state and the target depth (arrival at rest); with `energy`, the minimum-energy problem instead.
 struct Problem {
   std::string name;
   HeaveModel model;
   Constraints constraints;
   State start;
   double target = 0;  // [m]
+  std::optional<EnergyObjective> energy{};
 };
 
 // The problems of the comparison: rest-to-rest descents and ascent on the REMUS-like set and the
@@ -52,6 +68,9 @@ struct Trajectory {
 };
 
 int point_count(Method method, int intervals);
+
+// The objective at a trajectory: tf, or with an energy objective its quadrature [Wh].
+double objective(const Problem& problem, const Trajectory& trajectory);
 
 // Initial guesses.
 enum class GuessKind {

@@ -26,6 +26,14 @@
 // return 0 (the mean of the one-sided values). The Hessian of the Lagrangian therefore has three
 // nonzeros per point: (v_p, v_p), (tf, v_p), (tf, u_p). The objective tf is linear.
 //
+// With an energy objective (Problem::energy) the objective is tf * sum_p W_p (h + P(u_p)) / 3600, W_p the
+// method's quadrature weights over tau (trapezoidal 1/(2N) at the ends, 1/N inside; Hermite-Simpson
+// 1/(6N) at the ends, 2/(6N) at inner nodes, 4/(6N) at midpoints), P(u) = c ((u^2 + eps^2)^0.75 - eps^1.5):
+//   d/du_p = tf W_p P'(u_p) / 3600,  d/dtf = sum_p W_p (h + P(u_p)) / 3600,
+//   d2/du_p^2 = tf W_p P''(u_p) / 3600,  d2/dtf du_p = W_p P'(u_p) / 3600,
+//   P' = 1.5 c u s^-0.25,  P'' = 1.5 c (0.5 u^2 + eps^2) s^-1.25,  s = u^2 + eps^2;
+// the Hessian gains one entry per point, (u_p, u_p), after the 3P entries of the constraints.
+//
 // Optionally (drag_smoothing = eps > 0) v|v| is replaced by the C^infinity v*sqrt(v^2 + eps^2), with
 // f_v = -b (s + v^2/s)/a and f_vv = -b (3v/s - v^3/s^3)/a, s = sqrt(v^2 + eps^2). It adds drag
 // (a force below b*eps^2/2) and so changes the problem; it is for experiments only.
@@ -47,7 +55,7 @@ class CollocationNlp : public Ipopt::TNLP {
   int variables() const { return 3 * points_ + 1; }
   int rows() const { return static_cast<int>(rows_.size()); }
   int jacobian_nonzeros() const { return static_cast<int>(jac_row_.size()); }
-  int hessian_nonzeros() const { return 3 * points_; }
+  int hessian_nonzeros() const { return (problem_.energy ? 4 : 3) * points_; }
   static int z_index(int p) { return 3 * p; }
   static int v_index(int p) { return 3 * p + 1; }
   static int u_index(int p) { return 3 * p + 2; }
@@ -56,6 +64,7 @@ class CollocationNlp : public Ipopt::TNLP {
   std::vector<double> pack(const Trajectory& t) const;
   Trajectory unpack(const double* x) const;
   void constraints(const double* x, double* g) const;
+  double objective(const double* x) const;
 
   const Trajectory& solution() const { return solution_; }
   void set_hessian_fault(double fault) { hessian_fault_ = fault; }
@@ -127,6 +136,7 @@ class CollocationNlp : public Ipopt::TNLP {
   int points_;
   double inv_a_, b_, n_, eps_;
   std::vector<Row> rows_;
+  std::vector<double> weights_;  // W_p, the quadrature weights over tau of the energy objective
   std::vector<int> jac_row_, jac_col_;
   double hessian_fault_ = 0;
   Trajectory solution_;
