@@ -1,6 +1,7 @@
 #include "heave/api/stream_codec.hpp"
 
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include "heave/api/json_writer.hpp"
@@ -81,27 +82,24 @@ std::variant<SetpointStream, Problem> read_stream(std::string_view body, StreamT
   }
   if (no_wait_override) no_wait = no_wait_override;
 
+  // The plan or schedule document, read and planned as /plan or /schedule does; the stream's own
+  // field errors come first, answered together with the document's.
   std::variant<Plan, Schedule> trajectory;
-  if (doc.contains("legs")) {
-    auto req = read_schedule_request(doc);
+  const auto plan_into_trajectory = [&](auto read, auto make) -> std::optional<Problem> {
+    auto req = read(doc);
     if (auto* p = std::get_if<Problem>(&req)) {
       errors.insert(errors.end(), p->errors.begin(), p->errors.end());
       return Problem::invalid(std::move(errors));
     }
     if (!errors.empty()) return Problem::invalid(std::move(errors));
-    auto made = make_schedule(std::get<ScheduleRequest>(req));
+    auto made = make(std::get<0>(req));
     if (auto* e = std::get_if<FieldError>(&made)) return Problem::invalid({*e});
-    trajectory = std::move(std::get<Schedule>(made));
-  } else {
-    auto req = read_plan_request(doc);
-    if (auto* p = std::get_if<Problem>(&req)) {
-      errors.insert(errors.end(), p->errors.begin(), p->errors.end());
-      return Problem::invalid(std::move(errors));
-    }
-    if (!errors.empty()) return Problem::invalid(std::move(errors));
-    auto made = make_plan(std::get<PlanRequest>(req));
-    if (auto* e = std::get_if<FieldError>(&made)) return Problem::invalid({*e});
-    trajectory = std::get<Plan>(made);
+    trajectory = std::get<0>(std::move(made));
+    return std::nullopt;
+  };
+  if (auto refused = doc.contains("legs") ? plan_into_trajectory(read_schedule_request, make_schedule)
+                                          : plan_into_trajectory(read_plan_request, make_plan)) {
+    return std::move(*refused);
   }
   SetpointStream stream(std::move(trajectory), rate.value_or(kDefaultSetpointRateHz), no_wait.value_or(false));
   const std::string rate_field = rate_override ? "--rate" : "/rate_hz";
