@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { pageErrors, launch, removeProfiles, firstPage, plan, open, setInputs, apiPost, ARTIFACTS } from './lib.mjs';
-import { parsePowerTable, powerPieces, cumulativeEnergy, energyText } from '../src/js/energy.js';
+import { parsePowerTable, powerPieces, cumulativeEnergy, energyText, withEnergy } from '../src/js/energy.js';
 
 const TABLE = '-40:420, -20:160, 0:0, 20:110, 40:300';
 const PAIRS = [[-40, 420], [-20, 160], [0, 0], [20, 110], [40, 300]];
@@ -17,6 +17,16 @@ test('a power table is read as typed or refused with the point at fault', () => 
   assert.match(parsePowerTable('-40:420, 0:x').message, /point 2 "0:x": is not a number/);
   assert.match(parsePowerTable('-40:420, 40:').message, /a number is missing/);
   assert.equal(parsePowerTable('-40:4.2e2, 4e1:300').value[0][1], 420);
+});
+
+test('the battery lines: usable and capacity with a reserve, one line without (no labels over each other)', () => {
+  const depth = { key: 'depth', x: [0, 1], vlines: [], strips: [] };
+  const answer = (usable, capacity) => ({
+    plan: { energy_wh: 1, phases: [] }, feasibility: { battery: { usable_wh: usable, capacity_wh: capacity, required_wh: 1, remaining_wh: usable - 1, fits: true } },
+  });
+  const lines = (usable, capacity) => withEnergy([depth], answer(usable, capacity)).find((s) => s.key === 'energy').hlines;
+  assert.deepEqual(lines(400, 500).map((l) => [l.y, l.label]), [[400, 'usable 400 Wh'], [500, 'battery 500 Wh']]);
+  assert.deepEqual(lines(500, 500).map((l) => [l.y, l.label]), [[500, 'battery 500 Wh, all usable']]);
 });
 
 test('the cumulative energy is exact for piecewise-constant power', () => {

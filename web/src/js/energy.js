@@ -67,7 +67,10 @@ export function withEnergy(specs, response) {
   if (!Number.isFinite(total) || !depth) return specs;
   const battery = response.feasibility?.battery;
   const hlines = [];
-  if (battery) {
+  if (battery && battery.usable_wh === battery.capacity_wh) {
+    // No reserve: one line, not two labels written over each other.
+    hlines.push({ y: battery.capacity_wh, color: ENERGY_COLORS.usable, dash: [6, 3], label: `battery ${fmt(battery.capacity_wh)} Wh, all usable`, align: 'left' });
+  } else if (battery) {
     hlines.push(
       { y: battery.usable_wh, color: ENERGY_COLORS.usable, dash: [6, 3], label: `usable ${fmt(battery.usable_wh)} Wh`, align: 'left' },
       { y: battery.capacity_wh, color: ENERGY_COLORS.capacity, dash: [2, 3], label: `battery ${fmt(battery.capacity_wh)} Wh`, align: 'left' },
