@@ -70,9 +70,11 @@ SpeedSearch least_over_speed(const HeaveModel& model, const ThrustLimits& thrust
     offer(speeds[k], scanned[k]);
   }
   // E(v) has a kink where the cruise appears and, with a table, one at each table point the cruise
-  // thrust crosses: it need not be unimodal, so every local minimum of the scan is refined.
+  // thrust crosses: it need not be unimodal, so every local minimum of the scan is refined, once per
+  // run of equal values (strict on the left): a flat E(v), e.g. a power model of zeros, is one
+  // refinement, not one per scan point.
   for (std::size_t i = 0; i < speeds.size(); ++i) {
-    const bool left = i == 0 || scanned[i] <= scanned[i - 1];
+    const bool left = i == 0 || scanned[i] < scanned[i - 1];
     const bool right = i + 1 == speeds.size() || scanned[i] <= scanned[i + 1];
     if (!left || !right || !std::isfinite(scanned[i])) continue;
     double a = speeds[i == 0 ? 0 : i - 1];
