@@ -11,8 +11,8 @@
 //   - over v for a given range: v in [v_lo, v_hi], v_hi the range's fastest plan's peak speed (or the
 //     request's limit), v_lo the deadline's plan_arrive_by limit or, without one, the lowest limit whose
 //     plan lasts at most kValidRange.duration; kEnergyScanPoints speeds evenly in log v, then golden
-//     sections around every local minimum of the scan (one per run of equal values) to 1e-12 relative in v; the range's fastest plan is
-//     a candidate;
+//     sections around every local minimum of the scan (one per run of equal values) to 1e-12
+//     relative in v; the range's fastest plan is a candidate;
 //   - over the range: the designed one (full search), then lo = N - x_lo (N - u1), hi = N + x_hi (u2 - N)
 //     on an 8 x 8 grid of x in [0.01, 1] evenly in log x, then three rounds of
 //     golden sections in log x along each axis from the best grid point (each with a coarser speed search
