@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "disturbance_lanes.hpp"
@@ -295,7 +296,8 @@ class Loop {
     for (int l = 0; l < W; ++l) {
       SimulationResult& o = *out_[l];
       metrics_.finish(l, ref_, grid_.horizon, z_[l], o.metrics);
-      if (diverged_[l] || !(std::abs(z_[l]) <= kDivergedBeyond && std::abs(v_[l]) <= kDivergedBeyond)) {
+      if (diverged_[l] || !(std::abs(z_[l]) <= kDivergedBeyond && std::abs(v_[l]) <= kDivergedBeyond) ||
+          !finite_metrics(o.metrics)) {
         o.code = ReturnCode::SimulationDiverged;
         o.field = "plant_step";
       }
@@ -335,7 +337,16 @@ class Loop {
   Lanes<W> command_{}, raw_{}, sliding_{}, measured_{};
   double last_tick_ = 0, last_sample_ = 0;
   std::array<bool, W> saturated_{}, any_saturated_{}, diverged_{};
-  static constexpr double kDivergedBeyond = 1.7976931348623157e308;  // the largest double: infinities and NaN fail
+  static constexpr double kDivergedBeyond = std::numeric_limits<double>::max();  // infinities and NaN fail
+
+  // A state huge but finite at the end still overflows the squares and sums of its metrics: such a run
+  // diverged too (its metrics would be answered as null). Arrival time is infinite when it never arrives.
+  static bool finite_metrics(const Metrics& m) {
+    for (std::size_t i = 1; i < kMetricCount; ++i) {
+      if (!std::isfinite(value(m, static_cast<Metric>(i)))) return false;
+    }
+    return !m.energy_wh || std::isfinite(*m.energy_wh);
+  }
   std::int64_t ticks_ = 0, steps_ = 0;
   Lanes<W> first_sliding_{}, first_error_{}, gain_max_{};
 };
