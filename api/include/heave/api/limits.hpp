@@ -27,7 +27,7 @@ inline constexpr double kMaxSetpointRateHz = 1000.0;
 // range, and hold at most kMaxStreamSetpoints set-points (one hour at the top rate). A stream over HTTP
 // holds a worker thread for as long as it lasts, so its trajectory may last at most
 // kMaxStreamDurationS and at most kDefaultMaxStreams run at once (the server's --max-streams, always
-// fewer than its --threads; a stream beyond it is answered 429).
+// fewer than its --threads; a stream beyond it is answered 503, service-unavailable).
 inline constexpr std::int64_t kMaxStreamSetpoints = 3'600'000;
 inline constexpr double kMaxStreamDurationS = 3600.0;
 inline constexpr int kDefaultMaxStreams = 4;
