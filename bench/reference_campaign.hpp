@@ -4,6 +4,12 @@
 // commit 5167028 (2026-12-18), one run at a time, each run evaluating the reference itself. Only the
 // names changed (simulate_reference, run_reference_campaign). bench_monte_carlo.cpp times it beside
 // run_monte_carlo() in the same binary and checks that both give the same numbers.
+//
+// Self-contained per step: the random generator, sensor, estimator, disturbance, thruster and
+// controllers it calls are frozen copies (reference/monte_carlo_v1/models.hpp, as on main at 80aabce),
+// not core's classes, so that a faster core cannot make the reference faster too. What it still takes
+// from core: the configuration structs, the per-run set-up (validate, grid, run_config, run_inputs) and
+// the reference trajectory (Reference::at), which issue 16 leaves unchanged.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -15,6 +21,7 @@
 #include "heave/monte_carlo.hpp"
 #include "heave/planner.hpp"
 #include "heave/simulation.hpp"
+#include "reference/monte_carlo_v1/models.hpp"
 
 namespace heave::reference_loop {
 namespace {
