@@ -107,3 +107,37 @@ test('a bad table is refused at its field before any request; the API refuses on
   assert.match(await page.textContent('#powerTable-err'), /not the designed thrust range/);
   await setInputs(page, { fields: { powerTable: '' } });
 });
+
+// What is typed is what is sent, or it is refused at the field in its own units: a % reserve of 100 %
+// or more is refused in % (the API would say "less than 1 (got 1)"), and a Max P(breach) outside
+// (0, 1] whatever is run (only a Monte-Carlo sends it, so a plan went through with it before). No
+// request leaves the page.
+test('the reserve is refused at its field in %, Max P(breach) whatever is run, and nothing is sent', async () => {
+  const sent = [];
+  const watchApi = (r) => { if (r.url().includes('/api/v1/')) sent.push(r.url()); };
+  page.on('request', watchApi);
+  try {
+    await setInputs(page, { legs: [[25, 0]], fields: { hotel: '40', powerTable: TABLE, battery: '5', batteryReserve: '100' } });
+    assert.equal(await plan(page), 'problem');
+    assert.equal(await page.isVisible('#batteryReserve-err'), true);
+    assert.equal(await page.textContent('#batteryReserve-err'), 'must be at least 0 % and less than 100 % (got 100 %)');
+    await setInputs(page, { fields: { batteryReserve: '-5' } });
+    assert.equal(await plan(page), 'problem');
+    assert.match(await page.textContent('#batteryReserve-err'), /at least 0 % .*\(got -5 %\)/);
+    await setInputs(page, { fields: { batteryReserve: '20', envMax: '100', envRisk: '2' } });
+    assert.equal(await plan(page), 'problem');
+    assert.equal(await page.textContent('#envRisk-err'), 'must be greater than 0 and at most 1 (got 2)');
+    assert.equal(await page.isVisible('#batteryReserve-err'), false);
+    await page.screenshot({ path: `${ARTIFACTS}/web-energy-refused.png`, fullPage: true });
+    assert.deepEqual(sent, [], 'no request for an input refused at its field');
+    // Inside the bounds both are sent as typed (the reserve as its fraction).
+    await setInputs(page, { fields: { batteryReserve: '99.5', envRisk: '1' } });
+    assert.equal(await plan(page), 'ok');
+    const res = await page.evaluate(() => window.heave.app.results.plan);
+    assert.equal(res.request.battery_reserve_fraction, 0.995);
+    assert.equal(res.request.envelope.max_breach_probability, undefined, 'a plan does not send it');
+  } finally {
+    page.off('request', watchApi);
+    await setInputs(page, { fields: { hotel: '', powerTable: '', battery: '', batteryReserve: '', envMax: '', envRisk: '' } });
+  }
+});

@@ -215,3 +215,36 @@ test('a field is sent exactly when the table applies it: every action, both vehi
     }
   }
 });
+
+test("a field's range is the API's bounds in the input's units; every scaled (%) field has one", () => {
+  const bounded = [];
+  for (const row of REQUEST_FIELDS) {
+    if (row.scale) assert.ok(row.range, `${row.key}: typed in other units than sent, so the page refuses it in its own (range)`);
+    if (!row.range) continue;
+    const at = schemasAt(openapi.components.schemas[SCHEMAS[row.actions[0]].one], pointerTokens(row.pointer));
+    const s = Object.assign({}, ...at);
+    const k = row.scale ?? 1;
+    const lo = s.minimum ?? s.exclusiveMinimum, hi = s.maximum ?? s.exclusiveMaximum;
+    assert.deepEqual([row.range.lo * k, Boolean(row.range.loOpen), row.range.hi * k, Boolean(row.range.hiOpen)],
+      [lo, 'exclusiveMinimum' in s, hi, 'exclusiveMaximum' in s], `${row.key}: the range against ${row.pointer} in the OpenAPI document`);
+    bounded.push(row.key);
+  }
+  assert.ok(['batteryReserve', 'envRisk', 'battery'].every((k) => bounded.includes(k)));
+});
+
+test('a value outside a range is refused at its field in its units, for every action (also one that does not send it)', () => {
+  const s = { ...defaultState(), legs: [{ depth: '20', dwell: '0', vmax: '', by: '' }], batteryReserve: '100', envRisk: '2', mcSpreadA: '150', battery: '0' };
+  for (const action of ACTIONS) {
+    const req = buildRequest(action, s, {});
+    const byField = Object.fromEntries(req.errors.map((e) => [e.field, e.message]));
+    assert.equal(byField['/battery_reserve_fraction'], 'must be at least 0 % and less than 100 % (got 100 %)', action);
+    assert.equal(byField['/envelope/max_breach_probability'], 'must be greater than 0 and at most 1 (got 2)', action);
+    assert.equal(byField['/monte_carlo/spread/inertia_fraction'], 'must be at least 0 % and less than 100 % (got 150 %)', action);
+    assert.equal(byField['/battery_wh'], 'must be greater than 0 Wh and at most 1000000000 Wh (got 0 Wh)', action);
+    assert.equal(req.body.battery_reserve_fraction, undefined);
+  }
+  const ok = buildRequest('plan', { ...s, battery: '5', batteryReserve: '0', envRisk: '1', mcSpreadA: '99' }, {});
+  assert.deepEqual(ok.errors, []);
+  assert.equal(ok.body.battery_reserve_fraction, 0);
+  assert.equal(buildRequest('montecarlo', { ...s, batteryReserve: '', envMax: '50', envRisk: '0.5', mcSpreadA: '' }, {}).body.envelope.max_breach_probability, 0.5);
+});

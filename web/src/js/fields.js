@@ -19,6 +19,10 @@
 //            shows the input only under them (data-mode, data-show, data-enable), so that what is
 //            disabled is never sent
 //   scale    the factor from the input to the request (a percentage: 0.01)
+//   range    { lo?, hi?, loOpen?, hiOpen?, unit? }: the API's bounds in the input's own units (a %
+//            input: 0 to 100 %), checked at the field before sending and for every action, also one
+//            that does not send the field (rangeError): a value the API would refuse in other units
+//            (a fraction), or refuse only when another action sends it, is refused where it is typed
 //   omit     a choice's value that is left out of the request (the API's default)
 //   input    the data-pointer of the input, when it differs from the request's pointer
 //   unsent   action -> why that action does not send the field although the form shows it; the
@@ -37,6 +41,8 @@ const c = (key, pointer, actions, extra = {}) => ({ key, pointer, type: 'choice'
 const SM = ['ctrl=sliding_mode'];
 const PID = ['ctrl=pid'];
 const U = '/controller/sliding_mode/uncertainty';
+// A fraction in [0, 1) typed as a percentage.
+const PERCENT_BELOW_100 = Object.freeze({ lo: 0, hi: 100, hiOpen: true, unit: '%' });
 
 export const REQUEST_FIELDS = Object.freeze([
   // The mission: every action.
@@ -79,7 +85,8 @@ export const REQUEST_FIELDS = Object.freeze([
   n('envMax', '/envelope/max_depth_m', ALL, { unit: 'depth' }),
   n('envSeabed', '/envelope/seabed_depth_m', ALL, { unit: 'depth' }),
   n('envAltitude', '/envelope/min_altitude_m', ALL, { unit: 'depth' }),
-  n('envRisk', '/envelope/max_breach_probability', ['montecarlo']),
+  // (0, 1]: the API's bounds; checked whatever is run, although only a Monte-Carlo sends it.
+  n('envRisk', '/envelope/max_breach_probability', ['montecarlo'], { range: { lo: 0, loOpen: true, hi: 1 } }),
   // Energy (issue 15): the power model, sent as typed (the API refuses a hotel load or a battery without
   // thrusters at their fields); the table is typed as thrust:power pairs (energy.js). The battery is the
   // plan's and the schedule's; the energy objective that of one depth change (/plan, the time_optimal
@@ -89,8 +96,9 @@ export const REQUEST_FIELDS = Object.freeze([
   n('diskArea', '/power/thrusters/disk_area_m2', ALL),
   n('efficiency', '/power/thrusters/efficiency', ALL),
   n('waterDensity', '/power/thrusters/water_density_kg_m3', ALL),
-  n('battery', '/battery_wh', ['plan']),
-  n('batteryReserve', '/battery_reserve_fraction', ['plan'], { scale: 0.01 }),
+  n('battery', '/battery_wh', ['plan'], { range: { lo: 0, loOpen: true, hi: 1e9, unit: 'Wh' } }),
+  // Typed in %, sent as a fraction in [0, 1): refused at the field in %.
+  n('batteryReserve', '/battery_reserve_fraction', ['plan'], { scale: 0.01, range: { lo: 0, hi: 100, hiOpen: true, unit: '%' } }),
   c('objective', '/objective', MISSION_FLIGHTS, {
     legs: 'one',
     omit: 'time',
@@ -156,8 +164,8 @@ export const REQUEST_FIELDS = Object.freeze([
   n('mcRuns', '/monte_carlo/runs', ['montecarlo']),
   n('mcSeed', '/monte_carlo/seed', ['montecarlo']),
   c('mcSampling', '/monte_carlo/sampling', ['montecarlo']),
-  n('mcSpreadA', '/monte_carlo/spread/inertia_fraction', ['montecarlo'], { scale: 0.01 }),
-  n('mcSpreadB', '/monte_carlo/spread/drag_fraction', ['montecarlo'], { scale: 0.01 }),
+  n('mcSpreadA', '/monte_carlo/spread/inertia_fraction', ['montecarlo'], { scale: 0.01, range: PERCENT_BELOW_100 }),
+  n('mcSpreadB', '/monte_carlo/spread/drag_fraction', ['montecarlo'], { scale: 0.01, range: PERCENT_BELOW_100 }),
   n('mcSpreadN', '/monte_carlo/spread/net_buoyancy_n', ['montecarlo']),
   { key: 'mcVaryDist', pointer: '/monte_carlo/vary_disturbance', type: 'bool', actions: ['montecarlo'] },
   { key: 'mcVaryNoise', pointer: '/monte_carlo/vary_noise', type: 'bool', actions: ['montecarlo'] },
@@ -197,6 +205,32 @@ export function parseNumber(text) {
     return { message: `uses a comma: write the decimal point, ${t.replace(',', '.')} (not ${t})`, code: 'client_decimal_comma' };
   }
   return { message: 'is not a number', code: 'client_type' };
+}
+
+// A number typed in a row with a `range` -> null when inside, else { message, code: 'client_range' }
+// in the input's units, worded as the API words its bounds ("must be at least 0 % and less than
+// 100 % (got 100 %)").
+export function rangeError(row, value) {
+  const r = row.range;
+  if (!r) return null;
+  const u = r.unit ? ` ${r.unit}` : '';
+  const hasLo = Number.isFinite(r.lo), hasHi = Number.isFinite(r.hi);
+  const inside = (!hasLo || (r.loOpen ? value > r.lo : value >= r.lo)) && (!hasHi || (r.hiOpen ? value < r.hi : value <= r.hi));
+  if (inside) return null;
+  let text;
+  if (hasLo && hasHi && !r.loOpen && !r.hiOpen) text = `between ${r.lo}${u} and ${r.hi}${u}`;
+  else {
+    const lo = hasLo ? `${r.loOpen ? 'greater than' : 'at least'} ${r.lo}${u}` : '';
+    const hi = hasHi ? `${r.hiOpen ? 'less than' : 'at most'} ${r.hi}${u}` : '';
+    text = [lo, hi].filter(Boolean).join(' and ');
+  }
+  return { message: `must be ${text} (got ${value}${u})`, code: 'client_range' };
+}
+
+// Whether a row's input is shown for the state: its choices and its number of legs hold (whichever
+// action is run).
+export function shown(row, s) {
+  return row.actions.some((action) => applies(row, s, action));
 }
 
 // The text of a row's input in the state: 'legs.3.depth' reads leg 3's depth.

@@ -6,7 +6,7 @@
 //   unsent   fields the form shows filled in that this action does not send, with the reason, for the
 //            panel to say so: [{ key, field (the input's pointer), text, reason }]
 //   toInput  maps a pointer of the request (an API error's field) to the data-pointer of its input
-import { REQUEST_FIELDS, applies, parseNumber, stateText, expandLegs } from './fields.js';
+import { REQUEST_FIELDS, applies, shown, parseNumber, rangeError, stateText, expandLegs } from './fields.js';
 import { nominalVehicle, truthFromErrors } from './state.js';
 import { unitsOf, readQuantity } from './units.js';
 import { parsePowerTable } from './energy.js';
@@ -56,6 +56,13 @@ export function buildRequest(action, s, ctx = {}) {
     for (const row of expandLegs(tableRow, s.legs.length)) {
       if (row.input) inputOf.set(row.pointer, row.input);
       if (!applies(row, s, action)) {
+        // A bounded field is checked whatever is run: a value no action could send is refused
+        // where it is typed, not only when the action that sends it runs.
+        if (row.range && shown(row, s)) {
+          const r = parseNumber(stateText(s, row.key));
+          const bad = r.message ? r : (!r.empty && rangeError(row, r.value));
+          if (bad) errors.push({ field: row.input ?? row.pointer, message: bad.message, code: bad.code });
+        }
         const reason = row.unsent?.[action];
         const text = String(stateText(s, row.key)).trim();
         if (reason && text !== '' && text !== row.omit && applies(row, s, row.actions[0])) unsent.push({ key: row.key, field: row.input ?? row.pointer, text, reason });
@@ -72,7 +79,8 @@ export function buildRequest(action, s, ctx = {}) {
       }
       else if (row.type === 'number') {
         const r = row.unit ? readQuantity(text, row.unit, units) : parseNumber(text);
-        if (r.message) errors.push({ field: row.pointer, message: r.message, code: r.code });
+        const bad = r.message ? r : (!r.empty && rangeError(row, r.value));
+        if (bad) errors.push({ field: row.pointer, message: bad.message, code: bad.code });
         else if (!r.empty) setAt(body, row.pointer, row.scale ? r.value * row.scale : r.value);
       }
     }
