@@ -141,3 +141,29 @@ test('the reserve is refused at its field in %, Max P(breach) whatever is run, a
     await setInputs(page, { fields: { hotel: '', powerTable: '', battery: '', batteryReserve: '', envMax: '', envRisk: '' } });
   }
 });
+
+// The envelope typed in feet is answered in feet: the API's refusals speak metres (its bounds, the
+// value it got and the depths it compares), the page shows them in the unit the field is typed in.
+test('an envelope typed in feet is refused in feet, not in the API metres', async () => {
+  await page.selectOption('#depthUnit', 'ft');
+  try {
+    await setInputs(page, { legs: [[25, 0]], fields: { envMin: '20', envMax: '10' } });
+    assert.equal(await plan(page), 'problem');
+    assert.equal(await page.textContent('#envMax-err'), 'must be deeper than min_depth_m 20 ft (got 10 ft)');
+    await setInputs(page, { fields: { envMin: '', envMax: '', envSeabed: '100', envAltitude: '-1' } });
+    assert.equal(await plan(page), 'problem');
+    assert.equal(await page.textContent('#envAltitude-err'), 'must be between 0 and 131233.6 ft (got -1 ft)');
+    await setInputs(page, { fields: { envSeabed: '', envAltitude: '', envMax: '5' } });
+    assert.equal(await plan(page), 'problem');
+    assert.match(await page.textContent('#leg-0-depth-err'), /would reach 25 ft, deeper than the envelope's deepest allowed depth 5 ft/);
+    await page.screenshot({ path: `${ARTIFACTS}/web-envelope-feet-refused.png` });
+  } finally {
+    await setInputs(page, { fields: { envMin: '', envMax: '', envSeabed: '', envAltitude: '' } });
+    await page.selectOption('#depthUnit', 'm');
+  }
+  // In metres the API's message is shown as it is.
+  await setInputs(page, { fields: { envMin: '20', envMax: '10' } });
+  assert.equal(await plan(page), 'problem');
+  assert.equal(await page.textContent('#envMax-err'), 'must be deeper than min_depth_m 20 m (got 10 m)');
+  await setInputs(page, { fields: { envMin: '', envMax: '' } });
+});

@@ -248,3 +248,17 @@ test('a value outside a range is refused at its field in its units, for every ac
   assert.equal(ok.body.battery_reserve_fraction, 0);
   assert.equal(buildRequest('montecarlo', { ...s, batteryReserve: '', envMax: '50', envRisk: '0.5', mcSpreadA: '' }, {}).body.envelope.max_breach_probability, 0.5);
 });
+
+test("the API's messages in feet: every metre figure, and a range refusal wholly in the field's unit", async () => {
+  const { messageInUnits } = await import('../src/js/units.js');
+  const ft = { depth: 'ft', time: 's', start: '' };
+  assert.equal(messageInUnits('must be between 0 and 40000 m (got -0.3048)', 'depth', ft), 'must be between 0 and 131233.6 ft (got -1 ft)');
+  assert.equal(messageInUnits('must be between -20000 and 20000 m (got 304800)', 'depth', ft), 'must be between -65616.8 and 65616.8 ft (got 1000000 ft)');
+  assert.equal(messageInUnits('must be at most 50 m/s (got 0.6096)', 'speed', ft), 'must be at most 164.042 ft/s (got 2 ft/s)');
+  assert.equal(messageInUnits('must be deeper than min_depth_m 6.096 m (got 3.048 m)', 'depth', ft), 'must be deeper than min_depth_m 20 ft (got 10 ft)');
+  // Not a length: unchanged (m^2, kg/m^3, W), and a range at a field of another kind is left whole.
+  for (const m of ['must be greater than 0 and at most 10000 m^2 (got 0)', 'must be between 0 and 20000 kg/m^3 (got 0)', 'must be between 0 and 40000 m (got -0.3048)']) {
+    assert.equal(messageInUnits(m, undefined, ft), m);
+  }
+  assert.equal(messageInUnits('must be between 0 and 40000 m (got -1)', 'depth', { depth: 'm', time: 's', start: '' }), 'must be between 0 and 40000 m (got -1)');
+});

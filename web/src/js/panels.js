@@ -292,7 +292,7 @@ export async function post(id, req, extra, focus) {
   } catch (e) {
     if (seq !== app.seq) return;
     if (!(e instanceof ApiProblem)) throw e;
-    fail(id, e.problem, req.toInput, focus);
+    fail(id, req.inUnits ? req.inUnits(e.problem) : e.problem, req.toInput, focus);
     done('problem');
   } finally {
     if (seq === app.seq && !app.editing) setBusy(false);

@@ -6,9 +6,11 @@
 //   unsent   fields the form shows filled in that this action does not send, with the reason, for the
 //            panel to say so: [{ key, field (the input's pointer), text, reason }]
 //   toInput  maps a pointer of the request (an API error's field) to the data-pointer of its input
+//   inUnits  an API problem with its messages in the display units (a field typed in feet is
+//            answered in feet, not in the API's metres: units.js messageInUnits)
 import { REQUEST_FIELDS, applies, shown, parseNumber, rangeError, stateText, expandLegs } from './fields.js';
 import { nominalVehicle, truthFromErrors } from './state.js';
-import { unitsOf, readQuantity } from './units.js';
+import { unitsOf, readQuantity, messageInUnits } from './units.js';
 import { parsePowerTable } from './energy.js';
 
 const ENDPOINTS = { simulate: '/api/v1/simulate', compare: '/api/v1/compare', montecarlo: '/api/v1/montecarlo' };
@@ -47,6 +49,7 @@ export function buildRequest(action, s, ctx = {}) {
   const errors = [];
   const unsent = [];
   const inputOf = new Map(); // request pointer -> input pointer, where they differ
+  const kindOf = new Map(); // request pointer -> 'depth' | 'speed' | 'time' of a field typed in display units
   const units = unitsOf(s);
   if (many && ['plan', 'simulate', 'montecarlo'].includes(action)) body.legs = s.legs.map(() => ({}));
   if (many && action === 'compare') {
@@ -55,6 +58,7 @@ export function buildRequest(action, s, ctx = {}) {
   for (const tableRow of REQUEST_FIELDS) {
     for (const row of expandLegs(tableRow, s.legs.length)) {
       if (row.input) inputOf.set(row.pointer, row.input);
+      if (row.unit) kindOf.set(row.pointer, row.unit);
       if (!applies(row, s, action)) {
         // A bounded field is checked whatever is run: a value no action could send is refused
         // where it is typed, not only when the action that sends it runs.
@@ -88,7 +92,11 @@ export function buildRequest(action, s, ctx = {}) {
   if (action === 'simulate' || action === 'compare') addTruth(s, body, errors, ctx);
   prune(body);
   const endpoint = action === 'plan' ? (many ? '/api/v1/schedule' : '/api/v1/plan') : ENDPOINTS[action];
-  return { endpoint, body, errors, unsent, toInput: (pointer) => inputOf.get(pointer) ?? pointer };
+  const inUnits = (problem) => ({
+    ...problem,
+    errors: problem.errors?.map((e) => ({ ...e, message: messageInUnits(e.message, kindOf.get(e.field), units) })),
+  });
+  return { endpoint, body, errors, unsent, toInput: (pointer) => inputOf.get(pointer) ?? pointer, inUnits };
 }
 
 // The true vehicle from the % errors on the nominal one (the derived rows of the table).

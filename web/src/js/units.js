@@ -59,6 +59,31 @@ export function readTime(text, unit = 's') {
   return { value: v.reduce((acc, x) => acc * 60 + x, 0) };
 }
 
+// ---- the API's messages in the display units ---------------------------------------------------
+
+const NUM = String.raw`[+-]?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?`;
+const RANGE = new RegExp(String.raw`^must be (.*) (m|m/s) \(got (${NUM})\)$`);
+const IN_METRES = new RegExp(String.raw`(${NUM}) (m/s|m)(?![\w/^])`, 'g');
+
+// An API message (SI) as the user reads it in feet: every "<number> m" (m/s) in ft (ft/s), 7
+// significant digits; a range refusal at a field of kind 'depth' | 'speed' ("must be between 0 and
+// 40000 m (got -0.3048)", whose bounds and value the API writes without a unit but the last) wholly
+// in the field's unit. Unchanged in metres, and for any other kind (time stays in seconds: mm:ss
+// reads seconds too).
+export function messageInUnits(message, kind, u = DEFAULT_UNITS) {
+  const d = DEPTH_UNITS[u.depth] ?? DEPTH_UNITS.m;
+  if (d.toSI === 1 || typeof message !== 'string') return message;
+  const conv = (x) => String(Number((Number(x) / d.toSI).toPrecision(7)));
+  const range = RANGE.exec(message);
+  if (range) {
+    // (A field of another kind keeps its SI message whole rather than half converted.)
+    if (!((kind === 'depth' && range[2] === 'm') || (kind === 'speed' && range[2] === 'm/s'))) return message;
+    const unit = kind === 'speed' ? d.speed : d.label;
+    return `must be ${range[1].replace(new RegExp(NUM, 'g'), conv)} ${unit} (got ${conv(range[3])} ${unit})`;
+  }
+  return message.replace(IN_METRES, (_, x, unit) => `${conv(x)} ${unit === 'm/s' ? d.speed : d.label}`);
+}
+
 // ---- showing SI values ----------------------------------------------------------------------------
 
 // The text of an SI value in a display unit, for an input (a unit switch rewrites the typed values
