@@ -263,6 +263,13 @@ int main(int argc, char** argv) {
     std::exit(0);
   });
 
-  CLI11_PARSE(app, argc, argv);
+  // A usage error (an unknown option, a malformed --shard, a missing argument) is an invalid request
+  // like any other: CLI11's message on stderr and exit status 2, not CLI11's own codes (105, 106, ...),
+  // which no caller could tell from a crash. --help and --version still exit 0.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   return 0;
 }

@@ -106,10 +106,13 @@ std::optional<FieldError> envelope_error(const Envelope& env, const Plan& plan, 
   if (auto e = start_outside(env, plan.start().depth)) return e;
   const auto b = breach(env, depth_extremes(plan));
   if (!b) return std::nullopt;
-  const bool target_outside = !env.contains(plan.target_depth());
-  if (target_outside) return violated(env, *b, target_field, "the target lies outside the envelope: the plan would reach");
-  // The target is inside: the start's motion carries the vehicle out before any thrust within the
-  // designed bounds can stop it.
+  // The breach is the target's when the target itself lies beyond the bound passed (the deep side is
+  // reported first, so a deep overshoot on the way to a target above min_depth is the start's).
+  const double target = plan.target_depth();
+  const bool target_beyond = b->deep ? target > b->limit : target < b->limit;
+  if (target_beyond) return violated(env, *b, target_field, "the target lies outside the envelope: the plan would reach");
+  // The target is inside that bound: the start's motion carries the vehicle out before any thrust
+  // within the designed bounds can stop it.
   return violated(env, *b, "/start/velocity_m_s",
                   "moving at " + format_number(plan.start().velocity) +
                       " m/s, the vehicle cannot stop within the designed thrust before it reaches");

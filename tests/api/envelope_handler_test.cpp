@@ -64,6 +64,26 @@ TEST(EnvelopeHandler, AnUnavoidableOvershootFromAMovingStartBlamesTheStartVeloci
   EXPECT_EQ(handle_plan(req.dump()).status, 200);
 }
 
+// A deep overshoot on the way to a target above min_depth: the target is outside too, but on the other
+// side; the deep side is reported first, and that breach is the start's motion, not the target's.
+TEST(EnvelopeHandler, ADeepOvershootToAShallowTargetOutsideStillBlamesTheStartVelocity) {
+  json req = test::remus_request(0.2);
+  req["thrust"] = {{"min_n", -40}, {"max_n", 40}};
+  req["start"] = {{"depth_m", 5}, {"velocity_m_s", 2}};
+  req["envelope"] = {{"min_depth_m", 0.5}, {"max_depth_m", 5.5}};
+  const json e = only_error(handle_plan(req.dump()));
+  EXPECT_EQ(e["code"], "envelope_violated");
+  EXPECT_EQ(e["field"], "/start/velocity_m_s");
+  EXPECT_GT(e["depth_m"].get<double>(), 5.5);
+  EXPECT_EQ(e["limit_m"].get<double>(), 5.5);
+  EXPECT_NE(e["message"].get<std::string>().find("moving at 2 m/s"), std::string::npos) << e["message"];
+  // With room below, the shallow target is the one outside: its own field and bound.
+  req["envelope"] = {{"min_depth_m", 0.5}, {"max_depth_m", 50}};
+  const json t = only_error(handle_plan(req.dump()));
+  EXPECT_EQ(t["field"], "/target_depth_m");
+  EXPECT_EQ(t["limit_m"].get<double>(), 0.5);
+}
+
 TEST(EnvelopeHandler, AScheduleNamesTheLegThatLeaves) {
   json req = test::remus_request(0);
   req.erase("target_depth_m");

@@ -242,9 +242,16 @@ TEST(Cli, ShardedMonteCarloMergesToTheUnshardedAnswer) {
   a.erase("threads");
   b.erase("threads");
   EXPECT_EQ(a, b);
-  const CliRun bad_shard = heave("montecarlo " + file + " --shard 3/3");
-  EXPECT_NE(bad_shard.exit_code, 0);  // CLI11's validation error (105)
-  EXPECT_NE(bad_shard.err.find("0 <= I < K"), std::string::npos) << bad_shard.err;
+  for (const char* bad : {"3/3", "5/5", "-1/2", "a/b", "1", "0/0"}) {  // usage errors: exit 2, like any refusal
+    const CliRun bad_shard = heave("montecarlo " + file + " --shard " + bad);
+    EXPECT_EQ(bad_shard.exit_code, 2) << bad;
+    EXPECT_NE(bad_shard.err.find("--shard"), std::string::npos) << bad_shard.err;
+    EXPECT_NE(bad_shard.err.find("0 <= I < K"), std::string::npos) << bad_shard.err;
+  }
+  const CliRun no_parts = heave("montecarlo-merge");
+  EXPECT_EQ(no_parts.exit_code, 2) << no_parts.err;
+  EXPECT_EQ(heave("plan --no-such-option " + file).exit_code, 2);
+  EXPECT_EQ(heave("montecarlo --help").exit_code, 0);
   const CliRun missing = heave("montecarlo-merge " + parts[0] + " " + parts[1]);
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("shards of one campaign"), std::string::npos) << missing.err;
