@@ -41,6 +41,17 @@ for k in 3 4; do
   echo "heave: montecarlo shards: $k parallel processes merge to the single-process answer" >&2
 done
 
+# The Kubernetes Job's own campaign with the Job's own shard count (docker/k8s/montecarlo): every shard
+# must pass the cost bound (a shard of too many runs is refused there, and the Job would fail).
+k8s="$HEAVE_ROOT/docker/k8s/montecarlo"
+job_shards=$(sed -n '/name: HEAVE_SHARDS/{n;s/.*value: "\([0-9]*\)".*/\1/p}' "$k8s/job.yaml")
+[[ "$job_shards" =~ ^[1-9][0-9]*$ ]] || fail "cannot read HEAVE_SHARDS from $k8s/job.yaml"
+"$HEAVE_ROOT/scripts/montecarlo_shards.sh" "$k8s/campaign.json" "$job_shards" > "$work/k8s.json" ||
+  fail "the Kubernetes Job's campaign ($k8s/campaign.json) does not run as its $job_shards shards"
+python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); c=json.load(open(sys.argv[2])); sys.exit(0 if r["runs"] == c["monte_carlo"]["runs"] else 1)' \
+  "$work/k8s.json" "$k8s/campaign.json" || fail "the Kubernetes Job's campaign merged to another number of runs"
+echo "heave: montecarlo shards: the Kubernetes Job's campaign runs as its $job_shards shards" >&2
+
 heave_serve "$log"
 curls=()
 for i in 0 1 2; do

@@ -1,8 +1,10 @@
 # The campaign's shards: an Indexed Job whose pod i (JOB_COMPLETION_INDEX, 0 .. completions - 1)
 # computes shard i of HEAVE_SHARDS (the contiguous runs floor(i N / K) .. floor((i + 1) N / K) - 1) and
-# writes its partial result to the shared volume; merge-job.yaml combines them. A failed shard is
-# retried on its own (backoffLimitPerIndex); its partial is written under a temporary name and renamed,
-# so the merge never reads half a file.
+# writes its partial result to the shared volume; merge-job.yaml combines them. A failed pod is replaced
+# by a pod of the same index (backoffLimit counts the failures of all indexes together); its partial is
+# written under a temporary name and renamed, so the merge never reads half a file. Five shards: each
+# of campaign.json's 10 000 runs / 5 must pass the Monte-Carlo cost bound on its own (README, "Simulation";
+# scripts/test_montecarlo_shards.sh runs this campaign with this count).
 apiVersion: batch/v1
 kind: Job
 metadata:
@@ -12,8 +14,8 @@ metadata:
     app.kubernetes.io/component: montecarlo
 spec:
   completionMode: Indexed
-  completions: 4
-  parallelism: 4
+  completions: 5
+  parallelism: 5
   backoffLimit: 8
   ttlSecondsAfterFinished: 86400
   template:
@@ -37,7 +39,7 @@ spec:
           imagePullPolicy: IfNotPresent
           env:
             - name: HEAVE_SHARDS
-              value: "4"
+              value: "5"
           command:
             - /bin/sh
             - -c

@@ -1,5 +1,5 @@
 # A sharded Monte-Carlo campaign as a Kubernetes Indexed Job (docs/simulation.md 8.3, README):
-#   kubectl apply -k docker/k8s/montecarlo            # the request, the results volume, the 4 shards
+#   kubectl apply -k docker/k8s/montecarlo            # the request, the results volume, the 5 shards
 #   kubectl wait --for=condition=complete --timeout=1h job/heave-montecarlo
 #   kubectl apply -f docker/k8s/montecarlo/merge-job.yaml
 #   kubectl wait --for=condition=complete job/heave-montecarlo-merge && kubectl logs job/heave-montecarlo-merge
