@@ -587,6 +587,7 @@ void HttpServer::Impl::send(const httplib::Request& req, httplib::Response& res,
   res.status = r.status;
   res.headers.erase("Content-Type");
   res.set_header("Content-Type", r.content_type);
+  if (r.retry_after_s > 0) res.set_header("Retry-After", std::to_string(r.retry_after_s));
   res.body = std::move(r.body);  // no copy of large trajectories
 }
 

@@ -12,6 +12,11 @@
 namespace heave::server {
 namespace {
 
+// The Retry-After of a stream beyond --max-streams, as the connection front's own 503s say: a
+// refusal costs the server next to nothing, and a slot frees when any stream ends, which the route
+// cannot foresee (a stream lasts up to kMaxStreamDurationS).
+constexpr int kStreamRetryAfterS = 1;
+
 std::string event(std::string_view name, std::string_view data) {
   std::string e;
   e.reserve(name.size() + data.size() + 16);
@@ -41,10 +46,12 @@ Route stream_route(int max_streams) {
     if (auto* p = std::get_if<api::Problem>(&read)) return api::problem_response(*p);
     if (active->fetch_add(1) >= max_streams) {
       active->fetch_sub(1);
-      return api::problem_response(
+      api::Response busy = api::problem_response(
           api::Problem::of(503, api::ProblemType::ServiceUnavailable, "Too many streams",
                            "at most " + std::to_string(max_streams) +
                                " set-point streams run at once (--max-streams); retry when one has ended"));
+      busy.retry_after_s = kStreamRetryAfterS;
+      return busy;
     }
     auto slot = std::make_shared<StreamSlot>(active);
     auto stream = std::make_shared<api::SetpointStream>(std::move(std::get<api::SetpointStream>(read)));

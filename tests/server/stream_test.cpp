@@ -190,6 +190,7 @@ TEST(Stream, RealTimeStreamsArePacedAndLimitedInNumber) {
   EXPECT_EQ(problem["type"], "urn:heave:problem:service-unavailable");
   EXPECT_NE(problem["detail"].get<std::string>().find("at most 1 set-point streams"), std::string::npos) << problem;
   EXPECT_EQ(refused.header("Content-Type"), "application/problem+json");
+  EXPECT_EQ(refused.header("Retry-After"), "1");  // as the connection front's own 503s
   // A refused document is answered 422 all the same (it is read before a slot is asked for), and
   // other requests are answered meanwhile.
   EXPECT_EQ(other.post("/api/v1/stream", stream_request(3.0, 0.0, true).dump()).status, 422);

@@ -14,6 +14,8 @@ struct Response {
   int status = 200;
   std::string content_type = "application/json";
   std::string body;
+  // A 503's Retry-After header, in seconds (0: none): the HTTP server sends it with the answer.
+  int retry_after_s = 0;
   // A body produced while it is sent (text/event-stream, say) instead of `body`: the HTTP server
   // calls it once, on its worker thread, with a writer and a flag. Each write goes to the client at
   // once (one chunk of a chunked response, never compressed) and blocks while the client is slow to
