@@ -5,34 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
+
+#include "guarantee_report.hpp"
 
 namespace heave {
 namespace {
 
-// The report's tolerance (within() in guarantee_report.cpp): a bound holds up to 1e-9 relative.
-bool covers(double bound, double value) { return value <= bound * (1.0 + 1e-9) + 1e-12; }
-
-// The largest jump of the nominal feedforward a_h z_d'' at the reference's events in (0, horizon) [N]:
-// a thrust switch between two ticks is applied one period late.
-double feedforward_jump(const Reference& ref, const SimulationConfig& cfg, double horizon) {
-  std::vector<double> events;
-  ref.events(horizon, events);
-  double jump = 0;
-  for (const double t : events) {
-    const double before = ref.at(std::nextafter(t, 0.0)).acceleration, after = ref.at(t).acceleration;
-    jump = std::max(jump, cfg.nominal.inertia * std::abs(after - before));
-  }
-  return jump;
-}
-
-// K at e = 0 over the reference, as the report's gain_required (guarantee_report.cpp), or the fixed gain.
+// K at e = 0 over the reference, the report's gain_required, or the fixed gain.
 double gain_needed(const Reference& ref, const SimulationConfig& cfg) {
   const SlidingModeController::Config& c = cfg.sliding_mode;
   if (c.gain_mode == SlidingModeController::GainMode::Fixed) return c.gain;
-  const Uncertainty& u = c.uncertainty;
-  const double a_max = u.inertia_max > 0 ? u.inertia_max : cfg.nominal.inertia + u.inertia;
-  return ref.peak_of(u.inertia, u.drag) + u.net_buoyancy + u.disturbance + a_max * u.eta;
+  return gain_required(ref, SlidingModeController(c, cfg.nominal));
 }
 
 }  // namespace
@@ -45,7 +28,8 @@ double round_up_significant(double x, int digits) {
   return r;
 }
 
-std::optional<double> margin_for_gain(const SimulationConfig& cfg, const ThrustLimits& designed, const Redesign& redesign) {
+std::optional<double> margin_for_gain(const SimulationConfig& cfg, const ThrustLimits& designed,
+                                      const Redesign& redesign) {
   const double hover = cfg.nominal.net_buoyancy;
   const double room = std::min(hover - designed.min, designed.max - hover);  // d must stay below it
   if (!(room > 0) || !redesign) return std::nullopt;
@@ -62,8 +46,10 @@ std::optional<double> margin_for_gain(const SimulationConfig& cfg, const ThrustL
   double lo = 0, hi = -1;
   for (int k = 1; k < 64 && hi < 0; ++k) {
     const double d = room * k / 64.0;
-    if (covered(d)) hi = d;
-    else lo = d;
+    if (covered(d))
+      hi = d;
+    else
+      lo = d;
   }
   if (hi < 0) return std::nullopt;
   for (int i = 0; i < 40 && hi - lo > 1e-6 * room; ++i) {
@@ -94,12 +80,13 @@ GuaranteeNeeds guarantee_needs(const Reference& ref, const SimulationConfig& cfg
     const HeaveModel& h = cfg.nominal;
     const double da = std::abs(a.inertia - h.inertia), db = std::abs(a.drag - h.drag);
     const double dn = std::abs(a.net_buoyancy - h.net_buoyancy);
-    if (!covers(u.inertia, da)) n.inertia_bound_min = round_up_significant(da);
-    if (!covers(u.drag, db)) n.drag_bound_min = round_up_significant(db);
-    if (!covers(u.net_buoyancy, dn)) n.net_buoyancy_bound_min = round_up_significant(dn);
+    if (!within(da, u.inertia)) n.inertia_bound_min = round_up_significant(da);
+    if (!within(db, u.drag)) n.drag_bound_min = round_up_significant(db);
+    if (!within(dn, u.net_buoyancy)) n.net_buoyancy_bound_min = round_up_significant(dn);
     // a_max defaults to a_h + da, which the inertia bound above then covers; a given one may not.
-    if (u.inertia_max > 0 && !covers(u.inertia_max, a.inertia)) n.inertia_max_min = round_up_significant(a.inertia);
-    if (!covers(u.disturbance, out.disturbance_bound)) n.disturbance_bound_min = round_up_significant(out.disturbance_bound);
+    if (u.inertia_max > 0 && !within(a.inertia, u.inertia_max)) n.inertia_max_min = round_up_significant(a.inertia);
+    if (!within(out.disturbance_bound, u.disturbance))
+      n.disturbance_bound_min = round_up_significant(out.disturbance_bound);
   }
 
   if (sign && (!r.starts_in_layer || !r.sampling_fast_enough)) n.use_boundary_layer = true;
@@ -114,10 +101,10 @@ GuaranteeNeeds guarantee_needs(const Reference& ref, const SimulationConfig& cfg
   // K T <= phi a_min, and (without sync) jump T / a_min <= phi a_max eta / K, solved for 1/T; rounded
   // up to two significant digits, which leaves room for a K a little larger at the new ticks.
   const double a_min = cfg.nominal.inertia - u.inertia;
-  const double a_max = u.inertia_max > 0 ? u.inertia_max : cfg.nominal.inertia + u.inertia;
+  const double a_max = SlidingModeController(c, cfg.nominal).inertia_max();
   if (!sign && !r.sampling_fast_enough && layer > 0 && a_min > 0 && gain > 0) {
     const double loop_rate = gain / (layer * a_min);
-    const double jump = cfg.sync_to_reference ? 0.0 : feedforward_jump(ref, cfg, out.grid.horizon);
+    const double jump = cfg.sync_to_reference ? 0.0 : feedforward_jump(ref, cfg.nominal, out.grid.horizon);
     const double kick_rate = u.eta > 0 ? jump * gain / (a_min * layer * a_max * u.eta) : (jump > 0 ? INFINITY : 0.0);
     const double need = std::max(loop_rate, kick_rate);
     if (std::isfinite(need)) n.controller_rate_min = round_up_significant(need, 2);

@@ -6,9 +6,24 @@
 #include <vector>
 
 namespace heave {
-namespace {
 
-bool within(double value, double bound) { return value <= bound * (1.0 + 1e-9) + 1e-12; }
+double feedforward_jump(const Reference& ref, const HeaveModel& nominal, double horizon) {
+  std::vector<double> events;
+  ref.events(horizon, events);
+  double jump = 0;
+  for (const double t : events) {
+    const double before = ref.at(std::nextafter(t, 0.0)).acceleration, after = ref.at(t).acceleration;
+    jump = std::max(jump, nominal.inertia * std::abs(after - before));
+  }
+  return jump;
+}
+
+double gain_required(const Reference& ref, const SlidingModeController& smc) {
+  const Uncertainty& u = smc.config().uncertainty;
+  return ref.peak_of(u.inertia, u.drag) + u.net_buoyancy + u.disturbance + smc.inertia_max() * u.eta;
+}
+
+namespace {
 
 // The guarantee is a continuous-time result; the controller holds its command for a period T. Inside
 // the layer the law is u = u_eq - K s/phi, so the sampled loop is s+ = (1 - K T/(phi a)) s: it converges
@@ -25,25 +40,19 @@ bool sampling_fast_enough(const Reference& ref, const SimulationConfig& cfg, con
   if (!(layer > 0 && a_min > 0 && gain > 0)) return false;
   if (!(gain * period <= layer * a_min)) return false;
   if (cfg.sync_to_reference) return true;
-  std::vector<double> events;
-  ref.events(grid.horizon, events);
-  double jump = 0;  // [N] the largest jump of the nominal feedforward a_h z_d''
-  for (const double t : events) {
-    const double before = ref.at(std::nextafter(t, 0.0)).acceleration, after = ref.at(t).acceleration;
-    jump = std::max(jump, cfg.nominal.inertia * std::abs(after - before));
-  }
+  const double jump = feedforward_jump(ref, cfg.nominal, grid.horizon);
   return jump * period / a_min <= layer * smc.inertia_max() * u.eta / gain;
 }
 
 }  // namespace
 
 void report_guarantee(const Reference& ref, const SimulationConfig& cfg, const SlidingModeController& smc,
-            const LoopFacts& loop, SimulationResult& out) {
+                      const LoopFacts& loop, SimulationResult& out) {
   SlidingModeReport& r = out.sliding_mode;
   const SlidingModeController::Config& c = smc.config();
   const Uncertainty& u = c.uncertainty;
   r.valid = true;
-  r.gain_required = ref.peak_of(u.inertia, u.drag) + u.net_buoyancy + u.disturbance + smc.inertia_max() * u.eta;
+  r.gain_required = gain_required(ref, smc);
   r.gain_max = loop.gain_max;
   r.error_bound = smc.error_bound();
   const ThrustLimits ff = ref.feedforward_range(cfg.nominal);
@@ -69,10 +78,9 @@ void report_guarantee(const Reference& ref, const SimulationConfig& cfg, const S
                     cfg.estimator.kind == VelocityEstimator::Kind::TrueVelocity;
   r.actuator_ideal = ThrusterModel(cfg.actuator).ideal();
   r.command_within_actuator = !loop.any_saturated;
-  r.guarantee_applies = r.gain_covers_bounds && r.bounds_cover_truth && r.starts_in_layer &&
-                        r.sampling_fast_enough && r.sensing_exact && r.actuator_ideal && r.command_within_actuator;
+  r.guarantee_applies = r.gain_covers_bounds && r.bounds_cover_truth && r.starts_in_layer && r.sampling_fast_enough &&
+                        r.sensing_exact && r.actuator_ideal && r.command_within_actuator;
   r.bound_held = out.metrics.max_error <= r.error_bound;
 }
-
 
 }  // namespace heave
