@@ -290,7 +290,10 @@ std::string plan_response(const PlanRequest& req, const Plan& plan) {
   }
   if (req.samples > 0) {
     w.key("samples");
-    write_samples(w, 0.0, plan.duration(), req.samples, [&](double t) { return plan.at(t); });
+    // A batch of times in one walk over the phases (Plan::sample), not a search per time: the same
+    // numbers as at().
+    write_sample_batches(w, 0.0, plan.duration(), req.samples,
+                         [&](std::span<const double> times, std::span<Sample> out) { plan.sample(times, out); });
   }
   w.end_object();
   return w.take();

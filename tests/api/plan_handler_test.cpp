@@ -54,6 +54,30 @@ TEST(PlanHandler, AnswerEqualsTheLibrarysPlanToTheLastBit) {
   test::expect_all_finite(res);
 }
 
+// The samples come from Plan::sample (one walk over the phases); every column must be at() of its
+// time to the last bit, at the most samples a response may hold and on a plan of three phases with a
+// reversal (a start moving away from the target), where a walk that missed a phase would show.
+TEST(PlanHandler, EverySampleIsThePlansStateAtItsTimeToTheLastBit) {
+  json req = test::remus_request(10.0);
+  req["start"] = {{"depth_m", 1.0}, {"velocity_m_s", -0.2}};
+  req["max_speed_m_s"] = 0.35;
+  req["samples"] = kMaxSamples;
+  const json res = ok(req);
+  const Plan plan = TimeOptimalPlanner(kRemus, Constraints{{-30, 30}, 0.35}).plan({1.0, -0.2}, 10.0).plan;
+  ASSERT_GE(plan.phases().size(), 3U);
+  const json& s = res["samples"];
+  ASSERT_EQ(s["count"], kMaxSamples);
+  for (int i = 0; i < kMaxSamples; ++i) {
+    const double t = s["time_s"][i].get<double>();
+    ASSERT_EQ(t, i + 1 == kMaxSamples ? plan.duration() : plan.duration() * i / (kMaxSamples - 1)) << i;
+    const Sample x = plan.at(t);
+    ASSERT_EQ(s["depth_m"][i].get<double>(), x.depth) << i;
+    ASSERT_EQ(s["velocity_m_s"][i].get<double>(), x.velocity) << i;
+    ASSERT_EQ(s["acceleration_m_s2"][i].get<double>(), x.acceleration) << i;
+    ASSERT_EQ(s["thrust_n"][i].get<double>(), x.thrust) << i;
+  }
+}
+
 TEST(PlanHandler, PhysicalPresetAndActuatorFormsGiveTheSameVehicle) {
   const json coeff = ok(test::remus_request(2.0));
   json physical = test::remus_request(2.0);
