@@ -1,11 +1,15 @@
 #include "heave/online_planner.hpp"
 
 #include <cmath>
+#include <new>
+#include <type_traits>
 
 #include "heave/simulation_limits.hpp"
 
 namespace heave {
 namespace {
+
+static_assert(std::is_trivially_destructible_v<PlanResult>, "update() makes a PlanResult over the spare one");
 
 // The period is the controller's: 1/T must be a controller rate the simulator accepts, (0, 1e5] Hz.
 bool valid_period(double period) {
@@ -41,15 +45,18 @@ OnlinePlanner::Output OnlinePlanner::update(const State& measured, double target
   ++tick_;
   if (status_ != ReturnCode::Ok) {
     out.code = status_;
-  } else if (!has_plan_ || constraints_changed_ || target_depth != plan_.target_depth()) {
+  } else if (!has_plan_ || constraints_changed_ || target_depth != plans_[active_].plan.target_depth()) {
     State from = measured;
     if (has_plan_ && config_.replan_from == ReplanFrom::SetPoint) {
-      const Sample s = plan_.at(now - plan_start_);
+      const Sample s = plans_[active_].plan.at(now - plan_start_);
       from = {s.depth, s.velocity};
     }
-    PlanResult planned = planner_.plan(from, target_depth);
+    // (A PlanResult is trivially destructible: a new one is made in the spare's storage, initialised
+    // from the planner's prvalue, which guaranteed copy elision makes there.)
+    PlanResult& planned =
+        *::new (static_cast<void*>(&plans_[1 - active_])) PlanResult(planner_.plan(from, target_depth));
     if (planned.ok()) {
-      plan_ = planned.plan;
+      active_ = 1 - active_;
       plan_start_ = now;
       has_plan_ = true;
       constraints_changed_ = false;
@@ -66,12 +73,13 @@ OnlinePlanner::Output OnlinePlanner::update(const State& measured, double target
     out.current.time = now;
     return out;
   }
-  out.current = plan_.at(now - plan_start_);
+  const Plan& plan = plans_[active_].plan;
+  out.current = plan.at(now - plan_start_);
   out.current.time = now;
   const double t = next - plan_start_;
-  out.setpoint = plan_.at(t);
+  out.setpoint = plan.at(t);
   out.setpoint.time = next;
-  out.time_to_go = t < plan_.duration() ? plan_.duration() - t : 0.0;
+  out.time_to_go = t < plan.duration() ? plan.duration() - t : 0.0;
   return out;
 }
 

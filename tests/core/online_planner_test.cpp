@@ -249,6 +249,30 @@ TEST(OnlinePlanner, UpdatesNeverAllocate) {
   EXPECT_EQ(test::allocations(), 1);
 }
 
+// update() plans into the spare of two plans and swaps them on success: after replans one after the
+// other and a refusal between them, the plan followed is always the last accepted one, equal to the
+// planner's own plan from the same state.
+TEST(OnlinePlanner, TheLastAcceptedPlanIsFollowedThroughReplansAndRefusals) {
+  const TimeOptimalPlanner offline(remus().model(), remus_constraints());
+  OnlinePlanner planner(remus().model(), remus_constraints());
+  State at{0, 0};
+  for (const double target : {5.0, 8.0, std::nan(""), 2.0, 3 * kValidRange.depth, 6.0}) {
+    const double followed = planner.plan().target_depth();
+    const OnlinePlanner::Output out = planner.update(at, target);
+    if (std::isfinite(target) && target < kValidRange.depth) {
+      ASSERT_TRUE(out.replanned) << target;
+      const Plan expected = offline.plan(at, target).plan;
+      EXPECT_EQ(planner.plan().target_depth(), target);
+      EXPECT_EQ(planner.plan().duration(), expected.duration());
+      EXPECT_EQ(out.setpoint.depth, expected.at(planner.config().period).depth);
+    } else {
+      EXPECT_FALSE(out.replanned) << target;
+      EXPECT_EQ(planner.plan().target_depth(), followed);
+    }
+    at = {out.setpoint.depth, out.setpoint.velocity};
+  }
+}
+
 TEST(OnlinePlanner, RefusalsKeepTheLoopGoing) {
   OnlinePlanner planner(remus().model(), remus_constraints());
   const OnlinePlanner::Output first = planner.update({0, 0}, 5.0);

@@ -32,6 +32,7 @@
 // Refusals. A target or state the planner refuses (out of kValidRange, non-finite) does not stop the
 // loop: update() reports the code and keeps following the plan it had (or, before any plan, holds the
 // given depth at rest with u = N). A bad set_constraints() is refused and the old constraints kept.
+#include <array>
 #include <cstdint>
 
 #include "heave/limits.hpp"
@@ -76,7 +77,8 @@ class OnlinePlanner {
   // Forgets the plan and the clock: the next update() starts over at t = 0 from its measured state.
   void reset() noexcept;
 
-  const Plan& plan() const noexcept { return plan_; }         // the plan being followed (empty before the first)
+  // The plan being followed (empty before the first).
+  const Plan& plan() const noexcept { return plans_[active_].plan; }
   double plan_start() const noexcept { return plan_start_; }  // t [s] at which plan() starts
   std::int64_t tick() const noexcept { return tick_; }        // updates since the start (or reset)
   const Constraints& constraints() const noexcept { return planner_.constraints(); }
@@ -88,7 +90,11 @@ class OnlinePlanner {
   TimeOptimalPlanner planner_;
   Config config_;
   ReturnCode status_ = ReturnCode::Ok;
-  Plan plan_;
+  // The plan being followed and the spare a replan is planned into, in place (the planner's answer
+  // initialises it: no copy of a plan on the replanning path); they trade places when it succeeds,
+  // and a failed replan leaves the one being followed as it was.
+  std::array<PlanResult, 2> plans_{};
+  int active_ = 0;
   bool has_plan_ = false;
   bool constraints_changed_ = false;
   double plan_start_ = 0;  // [s]
