@@ -97,6 +97,15 @@ test('the page sends the power model and the battery, draws the energy and says 
   assert.equal(await page.locator('.energy-note').isHidden(), true);
 });
 
+test('a hotel load without thrusters is answered at the Energy group, not in the banner', async () => {
+  await setInputs(page, { legs: [[25, 0]], fields: { hotel: '40', powerTable: '' } });
+  assert.equal(await plan(page), 'problem');
+  assert.equal(await page.isVisible('#energy-group-err'), true);
+  assert.equal(await page.textContent('#energy-group-err'), '/power/thrusters: is required');
+  assert.equal(await page.isHidden('#banner'), true);
+  await setInputs(page, { fields: { hotel: '' } });
+});
+
 test('a bad table is refused at its field before any request; the API refuses one too narrow at it', async () => {
   await setInputs(page, { fields: { powerTable: '-40:420, 40' } });
   assert.equal(await plan(page), 'problem');

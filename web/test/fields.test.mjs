@@ -262,3 +262,11 @@ test("the API's messages in feet: every metre figure, and a range refusal wholly
   }
   assert.equal(messageInUnits('must be between 0 and 40000 m (got -1)', 'depth', { depth: 'm', time: 's', start: '' }), 'must be between 0 and 40000 m (got -1)');
 });
+
+test('every input and group with a data-pointer has its error slot (id-err), so that an API error there is shown at it', () => {
+  const ids = new Set(elements.map((e) => e.attrs.id).filter(Boolean));
+  for (const e of elements.filter((x) => x.attrs['data-pointer'] !== undefined)) {
+    assert.ok(e.attrs.id, `${e.tag} with data-pointer ${e.attrs['data-pointer']} has no id`);
+    assert.ok(ids.has(`${e.attrs.id}-err`), `#${e.attrs.id} (${e.attrs['data-pointer']}) has no #${e.attrs.id}-err: its errors would go to the banner`);
+  }
+});
