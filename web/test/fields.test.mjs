@@ -249,6 +249,36 @@ test('a value outside a range is refused at its field in its units, for every ac
   assert.equal(buildRequest('montecarlo', { ...s, batteryReserve: '', envMax: '50', envRisk: '0.5', mcSpreadA: '' }, {}).body.envelope.max_breach_probability, 0.5);
 });
 
+test("the true vehicle's bounds are the API's on the truth, refused at the % field in %, the bounds as written taken", () => {
+  const truth = openapi.components.schemas.Truth.properties;
+  const rows = REQUEST_FIELDS.filter((r) => r.type === 'derived');
+  assert.deepEqual(rows.map((r) => r.pointer).sort(), Object.keys(truth).map((k) => `/truth/${k}`).sort());
+  for (const row of rows) {
+    const s = truth[row.pointer.split('/').pop()];
+    assert.deepEqual([row.truth.lo, row.truth.hi, 'exclusiveMinimum' in s || 'exclusiveMaximum' in s], [s.minimum, s.maximum, false], row.key);
+  }
+  const vehicles = [{ id: 'remus-like', vehicle: { inertia_kg: 65.979, drag_kg_per_m: 131, net_buoyancy_n: 7 } }];
+  const s = { ...defaultState(), vehicleMode: 'preset', preset: 'remus-like', legs: [{ depth: '10', dwell: '0', vmax: '', by: '' }] };
+  for (const action of ACTIONS) {
+    const { errors, body } = buildRequest(action, { ...s, truthA: '-100', truthB: '', truthN: '' }, { vehicles });
+    assert.deepEqual(errors.map((e) => [e.field, e.code]), [['/truth/inertia_kg', 'client_range']], action);
+    assert.match(errors[0].message, /^must be between -98.48436 % and 151463.3 % \(got -100 %\)/);
+    assert.equal(body.truth, undefined);
+  }
+  // The bounds as written are inside (rounded inwards); just beyond them is refused.
+  const edge = { ...s, truthA: '-98.48436', truthB: '76235.87', truthN: '-1000007' };
+  const ok = buildRequest('simulate', edge, { vehicles });
+  assert.deepEqual(ok.errors, []);
+  assert.ok(ok.body.truth.inertia_kg >= 1 && ok.body.truth.drag_kg_per_m <= 1e5 && ok.body.truth.net_buoyancy_n === -1e6, JSON.stringify(ok.body.truth));
+  const out = buildRequest('simulate', { ...edge, truthA: '-98.48437', truthB: '76235.88', truthN: '-1000008' }, { vehicles });
+  assert.deepEqual(out.errors.map((e) => e.field), ['/truth/inertia_kg', '/truth/drag_kg_per_m', '/truth/net_buoyancy_n']);
+  // Typed coefficients are the nominal too: 10 kg, -95 % makes 0.5 kg. (-90 % is 10 (1 - 0.9) =
+  // 0.9999999999999998 kg in doubles, which the API refuses as well: the bound is -89.99999 %.)
+  const typed = buildRequest('compare', { ...s, vehicleMode: 'coefficients', a: '10', b: '50', n: '0', truthA: '-95', truthB: '', truthN: '' }, {});
+  assert.equal(typed.errors[0].message, "must be between -89.99999 % and 999900 % (got -95 %): the true inertia would be 0.5 kg, outside the API's 1 to 100000 kg");
+  assert.equal(buildRequest('compare', { ...s, vehicleMode: 'coefficients', a: '10', b: '50', n: '0', truthA: '-90', truthB: '', truthN: '' }, {}).errors.length, 1);
+});
+
 test("the API's messages in feet: every metre figure, and a range refusal wholly in the field's unit", async () => {
   const { messageInUnits } = await import('../src/js/units.js');
   const ft = { depth: 'ft', time: 's', start: '' };

@@ -294,7 +294,10 @@ test('invalid simulation values: the API\'s message next to the field it names, 
   const cases = [
     { name: 'sliding-mode slope', input: 'smLambda', set: { smLambda: -1 }, field: '/controller/sliding_mode/lambda_per_s', action: 'simulate', patch: (b) => { b.controller.sliding_mode.lambda_per_s = -1; } },
     { name: 'boundary layer', input: 'smPhi', set: { smPhi: 0 }, field: '/controller/sliding_mode/boundary_layer_m_s', action: 'simulate', patch: (b) => { b.controller.sliding_mode.boundary_layer_m_s = 0; } },
-    { name: 'true inertia', input: 'truthA', set: { truthA: -100 }, field: '/truth/inertia_kg', action: 'simulate', patch: (b) => { b.truth.inertia_kg = 0; } },
+    // (A truth the API would refuse in kg is the page's to refuse, in %: truth.test.mjs. Its message,
+    // next to the field and with the group opened, as the API's would be.)
+    { name: 'true inertia', input: 'truthA', set: { truthA: -100 }, field: '/truth/inertia_kg', action: 'simulate',
+      own: "must be between -98.48436 % and 151463.3 % (got -100 %): the true inertia would be 0 kg, outside the API's 1 to 100000 kg" },
     { name: 'sine too fast for the plant step', input: 'sineFreq', set: { sineFreq: 150 }, field: '/disturbance/sine/frequency_hz', action: 'compare', patch: (b) => { b.disturbance.sine.frequency_hz = 150; } },
     { name: 'plant step', input: 'simStep', set: { simStep: 5 }, field: '/simulation/plant_step_s', action: 'simulate', patch: (b) => { b.simulation.plant_step_s = 5; } },
     { name: 'Monte-Carlo runs', input: 'mcRuns', set: { mcRuns: 0 }, field: '/monte_carlo/runs', action: 'montecarlo', endpoint: 'montecarlo', patch: null },
@@ -310,7 +313,9 @@ test('invalid simulation values: the API\'s message next to the field it names, 
     assert.equal(await act(page, c.action), 'problem', c.name);
     const body = simBody(20);
     let api;
-    if (c.patch) {
+    if (c.own) {
+      api = { body: { errors: [{ field: c.field, message: c.own }] } };
+    } else if (c.patch) {
       c.patch(body);
       api = await apiPost(`/api/v1/${c.action}`, body);
     } else {

@@ -3,7 +3,7 @@
 // page's own table of fields), typed numbers are read as typed or refused at the field.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { pageErrors, launch, firstPage, plan, open, setInputs, sig4, useBrowser, LAPTOP, setSimInputs } from './lib.mjs';
+import { pageErrors, launch, firstPage, plan, open, setInputs, sig4, useBrowser, LAPTOP, setSimInputs, ARTIFACTS } from './lib.mjs';
 import { REQUEST_FIELDS } from '../src/js/fields.js';
 
 let page;
@@ -436,6 +436,46 @@ test('every field refuses a wrong input at the field, with its reason, and nothi
   await page.fill('#missionStart', '');
   await page.press('#missionStart', 'Tab');
   assert.equal(await plan(page), 'ok');
+});
+
+// The true vehicle is typed in % of the nominal (N added to it): a truth the API would refuse (its
+// bounds are in kg, kg/m and N, on the truth it is sent) is refused at the % field in %, with the
+// bounds on what is typed, and nothing is sent; whatever is run, as a field with a range. REMUS-like:
+// a = 65.979 kg, b = 131 kg/m, N = 7 N (GET /vehicles), so a >= 1 kg is an error of at least
+// 100 (1/65.979 - 1) = -98.484360...%, and N in [-1e6, 1e6] an added force in [-1000007, 999993] N.
+test('a true vehicle the API would refuse is refused at its field in %, not in the API kg, and nothing is sent', async () => {
+  await page.click('#tab-plan');
+  await setInputs(page, { vehicle: 'preset', legs: [[10, 0]] });
+  const { vehicle } = (await (await fetch(new URL('api/v1/vehicles', page.url())).then((r) => r.json())).vehicles.find((v) => v.id === 'remus-like'));
+  assert.deepEqual([vehicle.inertia_kg, vehicle.drag_kg_per_m, vehicle.net_buoyancy_n], [65.979, 131, 7]);
+  const sent = [];
+  const onRequest = (r) => { if (r.url().includes('/api/v1/')) sent.push(r.url()); };
+  page.on('request', onRequest);
+  const before = { truthA: await page.inputValue('#truthA'), truthB: await page.inputValue('#truthB'), truthN: await page.inputValue('#truthN') };
+  try {
+    await setSimInputs(page, { truthA: '-100', truthB: '-100', truthN: '-1000008' });
+    assert.equal(await act('simulate'), 'problem');
+    const err = (id) => page.textContent(`#${id}-err`);
+    assert.equal(await err('truthA'), "must be between -98.48436 % and 151463.3 % (got -100 %): the true inertia would be 0 kg, outside the API's 1 to 100000 kg");
+    assert.equal(await err('truthB'), "must be between -99.99236 % and 76235.87 % (got -100 %): the true drag would be 0 kg/m, outside the API's 0.01 to 100000 kg/m");
+    assert.equal(await err('truthN'), "must be between -1000007 N and 999993 N (got -1000008 N): the true net buoyancy would be -1000001 N, outside the API's -1000000 to 1000000 N");
+    for (const id of ['truthA', 'truthB', 'truthN']) assert.equal(await page.getAttribute(`#${id}`, 'aria-invalid'), 'true', id);
+    assert.match(await page.textContent('#truth-info'), /True a = 0 kg .*\(outside the API's range: not sent\)$/);
+    assert.equal(await act('compare'), 'problem');
+    assert.match(await err('truthA'), /\(got -100 %\)/);
+    // Whatever is run: a plan does not fly the truth, but it is refused where it is typed.
+    assert.equal(await plan(page), 'problem');
+    assert.match(await err('truthA'), /^must be between -98.48436 % and /);
+    await page.screenshot({ path: `${ARTIFACTS}/web-truth-refused.png`, fullPage: false });
+    assert.deepEqual(sent, [], 'no request for a truth refused at its field');
+    // Inside the bounds, the truth is sent as typed (the bounds themselves: fields.test.mjs).
+    await setSimInputs(page, { truthA: '-50', truthB: '10', truthN: '-2' });
+    assert.equal(await act('simulate'), 'ok');
+    assert.deepEqual(await page.evaluate(() => window.heave.app.results.simulate.request.truth), { inertia_kg: 65.979 * 0.5, drag_kg_per_m: 131 * 1.1, net_buoyancy_n: 5 });
+  } finally {
+    page.off('request', onRequest);
+    await setSimInputs(page, before);
+  }
 });
 
 test('no uncaught errors in the page', () => {

@@ -27,6 +27,9 @@
 //   input    the data-pointer of the input, when it differs from the request's pointer
 //   unsent   action -> why that action does not send the field although the form shows it; the
 //            panel says so (e.g. Compare flies every reference at its fastest: no arrive-by)
+//   truth    (a derived row of the true vehicle) { of, typed, name, lo, hi, unit }: the API's bounds
+//            [lo, hi] (in `unit`) on the truth made from the nominal coefficient `of` and the error
+//            typed (`typed`: '%' of it, or 'N' added), refused at the field in `typed` (truthRangeError)
 //   unit     'depth' | 'speed' | 'time': typed in the page's display unit (metres or feet, m/s or
 //            ft/s, seconds or mm:ss; units.js) and sent in SI
 
@@ -129,9 +132,14 @@ export const REQUEST_FIELDS = Object.freeze([
   { key: 'pidTraj', pointer: '/controller/pid/trajectory_feedforward', type: 'bool', actions: SIM, when: PID },
   // The true plant: the inputs are % errors on the nominal vehicle (request.js derives it; Monte-Carlo
   // draws its truths from the spread instead).
-  { key: 'truthA', pointer: '/truth/inertia_kg', type: 'derived', actions: ['simulate', 'compare'] },
-  { key: 'truthB', pointer: '/truth/drag_kg_per_m', type: 'derived', actions: ['simulate', 'compare'] },
-  { key: 'truthN', pointer: '/truth/net_buoyancy_n', type: 'derived', actions: ['simulate', 'compare'] },
+  // truth: the API's bounds on the truth it derives (in the request's unit), turned into bounds on
+  // what is typed by truthRangeError: a truth the API would refuse in kg is refused at the field in %.
+  { key: 'truthA', pointer: '/truth/inertia_kg', type: 'derived', actions: ['simulate', 'compare'],
+    truth: { of: 'a', typed: '%', name: 'inertia', lo: 1, hi: 1e5, unit: 'kg' } },
+  { key: 'truthB', pointer: '/truth/drag_kg_per_m', type: 'derived', actions: ['simulate', 'compare'],
+    truth: { of: 'b', typed: '%', name: 'drag', lo: 0.01, hi: 1e5, unit: 'kg/m' } },
+  { key: 'truthN', pointer: '/truth/net_buoyancy_n', type: 'derived', actions: ['simulate', 'compare'],
+    truth: { of: 'n', typed: 'N', name: 'net buoyancy', lo: -1e6, hi: 1e6, unit: 'N' } },
   n('simActMin', '/actuator/min_n', SIM),
   n('simActMax', '/actuator/max_n', SIM),
   n('actLag', '/actuator/time_constant_s', SIM),
@@ -225,6 +233,36 @@ export function rangeError(row, value) {
     text = [lo, hi].filter(Boolean).join(' and ');
   }
   return { message: `must be ${text} (got ${value}${u})`, code: 'client_range' };
+}
+
+// A true-vehicle error typed in a derived row (`truth`: a % of the nominal coefficient, or N added to
+// it) -> null when the truth it makes is inside the API's bounds [lo, hi], else { message, code:
+// 'client_range' } in the unit typed: the bounds on the typed value (rounded inwards to 7 digits, so
+// that a bound as written is accepted), then the truth and the API's range it leaves ("must be between
+// -98.48436 % and 151463.3 % (got -100 %): the true inertia would be 0 kg, outside the API's 1 to 100000
+// kg"). Null as well without a usable nominal coefficient (its own field is refused then).
+export function truthRangeError(row, value, nominal) {
+  const t = row.truth;
+  const nom = nominal?.[t.of];
+  if (!t || !Number.isFinite(nom) || !Number.isFinite(value) || (t.typed === '%' && !(nom > 0))) return null;
+  const derive = (x) => (t.typed === '%' ? nom * (1 + x / 100) : nom + x);
+  const truth = derive(value);
+  if (truth >= t.lo && truth <= t.hi) return null;
+  const typedOf = (v) => (t.typed === '%' ? 100 * (v / nom - 1) : v - nom);
+  const inward = (x, up) => {
+    if (x === 0) return 0;
+    const p = 10 ** (6 - Math.floor(Math.log10(Math.abs(x))));
+    const r = Number(((up ? Math.ceil(x * p) : Math.floor(x * p)) / p).toPrecision(7));
+    return derive(r) >= t.lo && derive(r) <= t.hi ? r : Number(((up ? Math.ceil(x * p) + 1 : Math.floor(x * p) - 1) / p).toPrecision(7));
+  };
+  const lo = inward(typedOf(t.lo), true), hi = inward(typedOf(t.hi), false);
+  const u = ` ${t.typed}`;
+  // (more digits where 7 would round the truth back inside the range: 100000.06 kg, not 100000 kg)
+  const shown = [7, 12, 17].map((d) => Number(truth.toPrecision(d))).find((x) => x < t.lo || x > t.hi) ?? truth;
+  return {
+    message: `must be between ${lo}${u} and ${hi}${u} (got ${value}${u}): the true ${t.name} would be ${shown} ${t.unit}, outside the API's ${t.lo} to ${t.hi} ${t.unit}`,
+    code: 'client_range',
+  };
 }
 
 // Whether a row's input is shown for the state: its choices and its number of legs hold (whichever

@@ -3,6 +3,7 @@
 // designed thrust. Nothing here changes the state.
 import { designedThrust, actuatorLimits, nominalVehicle, truthFromErrors } from './state.js';
 import { fmt } from './format.js';
+import { REQUEST_FIELDS, parseNumber, truthRangeError } from './fields.js';
 import { $, form, app } from './page.js';
 
 const FOLD_INFO = {
@@ -36,7 +37,11 @@ function updateSimNotes(s) {
   const info = $('truth-info');
   if (truth === null) info.textContent = 'The true vehicle is the nominal one (no error).';
   else if (!truth || !Object.values(truth).every(Number.isFinite)) info.textContent = 'True vehicle: needs the nominal vehicle and numbers.';
-  else info.textContent = `True a = ${fmt(truth.inertia_kg, 5)} kg · b = ${fmt(truth.drag_kg_per_m, 5)} kg/m · N = ${fmt(truth.net_buoyancy_n, 5)} N (sent as truth)`;
+  else {
+    // (A truth outside the API's bounds is refused at its input, request.js: not "sent".)
+    const outside = REQUEST_FIELDS.some((row) => row.truth && truthRangeError(row, parseNumber(s[row.key]).value ?? 0, nominal));
+    info.textContent = `True a = ${fmt(truth.inertia_kg, 5)} kg · b = ${fmt(truth.drag_kg_per_m, 5)} kg/m · N = ${fmt(truth.net_buoyancy_n, 5)} N (${outside ? 'outside the API\'s range: not sent' : 'sent as truth'})`;
+  }
   // The uncertainty bounds' defaults, as the API will resolve them.
   const ph = (id, v, unit) => { form.elements[id].placeholder = Number.isFinite(v) ? `${fmt(v)} ${unit}`.trim() : '30 %'; };
   if (nominal) {

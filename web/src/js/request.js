@@ -8,7 +8,7 @@
 //   toInput  maps a pointer of the request (an API error's field) to the data-pointer of its input
 //   inUnits  an API problem with its messages in the display units (a field typed in feet is
 //            answered in feet, not in the API's metres: units.js messageInUnits)
-import { REQUEST_FIELDS, applies, shown, parseNumber, rangeError, stateText, expandLegs } from './fields.js';
+import { REQUEST_FIELDS, applies, shown, parseNumber, rangeError, truthRangeError, stateText, expandLegs } from './fields.js';
 import { nominalVehicle, truthFromErrors } from './state.js';
 import { unitsOf, readQuantity, messageInUnits } from './units.js';
 import { parsePowerTable } from './energy.js';
@@ -89,7 +89,7 @@ export function buildRequest(action, s, ctx = {}) {
       }
     }
   }
-  if (action === 'simulate' || action === 'compare') addTruth(s, body, errors, ctx);
+  addTruth(s, body, errors, ctx, action === 'simulate' || action === 'compare');
   prune(body);
   const endpoint = action === 'plan' ? (many ? '/api/v1/schedule' : '/api/v1/plan') : ENDPOINTS[action];
   const inUnits = (problem) => ({
@@ -99,25 +99,35 @@ export function buildRequest(action, s, ctx = {}) {
   return { endpoint, body, errors, unsent, toInput: (pointer) => inputOf.get(pointer) ?? pointer, inUnits };
 }
 
-// The true vehicle from the % errors on the nominal one (the derived rows of the table).
-function addTruth(s, body, errors, ctx) {
+// The true vehicle from the % errors on the nominal one (the derived rows of the table), sent by the
+// actions that fly it (`send`). Its bounds are checked whatever is run, as a row with a range: the
+// API's bounds on the truth (kg, kg/m, N) as bounds on what is typed (% of the nominal, N added), so
+// that a truth the API would refuse in kg is refused at the % field in % (truthRangeError).
+function addTruth(s, body, errors, ctx, send) {
   const rows = REQUEST_FIELDS.filter((r) => r.type === 'derived' && r.pointer.startsWith('/truth/'));
   let ok = true;
   for (const row of rows) {
     const r = parseNumber(s[row.key]);
     if (r.message) {
-      errors.push({ field: row.pointer, message: r.message, code: r.code });
+      if (send) errors.push({ field: row.pointer, message: r.message, code: r.code });
       ok = false;
     }
   }
   if (!ok) return;
-  const truth = truthFromErrors(s, nominalVehicle(s, ctx.vehicles));
+  const nominal = nominalVehicle(s, ctx.vehicles);
+  const truth = truthFromErrors(s, nominal);
   if (truth === undefined) {
-    errors.push({ field: '', message: 'the nominal vehicle is not known yet (presets not loaded, or a coefficient missing): the true vehicle cannot be derived from the % errors', code: 'client_nominal' });
-  } else if (truth) {
-    body.truth = truth;
+    if (send) errors.push({ field: '', message: 'the nominal vehicle is not known yet (presets not loaded, or a coefficient missing): the true vehicle cannot be derived from the % errors', code: 'client_nominal' });
+    return;
   }
+  if (!truth) return;
+  for (const row of rows) {
+    const r = parseNumber(s[row.key]);
+    const bad = truthRangeError(row, r.empty ? 0 : r.value, nominal);
+    if (bad) {
+      errors.push({ field: row.pointer, message: bad.message, code: bad.code });
+      ok = false;
+    }
+  }
+  if (ok && send) body.truth = truth;
 }
-
-
-
