@@ -256,6 +256,9 @@ test("the true vehicle's bounds are the API's on the truth, refused at the % fie
   for (const row of rows) {
     const s = truth[row.pointer.split('/').pop()];
     assert.deepEqual([row.truth.lo, row.truth.hi, 'exclusiveMinimum' in s || 'exclusiveMaximum' in s], [s.minimum, s.maximum, false], row.key);
+    // (The nominal vehicle's bounds are the same: a nominal outside them is the vehicle field's error.)
+    const v = openapi.components.schemas.VehicleCoefficients.properties[row.pointer.split('/').pop()];
+    assert.deepEqual([v.minimum, v.maximum], [s.minimum, s.maximum], row.key);
   }
   const vehicles = [{ id: 'remus-like', vehicle: { inertia_kg: 65.979, drag_kg_per_m: 131, net_buoyancy_n: 7 } }];
   const s = { ...defaultState(), vehicleMode: 'preset', preset: 'remus-like', legs: [{ depth: '10', dwell: '0', vmax: '', by: '' }] };
@@ -276,6 +279,8 @@ test("the true vehicle's bounds are the API's on the truth, refused at the % fie
   // 0.9999999999999998 kg in doubles, which the API refuses as well: the bound is -89.99999 %.)
   const typed = buildRequest('compare', { ...s, vehicleMode: 'coefficients', a: '10', b: '50', n: '0', truthA: '-95', truthB: '', truthN: '' }, {});
   assert.equal(typed.errors[0].message, "must be between -89.99999 % and 999900 % (got -95 %): the true inertia would be 0.5 kg, outside the API's 1 to 100000 kg");
+  // A nominal the API refuses itself (a = 0.5 kg, below the vehicle's 1 kg) is its field's error, not the truth's.
+  assert.deepEqual(buildRequest('plan', { ...s, vehicleMode: 'coefficients', a: '0.5', b: '50', n: '0', truthA: '20', truthB: '', truthN: '' }, {}).errors, []);
   assert.equal(buildRequest('compare', { ...s, vehicleMode: 'coefficients', a: '10', b: '50', n: '0', truthA: '-90', truthB: '', truthN: '' }, {}).errors.length, 1);
 });
 

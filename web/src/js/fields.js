@@ -240,11 +240,13 @@ export function rangeError(row, value) {
 // 'client_range' } in the unit typed: the bounds on the typed value (rounded inwards to 7 digits, so
 // that a bound as written is accepted), then the truth and the API's range it leaves ("must be between
 // -98.48436 % and 151463.3 % (got -100 %): the true inertia would be 0 kg, outside the API's 1 to 100000
-// kg"). Null as well without a usable nominal coefficient (its own field is refused then).
+// kg"). Null as well without a usable nominal coefficient: not a number, or outside the vehicle's
+// bounds (the same as the truth's), which the API refuses at the vehicle's field.
 export function truthRangeError(row, value, nominal) {
   const t = row.truth;
   const nom = nominal?.[t.of];
-  if (!t || !Number.isFinite(nom) || !Number.isFinite(value) || (t.typed === '%' && !(nom > 0))) return null;
+  // (A nominal outside the same bounds, the vehicle's, is refused at its own field by the API.)
+  if (!t || !Number.isFinite(nom) || !Number.isFinite(value) || !(nom >= t.lo && nom <= t.hi)) return null;
   const derive = (x) => (t.typed === '%' ? nom * (1 + x / 100) : nom + x);
   const truth = derive(value);
   if (truth >= t.lo && truth <= t.hi) return null;
