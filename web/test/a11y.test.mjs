@@ -7,7 +7,9 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
-import { pageErrors, launch, firstPage, plan, open, setInputs, useBrowser, LAPTOP } from './lib.mjs';
+import { mkdirSync } from 'node:fs';
+import { join } from 'node:path';
+import { pageErrors, launch, firstPage, plan, open, setInputs, useBrowser, LAPTOP, ARTIFACTS } from './lib.mjs';
 
 const require = createRequire(import.meta.url);
 const AXE = require.resolve('axe-core/axe.min.js');
@@ -74,6 +76,50 @@ test('no label, option or placeholder of the form is cut (laptop, 1366 px)', asy
   assert.equal(await page.getAttribute('#leg-0-vmax', 'placeholder'), '0.35', 'an empty leg speed limit shows the one it takes');
   assert.deepEqual(await cutTexts(page), [], 'cut at 1366 px');
   await setInputs(page, { legs: [[10, 0]], fields: { maxSpeed: '' } });
+});
+
+// The messages of a leg's inputs in the legs table: each visible one, its box and its lines, and where
+// the inputs of its row sit against those of a row without an error.
+async function legErrors(p) {
+  return p.evaluate(() => [...document.querySelectorAll('#legs-body .err:not([hidden])')].map((e) => {
+    const r = e.getBoundingClientRect();
+    const row = e.closest('tr');
+    const x = (tr) => [...tr.querySelectorAll('input')].map((i) => Math.round(i.getBoundingClientRect().left));
+    const plain = [...row.parentElement.rows].find((tr) => !tr.querySelector('.err:not([hidden])'));
+    return { id: e.id, width: r.width, lines: r.height / parseFloat(getComputedStyle(e).lineHeight), rect: [r.left, r.top, r.right, r.bottom],
+      rowWidth: row.getBoundingClientRect().width, inputs: x(row), plainInputs: plain ? x(plain) : null, cut: e.scrollWidth > e.clientWidth + 1 };
+  }));
+}
+
+// A leg's error in the legs table reads across its row (in its 75 px cell it was a column of broken
+// words, 40 px wide and 31 lines at 1366 px), two errors of one row one under the other; the inputs
+// stay in their columns, and axe finds nothing.
+test("a leg's errors in the legs table read across the row, not in a narrow column (laptop, 1366 px)", async () => {
+  await setInputs(page, { legs: [[20, 0], [5, 0], [12, 0]], fields: { envMax: '10' } });
+  try {
+    assert.equal(await plan(page), 'problem');
+    const one = await legErrors(page);
+    assert.deepEqual(one.map((e) => e.id), ['leg-0-depth-err']);
+    // Two in one row and one in another: refused by the API's ranges in one answer.
+    await setInputs(page, { fields: { envMax: '', 'leg-0-depth': '1e9', 'leg-1-dwell': '-5', 'leg-1-by': '-3' } });
+    assert.equal(await plan(page), 'problem');
+    const three = await legErrors(page);
+    assert.deepEqual(three.map((e) => e.id), ['leg-0-depth-err', 'leg-1-dwell-err', 'leg-1-by-err']);
+    mkdirSync(join(ARTIFACTS, 'screenshots'), { recursive: true });
+    await page.locator('#fs-legs').screenshot({ path: join(ARTIFACTS, 'screenshots', 'legs-errors-1366.png') });
+    for (const e of [...one, ...three]) {
+      assert.ok(e.width >= 0.8 * e.rowWidth, `${e.id}: ${e.width} px wide in a row of ${e.rowWidth} px`);
+      // (The envelope's message is 140 characters: four lines of a 285 px row; it was 31.)
+      assert.ok(e.lines <= 4.2, `${e.id}: ${e.lines.toFixed(1)} lines`);
+      assert.equal(e.cut, false, `${e.id} cut`);
+      assert.ok(e.inputs.every((x, i) => Math.abs(x - e.plainInputs[i]) <= 2), `${e.id}: the row's inputs at ${e.inputs}, the others at ${e.plainInputs}`);
+    }
+    const [, a, b] = three.map((e) => e.rect);
+    assert.ok(a[3] <= b[1] + 0.5 || b[3] <= a[1] + 0.5, `the two messages of leg 2 overlap: ${a} and ${b}`);
+    assert.deepEqual(await violations(page), [], 'axe with the legs errors shown');
+  } finally {
+    await setInputs(page, { legs: [[10, 0]], fields: { envMax: '' } });
+  }
 });
 
 test('axe-core: no serious or critical violation on any panel (laptop)', async () => {
