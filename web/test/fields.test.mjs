@@ -298,6 +298,28 @@ test("the API's messages in feet: every metre figure, and a range refusal wholly
   assert.equal(messageInUnits('must be between 0 and 40000 m (got -1)', 'depth', { depth: 'm', time: 's', start: '' }), 'must be between 0 and 40000 m (got -1)');
 });
 
+test("the API's messages at a time field in mm:ss: every second figure in m:ss, exactly; a range wholly", async () => {
+  const { messageInUnits, readTime } = await import('../src/js/units.js');
+  const mm = { depth: 'm', time: 'mmss', start: '' };
+  assert.equal(messageInUnits('must be between 0 and 10000000 s (got 10080000)', 'time', mm), 'must be between 0:00 and 2777:46:40 (got 2800:00:00)');
+  assert.equal(messageInUnits('2 s is shorter than the minimum time 33.21115901956308 s of this depth change', 'time', mm),
+    '0:02 is shorter than the minimum time 0:33.21115901956308 of this depth change');
+  assert.equal(messageInUnits('cannot arrive by 5 s: the leg starts at 60 s and its minimum time is 65.5 s, so it arrives at 125.5 s at the earliest', 'time', mm),
+    'cannot arrive by 0:05: the leg starts at 1:00 and its minimum time is 1:05.5, so it arrives at 2:05.5 at the earliest');
+  // Typed back, a time of the message is the API's to the last bit.
+  for (const x of [33.21115901956308, 3599.9999999999995, 7322.123456789012, 0.1 + 0.2]) {
+    const shown = messageInUnits(`at ${x} s`, 'time', mm).slice(3);
+    assert.equal(readTime(shown, 'mmss').value, x, shown);
+  }
+  // In seconds, and at a field of another kind, unchanged; no m/s or 1/s taken for seconds.
+  for (const [m, kind, u] of [['must be between 0 and 10000000 s (got -5)', 'time', { depth: 'm', time: 's', start: '' }], ['must be between 0 and 10 s (got 11)', 'depth', mm], ['must be at most 50 m/s (got 60)', 'time', mm], ['λ 2 1/s', 'time', mm]]) {
+    assert.equal(messageInUnits(m, kind, u), m);
+  }
+  // A sign in mm:ss is refused: "-0:05" read as 5 s before.
+  assert.equal(readTime('-0:05', 'mmss').code, 'client_type');
+  assert.equal(readTime('1:-05', 's').code, 'client_type');
+});
+
 test('every input and group with a data-pointer has its error slot (id-err), so that an API error there is shown at it', () => {
   const ids = new Set(elements.map((e) => e.attrs.id).filter(Boolean));
   for (const e of elements.filter((x) => x.attrs['data-pointer'] !== undefined)) {

@@ -478,6 +478,44 @@ test('a true vehicle the API would refuse is refused at its field in %, not in t
   }
 });
 
+// Times typed in mm:ss are answered in mm:ss: the API's seconds in its messages at a time field
+// (arrive-by, a leg's dwell and deadline) as m:ss, exactly (the minimum time read from the message,
+// typed back, is met), and a sign in mm:ss is refused at the field ("-0:05" was read as 5 s).
+test('a time typed in mm:ss is answered in mm:ss, exactly; a signed mm:ss is refused at its field', async () => {
+  await page.click('#tab-plan');
+  await page.selectOption('#timeUnit', 'mmss');
+  const clock = (s) => { const x = Number(s), m = Math.floor(x / 60), r = x - 60 * m; return `${m}:${r < 10 ? '0' : ''}${r}`; };
+  try {
+    await setInputs(page, { legs: [[10, 0]], fields: { arriveBy: '0:02' } });
+    const answer = page.waitForResponse((r) => r.url().endsWith('/api/v1/plan'));
+    assert.equal(await plan(page), 'problem');
+    const api = (await (await answer).json()).errors.find((e) => e.field === '/arrive_by_s').message;
+    const [, minimum] = /minimum time (\S+) s/.exec(api);
+    const shown = await page.textContent('#arriveBy-err');
+    assert.equal(shown, api.replace(/(\d+(?:\.\d+)?) s\b/g, (_, x) => clock(x)), `the API said: ${api}`);
+    assert.match(shown, /^0:02 is shorter than the minimum time 0:\d\d\.\d+ /);
+    // The minimum as shown, typed back: the plan arrives then (it is the API's minimum to the bit).
+    await setInputs(page, { fields: { arriveBy: /minimum time (\S+)/.exec(shown)[1] } });
+    assert.equal(await plan(page), 'ok');
+    assert.equal((await page.evaluate(() => window.heave.app.results.plan.request.arrive_by_s)), Number(minimum));
+    // A schedule's deadline, at the leg's input.
+    await page.fill('#arriveBy', '');
+    await setInputs(page, { legs: [[10, 0], [5, 0]] });
+    await page.fill('#leg-1-by', '0:05');
+    assert.equal(await plan(page), 'problem');
+    assert.match(await page.textContent('#leg-1-by-err'), /^cannot arrive by 0:05: the leg starts at \d+:\d\d(\.\d+)? .* at the earliest$/);
+    assert.doesNotMatch(await page.textContent('#leg-1-by-err'), /\d s\b/);
+    // A signed m:ss is no time.
+    await page.fill('#leg-1-by', '');
+    await page.fill('#leg-0-dwell', '-0:05');
+    assert.equal(await plan(page), 'problem');
+    assert.match(await page.textContent('#leg-0-dwell-err'), /is not a time/);
+  } finally {
+    await setInputs(page, { legs: [[10, 0]], fields: { arriveBy: '' } });
+    await page.selectOption('#timeUnit', 's');
+  }
+});
+
 test('no uncaught errors in the page', () => {
   assert.deepEqual(pageErrors, []);
 });

@@ -50,7 +50,8 @@ export function readTime(text, unit = 's') {
   }
   const bad = { message: 'is not a time: give mm:ss (e.g. 2:30), h:mm:ss or seconds', code: 'client_type' };
   const parts = t.split(':');
-  if (parts.length > 3) return bad;
+  // (A sign is refused: "-0:05" would otherwise read as 5 s, -0 being no less than 0.)
+  if (parts.length > 3 || t.includes('-')) return bad;
   const nums = parts.map((p) => parseNumber(p));
   if (nums.some((n) => n.value === undefined || n.value < 0 || /e/i.test(String(n.value)))) return bad;
   const v = nums.map((n) => n.value);
@@ -68,9 +69,10 @@ const IN_METRES = new RegExp(String.raw`(${NUM}) (m/s|m)(?![\w/^])`, 'g');
 // An API message (SI) as the user reads it in feet: every "<number> m" (m/s) in ft (ft/s), 7
 // significant digits; a range refusal at a field of kind 'depth' | 'speed' ("must be between 0 and
 // 40000 m (got -0.3048)", whose bounds and value the API writes without a unit but the last) wholly
-// in the field's unit. Unchanged in metres, and for any other kind (time stays in seconds: mm:ss
-// reads seconds too).
+// in the field's unit. Unchanged in metres, and for any other kind; at a time field in mm:ss, its
+// seconds in mm:ss (secondsInClock).
 export function messageInUnits(message, kind, u = DEFAULT_UNITS) {
+  if (kind === 'time' && u.time === 'mmss' && typeof message === 'string') return secondsInClock(message);
   const d = DEPTH_UNITS[u.depth] ?? DEPTH_UNITS.m;
   if (d.toSI === 1 || typeof message !== 'string') return message;
   const conv = (x) => String(Number((Number(x) / d.toSI).toPrecision(7)));
@@ -82,6 +84,32 @@ export function messageInUnits(message, kind, u = DEFAULT_UNITS) {
     return `must be ${range[1].replace(new RegExp(NUM, 'g'), conv)} ${unit} (got ${conv(range[3])} ${unit})`;
   }
   return message.replace(IN_METRES, (_, x, unit) => `${conv(x)} ${unit === 'm/s' ? d.speed : d.label}`);
+}
+
+const RANGE_S = new RegExp(String.raw`^must be (.*) s \(got (${NUM})\)$`);
+const IN_SECONDS = new RegExp(String.raw`(${NUM}) s(?![\w/^])`, 'g');
+
+// An API message at a field typed in mm:ss, in mm:ss: every "<number> s" as m:ss (h:mm:ss from an
+// hour), and a range refusal ("must be between 0 and 10000000 s (got -5)") wholly: "must be between
+// 0:00 and 2777:46:40 (got -0:05)". Exactly: the seconds after the minutes are the double's own
+// digits (a minimum time of 33.21115901956308 s is 0:33.21115901956308, which typed back is that
+// time to the last bit), so a bound read from the message is the bound.
+function secondsInClock(message) {
+  const range = RANGE_S.exec(message);
+  if (range) return `must be ${range[1].replace(new RegExp(NUM, 'g'), exactClock)} (got ${exactClock(range[2])})`;
+  return message.replace(IN_SECONDS, (_, x) => exactClock(x));
+}
+function exactClock(text) {
+  const x = Number(text);
+  if (!Number.isFinite(x)) return text;
+  const a = Math.abs(x);
+  const h = Math.floor(a / 3600), m = Math.floor((a - h * 3600) / 60);
+  // (a - 3600 h - 60 m is exact: both are multiples of the ulp of a below 2^53, the result smaller.)
+  const sec = a - h * 3600 - m * 60;
+  const ss = String(sec);
+  if (/e/i.test(ss) || a >= 2 ** 53) return `${text} s`;
+  const pad = sec < 10 ? `0${ss}` : ss;
+  return `${x < 0 ? '-' : ''}${h > 0 ? `${h}:${String(m).padStart(2, '0')}` : m}:${pad}`;
 }
 
 // ---- showing SI values ----------------------------------------------------------------------------
