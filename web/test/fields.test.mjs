@@ -306,6 +306,9 @@ test("the API's messages at a time field in mm:ss: every second figure in m:ss, 
     '0:02 is shorter than the minimum time 0:33.21115901956308 of this depth change');
   assert.equal(messageInUnits('cannot arrive by 5 s: the leg starts at 60 s and its minimum time is 65.5 s, so it arrives at 125.5 s at the earliest', 'time', mm),
     'cannot arrive by 0:05: the leg starts at 1:00 and its minimum time is 1:05.5, so it arrives at 2:05.5 at the earliest');
+  // In feet and mm:ss both: the depths too.
+  assert.equal(messageInUnits('cannot arrive by 5 s at 3.048 m', 'time', { depth: 'ft', time: 'mmss', start: '' }), 'cannot arrive by 0:05 at 10 ft');
+  assert.equal(messageInUnits('must be between 0 and 10000000 s (got -5)', 'time', { depth: 'ft', time: 'mmss', start: '' }), 'must be between 0:00 and 2777:46:40 (got -0:05)');
   // Typed back, a time of the message is the API's to the last bit.
   for (const x of [33.21115901956308, 3599.9999999999995, 7322.123456789012, 0.1 + 0.2]) {
     const shown = messageInUnits(`at ${x} s`, 'time', mm).slice(3);

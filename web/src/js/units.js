@@ -72,7 +72,8 @@ const IN_METRES = new RegExp(String.raw`(${NUM}) (m/s|m)(?![\w/^])`, 'g');
 // in the field's unit. Unchanged in metres, and for any other kind; at a time field in mm:ss, its
 // seconds in mm:ss (secondsInClock).
 export function messageInUnits(message, kind, u = DEFAULT_UNITS) {
-  if (kind === 'time' && u.time === 'mmss' && typeof message === 'string') return secondsInClock(message);
+  // (Then on, as every message, to feet: a time field's message may name depths too.)
+  if (kind === 'time' && u.time === 'mmss' && typeof message === 'string') message = secondsInClock(message);
   const d = DEPTH_UNITS[u.depth] ?? DEPTH_UNITS.m;
   if (d.toSI === 1 || typeof message !== 'string') return message;
   const conv = (x) => String(Number((Number(x) / d.toSI).toPrecision(7)));
