@@ -18,6 +18,7 @@ add_library(heave_core
   src/plan.cpp
   src/power.cpp
   src/least_energy.cpp
+  src/coast_plan.cpp
   src/presets.cpp
   src/planner.cpp
   src/reference.cpp

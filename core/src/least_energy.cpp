@@ -1,8 +1,12 @@
 #include "heave/least_energy.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
+
+#include "coast_plan.hpp"
+#include "extremum.hpp"
 
 namespace heave {
 namespace {
@@ -12,7 +16,16 @@ namespace {
 constexpr int kEnergyCoarseScanPoints = 64;
 constexpr int kThrustGridPoints = 8;
 constexpr double kMinThrustFraction = 0.01;
-constexpr double kGolden = 0.6180339887498949;  // (sqrt(5) - 1) / 2
+// The coasting search (heave-model.md section 12, "Coasting"): kCoastRounds rounds over the five
+// coordinates, each a scan of kCoastScanPoints points of its interval and a golden section around the
+// best to kCoastTolerance; the rounds stop early when one lowers the energy by less than 1e-12
+// relative.
+constexpr int kCoastRounds = 12;
+constexpr int kCoastScanPoints = 16;
+constexpr double kCoastTolerance = 1e-9;
+constexpr int kCoastBisections = 60;
+constexpr double kCoastMinGain = 1e-6;
+constexpr double kCoastMinSpeedFraction = 0.25;  // v from this fraction of the family's cruise speed
 
 // The least energy over cruise speeds of the plans of one thrust range: E(v) of
 // TimeOptimalPlanner(model, {thrust, v}).plan(start, target) for v in [v_lo, v_hi] (heave-model.md
@@ -77,19 +90,9 @@ SpeedSearch least_over_speed(const HeaveModel& model, const ThrustLimits& thrust
     const bool left = i == 0 || scanned[i] < scanned[i - 1];
     const bool right = i + 1 == speeds.size() || scanned[i] <= scanned[i + 1];
     if (!left || !right || !std::isfinite(scanned[i])) continue;
-    double a = speeds[i == 0 ? 0 : i - 1];
-    double b = speeds[std::min(speeds.size() - 1, i + 1)];
-    double c = b - kGolden * (b - a), d = a + kGolden * (b - a);
-    double fc = energy_at(c), fd = energy_at(d);
-    for (int k = 0; k < 200 && (b - a) > 1e-12 * b; ++k) {
-      if (fc < fd) {
-        b = d, d = c, fd = fc, c = b - kGolden * (b - a), fc = energy_at(c);
-      } else {
-        a = c, c = d, fc = fd, d = a + kGolden * (b - a), fd = energy_at(d);
-      }
-    }
-    offer(c, fc);
-    offer(d, fd);
+    const Extremum m = golden_minimum(energy_at, speeds[i == 0 ? 0 : i - 1], speeds[std::min(speeds.size() - 1, i + 1)],
+                                      [](double a, double b) { return !((b - a) > 1e-12 * b); }, 200);
+    offer(m.place, m.value);
   }
   return out;
 }
@@ -98,6 +101,159 @@ SpeedSearch least_over_speed(const HeaveModel& model, const ThrustLimits& thrust
 // with N - x_lo (N - u1) and N + x_hi (u2 - N).
 ThrustLimits partial(const ThrustLimits& designed, double n, double x_lo, double x_hi) {
   return {n - x_lo * (n - designed.min), n + x_hi * (designed.max - n)};
+}
+
+// The coasting plan of the least energy near the plan `from` (heave-model.md section 12, "Coasting"):
+// a coordinate search over (y_a, ln v, y_c, kappa, ln x_b) (their definitions below) from the family's
+// plan (kappa = 0: no coast). Writes into `out` when it finds less energy.
+void least_by_coasting(const TimeOptimalPlanner& planner, const PowerModel& power, const State& start, double target,
+                       std::optional<double> deadline, LeastEnergyResult& out) {
+  const Plan& from = out.plan;
+  const std::span<const Phase> phases = from.phases();
+  if (phases.empty() || phases.front().kind == PhaseKind::Stop) return;
+  const HeaveModel& m = planner.model();
+  const ThrustLimits designed = planner.constraints().thrust;
+  const double sign = target > start.depth ? 1.0 : -1.0;
+  const double n = m.net_buoyancy;
+  const double push = sign > 0 ? designed.max - n : n - designed.min;   // F+ [N]
+  const double brake = sign > 0 ? n - designed.min : designed.max - n;  // F- [N]
+  const double v_cap = std::min(planner.constraints().max_speed, std::sqrt(push / m.drag));
+  // The family plan's cruise speed, or the speed its first phase ends at (the switch).
+  const Phase& first = phases.front();
+  const Phase& last = phases.back();
+  const double v_from = std::min(v_cap, phases.size() == 1 ? std::abs(start.velocity) : std::abs(first.end.velocity));
+  if (!(v_from > 0)) return;
+  const auto to_thrust = [&](double along) { return n + sign * along; };
+  const double lx = std::log(kMinThrustFraction);
+  // The coordinates and their intervals.
+  std::array<double, 5> q{}, lo{}, hi{};
+  const auto fraction = [&](double thrust, double full) {
+    return std::clamp(std::abs(thrust - n) / full, kMinThrustFraction, 1.0);
+  };
+  // The first phase takes the start speed w0 to v: from below an acceleration with f(u_a) in (b v^2, F+],
+  // from above a slow-down with f(u_a) in [-F-, b v^2), as the fraction y_a of the way from b v^2.
+  const double w0 = sign * start.velocity;
+  const auto first_force = [&](double y, double v) {
+    const double c = m.drag * v * v;
+    return w0 < v ? c + y * (push - c) : c - y * (c + brake);
+  };
+  {
+    const double c = m.drag * v_from * v_from, f = detail::along_force(m, sign, first.thrust);
+    q[0] = phases.size() == 1 ? 1.0 : std::clamp(w0 < v_from ? (f - c) / (push - c) : (c - f) / (c + brake), 0.0, 1.0);
+  }
+  lo[0] = 0, hi[0] = 1;
+  q[1] = std::log(v_from);
+  lo[1] = std::log(kCoastMinSpeedFraction * v_from), hi[1] = std::log(v_cap);
+  q[4] = std::log(last.kind == PhaseKind::Brake ? fraction(last.thrust, brake) : 1.0);
+  lo[4] = lx, hi[4] = 0;
+  // The coast slows the cruise: f(u_c) = -F- + y_c (F- + b v^2), and must be weaker than the brake
+  // (f(u_c) > f(u_b)). Its initial thrust: the one of least thruster power among 0 and the table's
+  // points in that range.
+  const double cruise_force = m.drag * v_from * v_from;
+  double coast_force = -brake, least_power = kInfinity;
+  const auto consider = [&](double thrust) {
+    const double f = detail::along_force(m, sign, thrust);
+    if (f > -brake && f < cruise_force && f != 0 && power.thruster_power(thrust) < least_power) {
+      least_power = power.thruster_power(thrust), coast_force = f;
+    }
+  };
+  consider(0.0);
+  for (const PowerPoint& p : power.table) consider(p.thrust);
+  q[2] = (coast_force + brake) / (cruise_force + brake);
+  lo[2] = 0, hi[2] = 1;
+  // The coast's length as kappa, the share it takes of the family plan's cruise (kappa = 0: none,
+  // kappa = 1: no cruise left): the end speed w solves
+  //     coast(v -> w) + brake(w -> 0) = brake(v -> 0) + kappa * cruise(v)
+  // by bisection (the left side grows as w falls, the coast being the weaker force), so that the
+  // cruise never runs negative whatever the other coordinates.
+  q[3] = 0, lo[3] = 0, hi[3] = 1;
+
+  bool share = true;  // x[3] is kappa (else theta = w / v, the form that finds short coasts of long moves)
+  const auto shape_of = [&](const std::array<double, 5>& x) -> std::optional<detail::CoastShape> {
+    const double v = std::exp(x[1]);
+    detail::CoastShape s;
+    s.accelerate_thrust = to_thrust(first_force(x[0], v));
+    s.cruise_speed = v;
+    const double f_b = -std::exp(x[4]) * brake, c = m.drag * v * v;
+    s.brake_thrust = to_thrust(f_b);
+    const double f_c = -brake + x[2] * (brake + c);
+    s.coast_thrust = to_thrust(f_c);
+    s.coast_end_speed = v;
+    const std::optional<detail::CoastSegments> family = detail::coast_segments(m, start, target, s);
+    if (!family) return std::nullopt;
+    if (!share) {
+      s.coast_end_speed = x[3] * v;
+      return s;
+    }
+    if (x[3] == 0) return s;
+    if (!(f_c > f_b)) return std::nullopt;
+    const double goal = family->brake_distance + x[3] * family->cruise_distance;
+    double low = f_c > 0 ? std::sqrt(f_c / m.drag) : 0.0, high = v;  // w in (low, high]
+    for (int k = 0; k < kCoastBisections && high - low > 1e-15 * v; ++k) {
+      s.coast_end_speed = 0.5 * (low + high);
+      const std::optional<double> d = detail::coast_and_brake_distance(m, sign, s);
+      (d && *d <= goal ? high : low) = s.coast_end_speed;
+    }
+    s.coast_end_speed = high;
+    return s;
+  };
+  const auto energy_of = [&](const std::array<double, 5>& x) {
+    const std::optional<detail::CoastShape> s = shape_of(x);
+    if (!s) return kInfinity;
+    const std::optional<detail::CoastSegments> g = detail::coast_segments(m, start, target, *s);
+    if (!g || (deadline && g->duration() > *deadline)) return kInfinity;
+    return detail::energy_wh(power, *s, m, *g);
+  };
+  // The coordinate search from x: kCoastRounds rounds, each coordinate in turn scanned and refined.
+  const auto search = [&](std::array<double, 5> p) {
+    double best = energy_of(p);
+    for (int round = 0; round < kCoastRounds; ++round) {
+      const double before = best;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        std::array<double, 5> x = p;
+        const auto along = [&](double value) {
+          x[i] = value;
+          return energy_of(x);
+        };
+        int best_k = -1;
+        double scan_best = best;
+        for (int k = 0; k <= kCoastScanPoints; ++k) {
+          const double e = along(lo[i] + (hi[i] - lo[i]) * k / kCoastScanPoints);
+          if (e < scan_best) scan_best = e, best_k = k;
+        }
+        // Around the best scan point, or around the current value when no scan point is better.
+        const double h = (hi[i] - lo[i]) / kCoastScanPoints;
+        const double centre = best_k < 0 ? p[i] : lo[i] + h * best_k;
+        if (best_k >= 0) best = scan_best, p[i] = centre;
+        const Extremum e = golden_minimum(along, std::max(lo[i], centre - h), std::min(hi[i], centre + h),
+                                          [](double a, double b) { return !((b - a) > kCoastTolerance); }, 100);
+        if (e.value < best) best = e.value, p[i] = e.place;
+      }
+      if (!(best < before * (1 - 1e-12))) break;
+    }
+    return std::pair{best, p};
+  };
+  // Three starts: the family's plan, the same with the designed brake and half its cruise coasting
+  // (both with kappa), and the family's plan with theta = 1.
+  auto [best, q_best] = search(q);
+  bool best_share = true;
+  std::array<double, 5> q2 = q;
+  q2[3] = 0.5, q2[4] = 0;
+  if (const auto [e, x] = search(q2); e < best) best = e, q_best = x;
+  share = false;
+  q2 = q;
+  q2[3] = 1;
+  if (const auto [e, x] = search(q2); e < best) best = e, q_best = x, best_share = false;
+  q = q_best;
+  share = best_share;
+  // A coast that saves less than kCoastMinGain of the energy is not worth a phase more.
+  if (!(best < out.energy_wh * (1 - kCoastMinGain))) return;
+  const std::optional<detail::CoastShape> s = shape_of(q);
+  if (!s) return;
+  const std::optional<detail::CoastSegments> g = detail::coast_segments(m, start, target, *s);
+  if (!g) return;
+  out.plan = detail::coast_plan(m, start, target, *s, *g);
+  out.energy_wh = energy_wh(power, out.plan);
 }
 
 }  // namespace
@@ -141,7 +297,8 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
   const double lx = std::log(kMinThrustFraction);
   std::vector<double> grid(kThrustGridPoints);
   for (int i = 0; i < kThrustGridPoints; ++i) grid[static_cast<std::size_t>(i)] = std::exp(lx * (1.0 - static_cast<double>(i) / (kThrustGridPoints - 1)));
-  double x_lo = 1, x_hi = 1, e_best = coarse(1, 1);
+  // The grid holds x = 1 (the designed thrusts): (1, 1) is its last point, searched once.
+  double x_lo = 1, x_hi = 1, e_best = kInfinity;
   for (const double a : grid) {
     for (const double b : grid) {
       const double e = coarse(a, b);
@@ -159,19 +316,9 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
         x = saved;
         return e;
       };
-      double a = std::max(lx, std::log(x) - step), b = std::min(0.0, std::log(x) + step);
-      double c = b - kGolden * (b - a), d = a + kGolden * (b - a);
-      double fc = f(c), fd = f(d);
-      for (int k = 0; k < 40 && (b - a) > 1e-6; ++k) {
-        if (fc < fd) {
-          b = d, d = c, fd = fc, c = b - kGolden * (b - a), fc = f(c);
-        } else {
-          a = c, c = d, fc = fd, d = a + kGolden * (b - a), fd = f(d);
-        }
-      }
-      for (const auto& [lg, e] : {std::pair{c, fc}, std::pair{d, fd}}) {
-        if (e < e_best) e_best = e, x = std::exp(lg);
-      }
+      const Extremum m = golden_minimum(f, std::max(lx, std::log(x) - step), std::min(0.0, std::log(x) + step),
+                                        [](double a, double b) { return !((b - a) > 1e-6); }, 40);
+      if (m.value < e_best) e_best = m.value, x = std::exp(m.place);
     }
   }
   if (x_lo != 1 || x_hi != 1) {
@@ -179,12 +326,17 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
                                               deadline, kEnergyScanPoints);
     if (fine.energy < best.energy) best = fine, best_lo = x_lo, best_hi = x_hi;
   }
-  if (!std::isfinite(best.energy) || !(best.energy < out.energy_wh)) return out;
-  const ThrustLimits thrust = best_lo == 1 && best_hi == 1 ? designed : partial(designed, n, best_lo, best_hi);
-  const PlanResult chosen = TimeOptimalPlanner(model, Constraints{thrust, best.fastest ? max_speed : best.speed}).plan(start, target);
-  if (!chosen.ok()) return out;
-  out.plan = chosen.plan;
-  out.energy_wh = energy_wh(power, chosen.plan);
+  if (std::isfinite(best.energy) && best.energy < out.energy_wh) {
+    const ThrustLimits thrust = best_lo == 1 && best_hi == 1 ? designed : partial(designed, n, best_lo, best_hi);
+    const PlanResult chosen =
+        TimeOptimalPlanner(model, Constraints{thrust, best.fastest ? max_speed : best.speed}).plan(start, target);
+    if (chosen.ok()) {
+      out.plan = chosen.plan;
+      out.energy_wh = energy_wh(power, chosen.plan);
+    }
+  }
+  // 3. Coasting, from the family's least-energy plan.
+  least_by_coasting(planner, power, start, target, deadline, out);
   return out;
 }
 

@@ -15,6 +15,7 @@ std::string_view name(PhaseKind kind) {
     case PhaseKind::Accelerate: return "accelerate";
     case PhaseKind::Cruise: return "cruise";
     case PhaseKind::Brake: return "brake";
+    case PhaseKind::Coast: return "coast";
   }
   return "unknown";
 }
@@ -24,6 +25,7 @@ std::string_view name(PlanKind kind) {
     case PlanKind::AtTarget: return "at_target";
     case PlanKind::AccelerateBrake: return "accelerate_brake";
     case PlanKind::AccelerateCruiseBrake: return "accelerate_cruise_brake";
+    case PlanKind::AccelerateCruiseCoastBrake: return "accelerate_cruise_coast_brake";
   }
   return "unknown";
 }

@@ -210,6 +210,138 @@ TEST(LeastEnergy, PartialThrustsBruteForceFindsNothingBetter) {
   EXPECT_GT(r.plan.phases().back().thrust, -30.0 + 1.0);  // the brake is gentler than the designed -30 N
 }
 
+// Coasting (heave-model.md section 12): the least-energy plan may coast at a constant thrust between its
+// cruise and its brake. Such plans are checked against the plant replayed by RK4 under their phases'
+// thrusts and times only, their energy against the test's own sum over the phases, and (below) a brute
+// force over the coast's parameters computed by quadrature here.
+double momentum_power(const PowerModel& p, double u) {
+  return p.hotel + std::pow(std::abs(u), 1.5) / (p.efficiency * std::sqrt(2.0 * p.water_density * p.disk_area));
+}
+
+TEST(LeastEnergy, CoastingPlansArriveAtRestOnAnRk4ReplayOfTheirThrusts) {
+  test::Family f(1504);
+  int coasting = 0;
+  for (int i = 0; i < 24; ++i) {
+    const HeaveModel m = f.vehicle();
+    const ThrustLimits t = f.thrust(m);
+    PowerModel p;
+    p.hotel = f.log_uniform(1, 500);
+    p.disk_area = f.log_uniform(0.002, 0.2);
+    p.efficiency = f.uniform(0.2, 0.8);
+    const double target = (f.coin() ? 1 : -1) * f.log_uniform(0.5, 100);
+    const LeastEnergyResult r = plan_least_energy(TimeOptimalPlanner(m, Constraints{t}), p, {0, 0}, target);
+    ASSERT_TRUE(r.ok());
+    EXPECT_LE(r.energy_wh, r.time_optimal_energy_wh);
+    double joules = 0;
+    bool coast = false;
+    for (const Phase& ph : r.plan.phases()) {
+      joules += momentum_power(p, ph.thrust) * (ph.end_time - ph.start_time);
+      EXPECT_GE(ph.thrust, t.min - 1e-9 * std::abs(t.min)) << i;
+      EXPECT_LE(ph.thrust, t.max + 1e-9 * std::abs(t.max)) << i;
+      coast = coast || ph.kind == PhaseKind::Coast;
+    }
+    EXPECT_NEAR(r.energy_wh, joules / 3600.0, 1e-12 * r.energy_wh) << i;
+    if (!coast) continue;
+    ++coasting;
+    EXPECT_EQ(r.plan.kind(), PlanKind::AccelerateCruiseCoastBrake) << i;
+    EXPECT_EQ(name(PhaseKind::Coast), "coast");
+    const State end = test::replay(r.plan, test::replay_step(r.plan));
+    const double scale = std::abs(target);
+    EXPECT_NEAR(end.depth, target, 1e-6 * scale) << i;
+    EXPECT_NEAR(end.velocity, 0.0, 1e-6 * r.plan.peak_speed()) << i;
+    // The coast slows the travel: its end speed is below its start speed, above the brake's end.
+    for (const Phase& ph : r.plan.phases()) {
+      if (ph.kind != PhaseKind::Coast) continue;
+      EXPECT_LT(std::abs(ph.end.velocity), std::abs(ph.start.velocity)) << i;
+      EXPECT_GT(std::abs(ph.end.velocity), 0.0) << i;
+    }
+  }
+  EXPECT_GT(coasting, 8);  // measured 12 of the 24 least-energy plans coast
+}
+
+// The coasting plan's energy by quadrature in the speed w (dt = a dw / F(w), dy = a w dw / F(w) with
+// F the net force along the motion), written independently of arc.hpp; kInfinity when the shape cannot
+// make the move.
+double quadrature_coast_energy(const HeaveModel& m, const PowerModel& p, double distance, double u_a, double v,
+                               double u_c, double w, double u_b) {
+  const double n = m.net_buoyancy, a = m.inertia, b = m.drag;
+  struct Leg {
+    double time = 0, length = 0;
+    bool ok = true;
+  };
+  // From w0 to w1 under thrust u (descent, sign +1), Simpson's rule on 2000 intervals in a variable
+  // that removes the endpoint singularity of 1/F at a terminal speed is not needed here: the test's
+  // shapes stay away from terminal speeds.
+  const auto leg = [&](double u, double w0, double w1) {
+    Leg out;
+    if (w0 == w1) return out;
+    const int k = 2000;
+    const double h = (w1 - w0) / k;
+    for (int j = 0; j <= k; ++j) {
+      const double ww = w0 + h * j;
+      const double force = (u - n) - b * ww * ww;
+      if (force == 0 || (force > 0) != (w1 > w0)) {
+        out.ok = false;
+        return out;
+      }
+      const double c = (j == 0 || j == k) ? 1 : (j % 2 ? 4 : 2);
+      out.time += c * a / force * h / 3;
+      out.length += c * a * ww / force * h / 3;
+    }
+    return out;
+  };
+  const Leg acc = leg(u_a, 0, v), coast = leg(u_c, v, w), brake = leg(u_b, w, 0);
+  if (!acc.ok || !coast.ok || !brake.ok) return kInfinity;
+  const double cruise = distance - acc.length - coast.length - brake.length;
+  if (cruise < 0) return kInfinity;
+  return (momentum_power(p, u_a) * acc.time + momentum_power(p, n + b * v * v) * cruise / v +
+          momentum_power(p, u_c) * coast.time + momentum_power(p, u_b) * brake.time) / 3600.0;
+}
+
+TEST(LeastEnergy, BruteForceOverCoastsFindsNothingBetter) {
+  // Dives of the table's vehicles (heave-model.md section 12, "Against the numerical optimum"): a grid
+  // over the coast's thrust and end speed and the brake's thrust (and the cruise speed) around the
+  // answer, by the quadrature above, finds nothing lower than the answer by more than the quadrature's
+  // error.
+  struct Case {
+    HeaveModel m;
+    ThrustLimits t;
+    double hotel, area, efficiency, target;
+  };
+  const Case cases[] = {{kRemus, {-30, 30}, 40, 0.01, 0.5, 2.0},
+                        {kRemus, {-30, 30}, 40, 0.01, 0.5, 10.0},
+                        {{150, 120, 10}, {-70, 110}, 60, 0.03, 0.6, 5.0},
+                        {{1500, 900, -40}, {-800, 800}, 500, 0.2, 0.4, 20.0}};
+  for (const Case& c : cases) {
+    PowerModel p;
+    p.hotel = c.hotel, p.disk_area = c.area, p.efficiency = c.efficiency;
+    const LeastEnergyResult r = plan_least_energy(TimeOptimalPlanner(c.m, Constraints{c.t}), p, {0, 0}, c.target);
+    ASSERT_TRUE(r.ok());
+    ASSERT_EQ(r.plan.kind(), PlanKind::AccelerateCruiseCoastBrake) << c.target;
+    const auto ph = r.plan.phases();
+    ASSERT_EQ(ph.size(), 4u);
+    const double u_a = ph[0].thrust, v = ph[1].start.velocity;
+    // The answer itself by quadrature: the same energy to the quadrature's error.
+    const double self = quadrature_coast_energy(c.m, p, c.target, u_a, v, ph[2].thrust, ph[2].end.velocity, ph[3].thrust);
+    EXPECT_NEAR(self, r.energy_wh, 1e-6 * r.energy_wh) << c.target;
+    double best = kInfinity;
+    const double n = c.m.net_buoyancy;
+    for (int iv = -4; iv <= 4; ++iv) {
+      const double vv = v * (1 + 0.01 * iv);
+      for (int ic = 0; ic <= 20; ++ic) {
+        const double u_c = c.t.min + (n + c.m.drag * vv * vv - c.t.min) * (ic + 0.5) / 21;
+        for (int iw = 1; iw <= 20; ++iw) {
+          for (int ib = 0; ib <= 10; ++ib) {
+            const double u_b = n - (n - c.t.min) * std::pow(kMinThrustFraction, ib / 10.0);
+            best = std::min(best, quadrature_coast_energy(c.m, p, c.target, u_a, vv, u_c, vv * iw / 21.0, u_b));
+          }
+        }
+      }
+    }
+    EXPECT_LE(r.energy_wh, best * (1 + 1e-6)) << c.target;
+  }
+}
+
 TEST(LeastEnergy, TheCruiseOptimumMatchesTheClosedForm) {
   // N = 0, momentum theory: the cruise costs (h + c (b v^2)^1.5) D / v per metre... minimised at
   // v* = (h / (2 c b^1.5))^(1/3), c = 1/(eta sqrt(2 rho A)); on a long move the optimum tends to it.

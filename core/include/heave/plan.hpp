@@ -20,12 +20,15 @@ enum class PhaseKind : unsigned char {
   Accelerate,  // thrust towards the target (u2 going down, u1 going up)
   Cruise,      // at the speed limit; the thrust balances drag and buoyancy
   Brake,       // thrust against the motion, arriving at rest at the target
+  Coast,       // least-energy plans only: a constant thrust between the cruise and the brake under which
+               // drag and buoyancy slow the travel (heave-model.md section 12, "Coasting")
 };
 
 enum class PlanKind : unsigned char {
   AtTarget,               // already at rest at the target: hover
   AccelerateBrake,        // one switch (the seed's Plan II), possibly after a Stop or SlowDown
   AccelerateCruiseBrake,  // speed-limited cruise (the seed's Plan I)
+  AccelerateCruiseCoastBrake,  // least-energy plans only: a coast between the cruise and the brake
 };
 
 std::string_view name(PhaseKind kind);  // "accelerate", ...
@@ -43,7 +46,8 @@ struct Phase {
 
 class Plan {
  public:
-  static constexpr std::size_t kMaxPhases = 4;  // Stop|SlowDown, Accelerate, Cruise, Brake
+  static constexpr std::size_t kMaxPhases = 4;  // Stop|SlowDown, Accelerate, Cruise, Brake; or Accelerate,
+                                                // Cruise, Coast, Brake
 
   double duration() const { return duration_; }  // [s]
   PlanKind kind() const { return kind_; }

@@ -36,6 +36,7 @@ const PLAN_KINDS = {
   at_target: 'at target (hover)',
   accelerate_brake: 'accelerate → brake',
   accelerate_cruise_brake: 'accelerate → cruise → brake',
+  accelerate_cruise_coast_brake: 'accelerate → cruise → coast → brake',
 };
 export const planKind = (k) => PLAN_KINDS[k] ?? String(k);
 export const phaseKind = (k) => String(k).replace(/_/g, ' ');

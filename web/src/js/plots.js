@@ -28,7 +28,7 @@ export const COLORS = {
   switch: 'rgba(55, 65, 81, 0.75)', leg: 'rgba(107, 114, 128, 0.45)',
 };
 export const PHASE_COLORS = {
-  stop: '#e76f51', slow_down: '#e9c46a', accelerate: '#f4a261', cruise: '#2a9d8f', brake: '#457b9d',
+  stop: '#e76f51', slow_down: '#e9c46a', accelerate: '#f4a261', cruise: '#2a9d8f', coast: '#8ab17d', brake: '#457b9d',
   dwell: '#c7ccd3', hover: '#c7ccd3',
 };
 
