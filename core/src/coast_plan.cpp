@@ -57,16 +57,22 @@ std::optional<CoastSegments> coast_segments(const HeaveModel& m, const State& st
   const double distance = std::abs(target - start.depth);
   const double w0 = sign * start.velocity, v = s.cruise_speed, w = s.coast_end_speed;
   if (!(distance > 0 && w0 >= 0 && v > 0 && w > 0 && w <= v)) return std::nullopt;
-  const std::optional<Travel> accelerate = travel(m, along_force(m, sign, s.accelerate_thrust), w0, v);
+  const bool boost = s.boost_end_speed > w0;
+  if (boost && !(s.boost_end_speed < v)) return std::nullopt;
+  const std::optional<Travel> first =
+      boost ? travel(m, along_force(m, sign, s.boost_thrust), w0, s.boost_end_speed) : std::optional<Travel>(Travel{});
+  const std::optional<Travel> accelerate =
+      travel(m, along_force(m, sign, s.accelerate_thrust), boost ? s.boost_end_speed : w0, v);
   const std::optional<Travel> coast = travel(m, along_force(m, sign, s.coast_thrust), v, w);
   const std::optional<Travel> brake = travel(m, along_force(m, sign, s.brake_thrust), w, 0.0);
-  if (!accelerate || !coast || !brake) return std::nullopt;
+  if (!first || !accelerate || !coast || !brake) return std::nullopt;
   CoastSegments out;
   out.sign = sign;
+  out.boost_time = first->time, out.boost_distance = first->distance;
   out.accelerate_time = accelerate->time, out.accelerate_distance = accelerate->distance;
   out.coast_time = coast->time, out.coast_distance = coast->distance;
   out.brake_time = brake->time, out.brake_distance = brake->distance;
-  out.cruise_distance = distance - accelerate->distance - coast->distance - brake->distance;
+  out.cruise_distance = distance - first->distance - accelerate->distance - coast->distance - brake->distance;
   // A cruise shorter than rounding (the family's plan without one, rebuilt here) is none.
   if (out.cruise_distance < 0 && out.cruise_distance > -1e-12 * distance) out.cruise_distance = 0;
   if (!(out.cruise_distance >= 0)) return std::nullopt;
@@ -76,7 +82,7 @@ std::optional<CoastSegments> coast_segments(const HeaveModel& m, const State& st
 
 double energy_wh(const PowerModel& power, const CoastShape& s, const HeaveModel& m, const CoastSegments& g) {
   const double cruise_thrust = m.net_buoyancy + g.sign * m.drag * s.cruise_speed * s.cruise_speed;
-  return energy_wh(power, s.accelerate_thrust, g.accelerate_time) + energy_wh(power, cruise_thrust, g.cruise_time) +
+  return energy_wh(power, s.boost_thrust, g.boost_time) + energy_wh(power, s.accelerate_thrust, g.accelerate_time) + energy_wh(power, cruise_thrust, g.cruise_time) +
          energy_wh(power, s.coast_thrust, g.coast_time) + energy_wh(power, s.brake_thrust, g.brake_time);
 }
 
@@ -91,6 +97,10 @@ Plan coast_plan(const HeaveModel& m, const State& start, double target, const Co
     travelled += y;
     return State{start.depth + sign * travelled, sign * speed};
   };
+  if (g.boost_time > 0) {
+    const double f = along_force(m, sign, s.boost_thrust);
+    b.push(PhaseKind::Accelerate, sign, force(m, f, s.boost_thrust), g.boost_time, at(g.boost_distance, s.boost_end_speed));
+  }
   if (g.accelerate_time > 0) {
     // From a start faster than v the first phase slows the travel down to v.
     const PhaseKind kind = sign * start.velocity < v ? PhaseKind::Accelerate : PhaseKind::SlowDown;

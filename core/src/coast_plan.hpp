@@ -1,6 +1,7 @@
 #pragma once
-// The coasting plans of the energy objective (heave-model.md section 12, "Coasting"): accelerate at a
-// constant thrust u_a to the cruise speed v (or, from a faster start, slow down to it), cruise at v, coast at a constant thrust u_c from v down to
+// The coasting plans of the energy objective (heave-model.md section 12, "Coasting"): optionally
+// accelerate at a constant thrust u_0 to a speed v_m, accelerate at a constant thrust u_a to the cruise
+// speed v (or, from a faster start, slow down to it), cruise at v, coast at a constant thrust u_c from v down to
 // a speed w, brake at a constant thrust u_b to rest at the target. Every phase has constant thrust and a
 // closed-form arc (heave/arc.hpp), so the energy is exact. The accelerate / cruise / brake plans of
 // the time-optimal planner are the coasting plans with w = v.
@@ -12,6 +13,8 @@
 namespace heave::detail {
 
 struct CoastShape {
+  double boost_thrust = 0;       // u_0 [N]: a first acceleration from the start speed w0 ...
+  double boost_end_speed = 0;    // ... to v_m [m/s] (none when v_m <= w0; w0 < v_m < v)
   double accelerate_thrust = 0;  // u_a [N]
   double cruise_speed = 0;       // v [m/s], > 0
   double coast_thrust = 0;       // u_c [N]
@@ -23,11 +26,12 @@ struct CoastShape {
 // out of the plan).
 struct CoastSegments {
   double sign = 1;  // +1 down, -1 up
+  double boost_time = 0, boost_distance = 0;
   double accelerate_time = 0, accelerate_distance = 0;
   double cruise_time = 0, cruise_distance = 0;
   double coast_time = 0, coast_distance = 0;
   double brake_time = 0, brake_distance = 0;
-  double duration() const { return accelerate_time + cruise_time + coast_time + brake_time; }
+  double duration() const { return boost_time + accelerate_time + cruise_time + coast_time + brake_time; }
 };
 
 // The along-motion force f(u) = sign (u - N) of a thrust: accelerates the travel when f > b w^2.

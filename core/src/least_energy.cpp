@@ -24,6 +24,7 @@ constexpr int kCoastRounds = 12;
 constexpr int kCoastScanPoints = 16;
 constexpr double kCoastTolerance = 1e-9;
 constexpr int kCoastBisections = 60;
+constexpr int kCoastGridPoints = 8;
 constexpr double kCoastMinGain = 1e-6;
 constexpr double kCoastMinSpeedFraction = 0.25;  // v from this fraction of the family's cruise speed
 
@@ -126,7 +127,7 @@ void least_by_coasting(const TimeOptimalPlanner& planner, const PowerModel& powe
   const auto to_thrust = [&](double along) { return n + sign * along; };
   const double lx = std::log(kMinThrustFraction);
   // The coordinates and their intervals.
-  std::array<double, 5> q{}, lo{}, hi{};
+  std::array<double, 7> q{}, lo{}, hi{};
   const auto fraction = [&](double thrust, double full) {
     return std::clamp(std::abs(thrust - n) / full, kMinThrustFraction, 1.0);
   };
@@ -167,12 +168,21 @@ void least_by_coasting(const TimeOptimalPlanner& planner, const PowerModel& powe
   // by bisection (the left side grows as w falls, the coast being the weaker force), so that the
   // cruise never runs negative whatever the other coordinates.
   q[3] = 0, lo[3] = 0, hi[3] = 1;
+  // The boost: f(u_0) = b v^2 + y_0 (F+ - b v^2) (as y_a) from w0 to v_m = w0 + phi (v - w0) (phi = 0:
+  // none; only from a start slower than v).
+  q[5] = 1, lo[5] = 0, hi[5] = 1;
+  q[6] = 0, lo[6] = 0, hi[6] = 1;
 
   bool share = true;  // x[3] is kappa (else theta = w / v, the form that finds short coasts of long moves)
-  const auto shape_of = [&](const std::array<double, 5>& x) -> std::optional<detail::CoastShape> {
+  const auto shape_of = [&](const std::array<double, 7>& x) -> std::optional<detail::CoastShape> {
     const double v = std::exp(x[1]);
     detail::CoastShape s;
-    s.accelerate_thrust = to_thrust(first_force(x[0], v));
+    const double f_a = first_force(x[0], v);
+    s.accelerate_thrust = to_thrust(f_a);
+    if (w0 < v && x[6] > 0) {
+      s.boost_thrust = to_thrust(m.drag * v * v + x[5] * (push - m.drag * v * v));
+      s.boost_end_speed = w0 + x[6] * (v - w0);
+    }
     s.cruise_speed = v;
     const double f_b = -std::exp(x[4]) * brake, c = m.drag * v * v;
     s.brake_thrust = to_thrust(f_b);
@@ -197,7 +207,7 @@ void least_by_coasting(const TimeOptimalPlanner& planner, const PowerModel& powe
     s.coast_end_speed = high;
     return s;
   };
-  const auto energy_of = [&](const std::array<double, 5>& x) {
+  const auto energy_of = [&](const std::array<double, 7>& x) {
     const std::optional<detail::CoastShape> s = shape_of(x);
     if (!s) return kInfinity;
     const std::optional<detail::CoastSegments> g = detail::coast_segments(m, start, target, *s);
@@ -205,12 +215,12 @@ void least_by_coasting(const TimeOptimalPlanner& planner, const PowerModel& powe
     return detail::energy_wh(power, *s, m, *g);
   };
   // The coordinate search from x: kCoastRounds rounds, each coordinate in turn scanned and refined.
-  const auto search = [&](std::array<double, 5> p) {
+  const auto search = [&](std::array<double, 7> p) {
     double best = energy_of(p);
     for (int round = 0; round < kCoastRounds; ++round) {
       const double before = best;
       for (std::size_t i = 0; i < p.size(); ++i) {
-        std::array<double, 5> x = p;
+        std::array<double, 7> x = p;
         const auto along = [&](double value) {
           x[i] = value;
           return energy_of(x);
@@ -233,19 +243,62 @@ void least_by_coasting(const TimeOptimalPlanner& planner, const PowerModel& powe
     }
     return std::pair{best, p};
   };
-  // Three starts: the family's plan, the same with the designed brake and half its cruise coasting
-  // (both with kappa), and the family's plan with theta = 1.
+  // Five starts: (A) the family's plan, (B) the same with the designed brake and half its cruise
+  // coasting (both with kappa), (C) the family's plan with theta = 1, then (D) and (E) below.
   auto [best, q_best] = search(q);
   bool best_share = true;
-  std::array<double, 5> q2 = q;
+  std::array<double, 7> q2 = q;
   q2[3] = 0.5, q2[4] = 0;
   if (const auto [e, x] = search(q2); e < best) best = e, q_best = x;
   share = false;
   q2 = q;
   q2[3] = 1;
   if (const auto [e, x] = search(q2); e < best) best = e, q_best = x, best_share = false;
+  // (D) In the theta form from the best point of a grid over the end of the plan: y_c and theta at
+  // kCoastGridPoints + 1 values each in [0, 1], ln x_b at kCoastGridPoints + 1 values in its interval.
+  {
+    std::array<double, 7> g = q, g_best = q;
+    double e_grid = kInfinity;
+    for (int i = 0; i <= kCoastGridPoints; ++i) {
+      for (int j = 0; j <= kCoastGridPoints; ++j) {
+        for (int k = 0; k <= kCoastGridPoints; ++k) {
+          g[2] = static_cast<double>(i) / kCoastGridPoints;
+          g[3] = static_cast<double>(j) / kCoastGridPoints;
+          g[4] = lo[4] + (hi[4] - lo[4]) * k / kCoastGridPoints;
+          if (const double e = energy_of(g); e < e_grid) e_grid = e, g_best = g;
+        }
+      }
+    }
+    if (std::isfinite(e_grid)) {
+      if (const auto [e, x] = search(g_best); e < best) best = e, q_best = x, best_share = false;
+    }
+  }
+  // (E) In the form of the best so far, from the best point of a grid over the accelerations around
+  // it: y_a, y_0 and phi at kCoastGridPoints + 1 values each in [0, 1].
+  {
+    share = best_share;
+    std::array<double, 7> g = q_best, g_best = q_best;
+    double e_grid = best;
+    for (int i = 0; i <= kCoastGridPoints; ++i) {
+      for (int j = 0; j <= kCoastGridPoints; ++j) {
+        for (int k = 0; k <= kCoastGridPoints; ++k) {
+          g[0] = static_cast<double>(i) / kCoastGridPoints;
+          g[5] = static_cast<double>(j) / kCoastGridPoints;
+          g[6] = static_cast<double>(k) / kCoastGridPoints;
+          if (const double e = energy_of(g); e < e_grid) e_grid = e, g_best = g;
+        }
+      }
+    }
+    if (const auto [e, x] = search(g_best); e < best) best = e, q_best = x;
+  }
   q = q_best;
   share = best_share;
+  // A boost that saves less than 1e-9 of the energy is left out (no phase of negligible length).
+  if (q[6] > 0) {
+    std::array<double, 7> plain = q;
+    plain[6] = 0;
+    if (const double e = energy_of(plain); e <= best * (1 + 1e-9)) q = plain, best = e;
+  }
   // A coast that saves less than kCoastMinGain of the energy is not worth a phase more.
   if (!(best < out.energy_wh * (1 - kCoastMinGain))) return;
   const std::optional<detail::CoastShape> s = shape_of(q);

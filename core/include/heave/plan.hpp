@@ -46,8 +46,9 @@ struct Phase {
 
 class Plan {
  public:
-  static constexpr std::size_t kMaxPhases = 4;  // Stop|SlowDown, Accelerate, Cruise, Brake; or Accelerate,
-                                                // Cruise, Coast, Brake
+  // Stop|SlowDown, Accelerate, Cruise, Brake; or (least-energy plans) Accelerate, Accelerate, Cruise,
+  // Coast, Brake.
+  static constexpr std::size_t kMaxPhases = 5;
 
   double duration() const { return duration_; }  // [s]
   PlanKind kind() const { return kind_; }
