@@ -293,10 +293,16 @@ void least_by_coasting(const TimeOptimalPlanner& planner, const PowerModel& powe
   }
   q = q_best;
   share = best_share;
-  // A boost that saves less than 1e-9 of the energy is left out (no phase of negligible length).
+  // A boost or a coast that saves less than 1e-9 of the energy is left out (no phase that changes
+  // nothing: a coast at the brake's own thrust, say).
   if (q[6] > 0) {
     std::array<double, 7> plain = q;
     plain[6] = 0;
+    if (const double e = energy_of(plain); e <= best * (1 + 1e-9)) q = plain, best = e;
+  }
+  {
+    std::array<double, 7> plain = q;
+    plain[3] = share ? 0.0 : 1.0;
     if (const double e = energy_of(plain); e <= best * (1 + 1e-9)) q = plain, best = e;
   }
   // A coast that saves less than kCoastMinGain of the energy is not worth a phase more.

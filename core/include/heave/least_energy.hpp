@@ -17,7 +17,13 @@
 //     on an 8 x 8 grid of x in [0.01, 1] evenly in log x, then three rounds of
 //     golden sections in log x along each axis from the best grid point (each with a coarser speed search
 //     of 64 speeds), and the best range searched again fully; the least energy wins, the
-//     time-optimal plan included. Not in the planner's hot path: about 40 000 plans, tens of milliseconds.
+//     time-optimal plan included;
+//   - coasting (heave-model.md section 12, "Coasting"): from that plan, a bounded coordinate search over
+//     plans of up to five constant thrusts (accelerate [twice], cruise, coast, brake: the optimum lowers
+//     its thrust after the cruise and lets drag and buoyancy slow the vehicle before a short hard
+//     brake), taken when it saves more than 1e-6 of the energy.
+// Not in the planner's hot path: 5 to about 230 ms (about 40 000 plans and 20 000 coasting shapes). The answer
+// is within 0.7 % of a numerical optimum on heave-model.md's table, up to 1.45 % on short random moves.
 #include <optional>
 
 #include "heave/planner.hpp"
@@ -30,7 +36,7 @@ inline constexpr int kEnergyScanPoints = 512;
 struct LeastEnergyResult {
   ReturnCode code = ReturnCode::Ok;
   Plan plan;                   // the least-energy plan; speed_limit() is the cruise speed chosen (its phases'
-                               // thrusts the accelerate and brake thrusts chosen)
+                               // thrusts the accelerate, coast and brake thrusts chosen)
   double energy_wh = 0;        // its energy [Wh]
   Plan time_optimal;           // the fastest plan under the request's own limit
   double time_optimal_energy_wh = 0;
