@@ -25,9 +25,10 @@ Response handle_plan(std::string_view body) {
   auto req = read<PlanRequest>(body, read_plan_request);
   if (auto* p = std::get_if<Problem>(&req)) return problem_response(*p);
   const PlanRequest& r = std::get<PlanRequest>(req);
-  const auto plan = make_plan(r);
+  std::optional<Plan> fastest;
+  const auto plan = make_plan_and_fastest(r, fastest);
   if (const auto* e = std::get_if<FieldError>(&plan)) return problem_response(Problem::invalid({*e}));
-  return {200, "application/json", plan_response(r, std::get<Plan>(plan))};
+  return {200, "application/json", plan_response(r, std::get<Plan>(plan), fastest)};
 }
 
 Response handle_schedule(std::string_view body) {

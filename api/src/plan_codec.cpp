@@ -118,12 +118,18 @@ std::vector<Leg> read_legs(ObjectReader& root) {
 }
 
 std::variant<Plan, FieldError> make_plan(const PlanRequest& r) {
+  std::optional<Plan> fastest;
+  return make_plan_and_fastest(r, fastest);
+}
+
+std::variant<Plan, FieldError> make_plan_and_fastest(const PlanRequest& r, std::optional<Plan>& fastest) {
   const TimeOptimalPlanner planner(r.model, r.constraints);
   PlanResult res;
   if (r.energy.objective == Objective::Energy && r.energy.power) {
     LeastEnergyResult least = plan_least_energy(planner, *r.energy.power, r.start, r.target_depth, r.arrive_by);
     res.code = least.code;
     res.plan = std::move(least.plan);
+    if (least.ok()) fastest = least.time_optimal;
   } else {
     res = r.arrive_by ? planner.plan_arrive_by(r.start, r.target_depth, *r.arrive_by) : planner.plan(r.start, r.target_depth);
   }
@@ -264,15 +270,17 @@ void write_schedule(JsonWriter& w, const Schedule& s, const PowerModel* power) {
   w.end_object();
 }
 
-std::string plan_response(const PlanRequest& req, const Plan& plan) {
+std::string plan_response(const PlanRequest& req, const Plan& plan, const std::optional<Plan>& time_optimal) {
   JsonWriter w;
   w.begin_object();
   const PowerModel* power = req.energy.power ? &*req.energy.power : nullptr;
   w.key("plan");
   write_plan(w, plan, power);
   if (power && req.energy.objective == Objective::Energy) {
-    // The time-optimal plan beside the least-energy one (under the request's own speed limit).
-    const Plan fastest = TimeOptimalPlanner(req.model, req.constraints).plan(req.start, req.target_depth).plan;
+    // The time-optimal plan beside the least-energy one (under the request's own speed limit): the
+    // least-energy search's own when the caller has it.
+    const Plan fastest = time_optimal ? *time_optimal
+                                      : TimeOptimalPlanner(req.model, req.constraints).plan(req.start, req.target_depth).plan;
     w.field("objective", "energy");
     w.key("time_optimal").begin_object();
     w.field("duration_s", fastest.duration()).field("energy_wh", energy_wh(*power, fastest));

@@ -46,6 +46,9 @@ std::vector<Leg> read_legs(ObjectReader& root);
 // The core's answer to a read request: the plan (or schedule), or the error naming the request field
 // at fault with the request's own numbers.
 std::variant<Plan, FieldError> make_plan(const PlanRequest& req);
+// The same, and with the energy objective the time-optimal plan under the request's own limit in
+// `fastest` (the least-energy search's own, for plan_response).
+std::variant<Plan, FieldError> make_plan_and_fastest(const PlanRequest& req, std::optional<Plan>& fastest);
 std::variant<Schedule, FieldError> make_schedule(const ScheduleRequest& req);
 
 // Reads the common "vehicle", "thrust", "max_speed_m_s" and checks them together with the core:
@@ -73,7 +76,9 @@ void write_schedule(JsonWriter& w, const Schedule& s, const PowerModel* power = 
 template <class At>
 void write_samples(JsonWriter& w, double t0, double t1, int count, const At& at);
 
-std::string plan_response(const PlanRequest& req, const Plan& plan);
+// With the energy objective, `fastest` is the time-optimal plan reported beside it (planned here when
+// not given).
+std::string plan_response(const PlanRequest& req, const Plan& plan, const std::optional<Plan>& fastest = std::nullopt);
 std::string schedule_response(const ScheduleRequest& req, const Schedule& s);
 
 }  // namespace heave::api
