@@ -93,7 +93,15 @@ void read_energy(ObjectReader& root, EnergyRequest& out, bool objective, bool ba
 
 void check_power_range(const EnergyRequest& e, const ThrustLimits& range, const std::string& what,
                        std::vector<FieldError>& errors) {
-  if (!e.power || e.power->covers(range.min, range.max)) return;
+  if (!e.power) return;
+  // The core's rules (PowerModel::validate) decide; the reader above has already named the field of
+  // every rule but the coverage, so another code here is a reader that missed a rule.
+  const ReturnCode code = e.power->validate(range);
+  if (code == ReturnCode::Ok) return;
+  if (code != ReturnCode::PowerTableTooNarrow) {
+    errors.push_back({"/power", message(code), code});
+    return;
+  }
   const auto& t = e.power->table;
   errors.push_back({"/power/thrusters/table",
                     "covers thrusts [" + format_number(t.front().thrust) + ", " + format_number(t.back().thrust) +
