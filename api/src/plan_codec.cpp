@@ -126,7 +126,10 @@ std::variant<Plan, FieldError> make_plan_and_fastest(const PlanRequest& r, std::
   const TimeOptimalPlanner planner(r.model, r.constraints);
   PlanResult res;
   if (r.energy.objective == Objective::Energy && r.energy.power) {
-    LeastEnergyResult least = plan_least_energy(planner, *r.energy.power, r.start, r.target_depth, r.arrive_by);
+    // The search keeps to the envelope (the answer is then checked below like any plan: if the
+    // time-optimal plan leaves, so does every candidate, and the refusal is the usual one).
+    LeastEnergyResult least = plan_least_energy(planner, *r.energy.power, r.start, r.target_depth, r.arrive_by,
+                                                r.envelope ? &r.envelope->envelope : nullptr);
     res.code = least.code;
     res.plan = std::move(least.plan);
     if (least.ok()) fastest = least.time_optimal;

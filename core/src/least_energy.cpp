@@ -7,6 +7,7 @@
 
 #include "coast_plan.hpp"
 #include "extremum.hpp"
+#include "heave/envelope.hpp"
 
 namespace heave {
 namespace {
@@ -28,6 +29,16 @@ constexpr int kCoastGridPoints = 8;
 constexpr double kCoastMinGain = 1e-6;
 constexpr double kCoastMinSpeedFraction = 0.25;  // v from this fraction of the family's cruise speed
 
+// What a candidate plan costs: its energy, or kInfinity when it leaves the request's envelope (a gentle
+// brake from a moving start overshoots further than the designed thrust: such a plan is not a candidate,
+// so the answer stays inside whenever the time-optimal plan does; heave-model.md section 12).
+struct CandidateCost {
+  const PowerModel& power;
+  const Envelope* envelope = nullptr;
+  bool admissible(const Plan& plan) const { return !envelope || !breach(*envelope, depth_extremes(plan)); }
+  double operator()(const Plan& plan) const { return admissible(plan) ? energy_wh(power, plan) : kInfinity; }
+};
+
 // The least energy over cruise speeds of the plans of one thrust range: E(v) of
 // TimeOptimalPlanner(model, {thrust, v}).plan(start, target) for v in [v_lo, v_hi] (heave-model.md
 // section 12), scanned at `points` speeds in log v and refined by golden sections around every local
@@ -40,15 +51,15 @@ struct SpeedSearch {
 };
 
 SpeedSearch least_over_speed(const HeaveModel& model, const ThrustLimits& thrust, double max_speed,
-                             const PowerModel& power, const State& start, double target,
+                             const CandidateCost& cost, const State& start, double target,
                              std::optional<double> deadline, int points) {
   SpeedSearch out;
   const TimeOptimalPlanner planner(model, Constraints{thrust, max_speed});
   const PlanResult fastest = planner.plan(start, target);
   if (!fastest.ok()) return out;
   if (!deadline || fastest.plan.duration() <= *deadline) {
-    out.energy = energy_wh(power, fastest.plan);
-    out.fastest = true;
+    out.energy = cost(fastest.plan);
+    out.fastest = std::isfinite(out.energy);
   }
   if (fastest.plan.kind() == PlanKind::AtTarget) return out;
   const auto limited = [&](double v) { return TimeOptimalPlanner(model, Constraints{thrust, v}).plan(start, target); };
@@ -70,7 +81,7 @@ SpeedSearch least_over_speed(const HeaveModel& model, const ThrustLimits& thrust
   if (!(v_lo < v_hi)) return out;
   const auto energy_at = [&](double v) {
     const PlanResult r = limited(v);
-    return r.ok() ? energy_wh(power, r.plan) : kInfinity;
+    return r.ok() ? cost(r.plan) : kInfinity;
   };
   const auto offer = [&](double v, double e) {
     if (e < out.energy) out = {e, v, false};
@@ -107,11 +118,12 @@ ThrustLimits partial(const ThrustLimits& designed, double n, double x_lo, double
 // The coasting plan of the least energy near the plan `from` (heave-model.md section 12, "Coasting"):
 // a coordinate search over (y_a, ln v, y_c, kappa, ln x_b) (their definitions below) from the family's
 // plan (kappa = 0: no coast). Writes into `out` when it finds less energy.
-void least_by_coasting(const TimeOptimalPlanner& planner, const PowerModel& power, const State& start, double target,
+void least_by_coasting(const TimeOptimalPlanner& planner, const CandidateCost& cost, const State& start, double target,
                        std::optional<double> deadline, LeastEnergyResult& out) {
   const Plan& from = out.plan;
   const std::span<const Phase> phases = from.phases();
   if (phases.empty() || phases.front().kind == PhaseKind::Stop) return;
+  const PowerModel& power = cost.power;
   const HeaveModel& m = planner.model();
   const ThrustLimits designed = planner.constraints().thrust;
   const double sign = target > start.depth ? 1.0 : -1.0;
@@ -311,15 +323,20 @@ void least_by_coasting(const TimeOptimalPlanner& planner, const PowerModel& powe
   if (!s) return;
   const std::optional<detail::CoastSegments> g = detail::coast_segments(m, start, target, *s);
   if (!g) return;
-  out.plan = detail::coast_plan(m, start, target, *s, *g);
+  // A coasting plan runs monotonically from the start to the target (it starts towards the target
+  // and ends at rest there), so it stays inside an envelope that holds both; checked all the same.
+  Plan coasting = detail::coast_plan(m, start, target, *s, *g);
+  if (!cost.admissible(coasting)) return;
+  out.plan = coasting;
   out.energy_wh = energy_wh(power, out.plan);
 }
 
 }  // namespace
 
 LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const PowerModel& power, const State& start,
-                                    double target, std::optional<double> deadline) {
+                                    double target, std::optional<double> deadline, const Envelope* envelope) {
   LeastEnergyResult out;
+  const CandidateCost cost{power, envelope};
   const PlanResult fastest = planner.plan(start, target);
   if (!fastest.ok()) {
     out.code = fastest.code;
@@ -343,13 +360,13 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
   const double max_speed = planner.constraints().max_speed;
   const double n = model.net_buoyancy;
   // 1. The designed thrusts, every cruise speed (the accelerate / cruise / brake family at full thrust).
-  SpeedSearch best = least_over_speed(model, designed, max_speed, power, start, target, deadline, kEnergyScanPoints);
+  SpeedSearch best = least_over_speed(model, designed, max_speed, cost, start, target, deadline, kEnergyScanPoints);
   double best_lo = 1, best_hi = 1;
   // 2. Partial thrusts: the fractions (x_lo, x_hi) of the designed net forces in [kMinThrustFraction, 1],
   // a log grid of kThrustGridPoints^2, then golden sections in log x along each axis in turn from the
   // best point of the grid, each with the coarser speed search; the best found is searched again finely.
   const auto coarse = [&](double x_lo, double x_hi) {
-    return least_over_speed(model, partial(designed, n, x_lo, x_hi), max_speed, power, start, target, deadline,
+    return least_over_speed(model, partial(designed, n, x_lo, x_hi), max_speed, cost, start, target, deadline,
                             kEnergyCoarseScanPoints)
         .energy;
   };
@@ -362,6 +379,18 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
     for (const double b : grid) {
       const double e = coarse(a, b);
       if (e < e_best) e_best = e, x_lo = a, x_hi = b;
+    }
+  }
+  // A table's points are kinks of P_thr: where the power dips at an interior point, the best brake or
+  // acceleration may sit exactly there, between grid points, where no golden section converges to it.
+  // Each table thrust inside the designed range is tried as the brake and the accelerate bound (the
+  // other fraction at the grid's best), before the golden sections start from the best of all.
+  for (const PowerPoint& p : power.table) {
+    const double frac_lo = (n - p.thrust) / (n - designed.min), frac_hi = (p.thrust - n) / (designed.max - n);
+    for (const auto& [lo_x, hi_x] : {std::pair{frac_lo, x_hi}, std::pair{x_lo, frac_hi}}) {
+      if (!(lo_x >= kMinThrustFraction && lo_x <= 1 && hi_x >= kMinThrustFraction && hi_x <= 1)) continue;
+      const double e = coarse(lo_x, hi_x);
+      if (e < e_best) e_best = e, x_lo = lo_x, x_hi = hi_x;
     }
   }
   const double step = -lx / (kThrustGridPoints - 1);  // grid spacing in log x
@@ -381,7 +410,7 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
     }
   }
   if (x_lo != 1 || x_hi != 1) {
-    const SpeedSearch fine = least_over_speed(model, partial(designed, n, x_lo, x_hi), max_speed, power, start, target,
+    const SpeedSearch fine = least_over_speed(model, partial(designed, n, x_lo, x_hi), max_speed, cost, start, target,
                                               deadline, kEnergyScanPoints);
     if (fine.energy < best.energy) best = fine, best_lo = x_lo, best_hi = x_hi;
   }
@@ -395,7 +424,7 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
     }
   }
   // 3. Coasting, from the family's least-energy plan.
-  least_by_coasting(planner, power, start, target, deadline, out);
+  least_by_coasting(planner, cost, start, target, deadline, out);
   return out;
 }
 

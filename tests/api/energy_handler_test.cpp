@@ -181,5 +181,65 @@ TEST(EnergyHandler, SimulationsIntegrateTheAppliedPowerAndMonteCarloGivesItsPerc
   EXPECT_EQ(replay["metrics"]["energy_wh"], mc["worst"]["metrics"]["energy_wh"]);
 }
 
+// The least-energy plan is searched inside the envelope: a gentle brake that would carry a moving start
+// beyond the depth rating is not a candidate, so the answer is a plan inside (at worst the time-optimal
+// one, which the designed thrust keeps inside), never a refusal that claims no thrust can stop it.
+TEST(EnergyHandler, TheEnergyObjectiveKeepsToTheEnvelope) {
+  for (const double sign : {1.0, -1.0}) {
+    json req = test::remus_request(sign > 0 ? 3.0 : 8.0);
+    req["thrust"] = {{"min_n", -30}, {"max_n", 30}};
+    req["samples"] = 0;
+    req["power"] = {{"hotel_w", 5}, {"thrusters", {{"disk_area_m2", 0.01}, {"efficiency", 0.5}}}};
+    req["start"] = {{"depth_m", 5}, {"velocity_m_s", sign > 0 ? 0.8 : -0.6}};
+    const json fastest = ok(handle_plan(req.dump()));
+    req["objective"] = "energy";
+    const json free = ok(handle_plan(req.dump()));
+    // The envelope half-way between the time-optimal plan's extreme and the free energy plan's.
+    double fast_extreme = 5, free_extreme = 5;
+    for (const json& ph : fastest["plan"]["phases"]) {
+      const double z = ph["end_depth_m"].get<double>();
+      fast_extreme = sign > 0 ? std::max(fast_extreme, z) : std::min(fast_extreme, z);
+    }
+    for (const json& ph : free["plan"]["phases"]) {
+      const double z = ph["end_depth_m"].get<double>();
+      free_extreme = sign > 0 ? std::max(free_extreme, z) : std::min(free_extreme, z);
+    }
+    ASSERT_GT(sign * (free_extreme - fast_extreme), 1e-3) << "the free energy plan overshoots further";
+    const double bound = 0.5 * (fast_extreme + free_extreme);
+    req["envelope"] = sign > 0 ? json{{"max_depth_m", bound}} : json{{"min_depth_m", bound}};
+    const json kept = ok(handle_plan(req.dump()));
+    ASSERT_TRUE(kept.contains("plan"));
+    const json& env = kept["envelope"];
+    if (sign > 0) EXPECT_LE(env["deepest_m"].get<double>(), bound);
+    else EXPECT_GE(env["shallowest_m"].get<double>(), bound);
+    const double e = kept["plan"]["energy_wh"].get<double>();
+    EXPECT_LE(e, fastest["plan"]["energy_wh"].get<double>() * (1 + 1e-12));
+    EXPECT_GE(e, free["plan"]["energy_wh"].get<double>() * (1 - 1e-12));
+  }
+}
+
+// A table whose power dips at an interior point (not monotone in |u|): the least-energy answer is not
+// beaten by the family member that brakes exactly at that point (found by an independent brute force:
+// brake at -14.07 N, cruise limit 0.15485 m/s).
+TEST(EnergyHandler, TheEnergyObjectiveFindsTheTablePointThatBeatsTheGrid) {
+  const json vehicle = {{"inertia_kg", 20.10891036997656}, {"drag_kg_per_m", 1234.727680496349},
+                        {"net_buoyancy_n", 7.2896216136500405}};
+  const json table = json::array({json::array({-54.069, 80.988}), json::array({-31.53, 33.276}),
+                                  json::array({-27.004, 15.883}), json::array({-14.655, 11.274}),
+                                  json::array({-14.07, 3.446}), json::array({0.0, 2.153}),
+                                  json::array({8.949, 5.551}), json::array({30.086, 28.953}),
+                                  json::array({57.976, 69.881})});
+  json req = {{"vehicle", vehicle}, {"target_depth_m", 3.674}, {"samples", 0},
+              {"power", {{"hotel_w", 48.05}, {"thrusters", {{"table", table}}}}},
+              {"thrust", {{"min_n", -54.069}, {"max_n", 57.976}}}};
+  json member = req;
+  member["thrust"] = {{"min_n", -14.07}, {"max_n", 57.976}};
+  member["max_speed_m_s"] = 0.15485;
+  const double member_wh = ok(handle_plan(member.dump()))["plan"]["energy_wh"].get<double>();
+  req["objective"] = "energy";
+  const double answer_wh = ok(handle_plan(req.dump()))["plan"]["energy_wh"].get<double>();
+  EXPECT_LE(answer_wh, member_wh * (1 + 1e-9));
+}
+
 }  // namespace
 }  // namespace heave::api

@@ -26,6 +26,7 @@
 // is within 0.7 % of a numerical optimum on heave-model.md's table, up to 1.45 % on short random moves.
 #include <optional>
 
+#include "heave/envelope.hpp"
 #include "heave/planner.hpp"
 #include "heave/power.hpp"
 
@@ -44,8 +45,12 @@ struct LeastEnergyResult {
 };
 
 // `deadline` [s]: arrive by then (DeadlineTooShort when shorter than the minimum time, as
-// plan_arrive_by). The power model must be valid for the planner's designed thrust.
+// plan_arrive_by). The power model must be valid for the planner's designed thrust. `envelope`: when
+// given, only plans inside it are candidates (a plan leaves it when depth_extremes() breach it), so the
+// answer is the least-energy plan inside, and the time-optimal plan when no other candidate is (it is
+// then the plan to check: if it leaves, no plan within the designed thrust stays inside).
 LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const PowerModel& power, const State& start,
-                                    double target_depth, std::optional<double> deadline = std::nullopt);
+                                    double target_depth, std::optional<double> deadline = std::nullopt,
+                                    const Envelope* envelope = nullptr);
 
 }  // namespace heave
