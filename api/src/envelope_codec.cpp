@@ -20,9 +20,9 @@ std::string deep_limit_name(const Envelope& e) {
 }
 
 FieldError violated(const Envelope& env, const EnvelopeBreach& b, std::string field, const std::string& what) {
-  const std::string side = b.deep ? "deeper than the envelope's deepest allowed depth " + metres(b.limit) + " (" +
-                                        deep_limit_name(env) + ")"
-                                  : "shallower than the envelope's min_depth_m " + metres(b.limit);
+  const std::string side =
+      b.deep ? "deeper than the envelope's deepest allowed depth " + metres(b.limit) + " (" + deep_limit_name(env) + ")"
+             : "shallower than the envelope's min_depth_m " + metres(b.limit);
   FieldError e{std::move(field), what + " " + metres(b.depth) + ", " + side, ReturnCode::EnvelopeViolated};
   e.depth_m = b.depth;
   e.limit_m = b.limit;
@@ -48,7 +48,13 @@ void write_extremes(JsonWriter& w, const Envelope& e, const DepthExtremes& x) {
 }
 
 void write_percentiles(JsonWriter& w, const DepthPercentiles& p) {
-  w.begin_object().field("min", p.min).field("p5", p.p5).field("p50", p.p50).field("p95", p.p95).field("max", p.max).end_object();
+  w.begin_object()
+      .field("min", p.min)
+      .field("p5", p.p5)
+      .field("p50", p.p50)
+      .field("p95", p.p95)
+      .field("max", p.max)
+      .end_object();
 }
 
 }  // namespace
@@ -110,7 +116,8 @@ std::optional<FieldError> envelope_error(const Envelope& env, const Plan& plan, 
   // reported first, so a deep overshoot on the way to a target above min_depth is the start's).
   const double target = plan.target_depth();
   const bool target_beyond = b->deep ? target > b->limit : target < b->limit;
-  if (target_beyond) return violated(env, *b, target_field, "the target lies outside the envelope: the plan would reach");
+  if (target_beyond)
+    return violated(env, *b, target_field, "the target lies outside the envelope: the plan would reach");
   // The target is inside that bound: the start's motion carries the vehicle out before any thrust
   // within the designed bounds can stop it.
   return violated(env, *b, "/start/velocity_m_s",

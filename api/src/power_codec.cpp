@@ -36,13 +36,17 @@ std::optional<PowerModel> read_power(ObjectReader& root) {
           }
           const double u = row[0].get<double>(), w = row[1].get<double>();
           if (!(std::abs(u) <= R.force)) {
-            root.errors().push_back({json_pointer(where, 0), "thrust must be within +-" + format_number(R.force) + " N", InputCode::Range});
+            root.errors().push_back(
+                {json_pointer(where, 0), "thrust must be within +-" + format_number(R.force) + " N", InputCode::Range});
           } else if (!(w >= 0 && w <= R.power)) {
-            root.errors().push_back({json_pointer(where, 1), "electrical power must be between 0 and " +
-                                                                 format_number(R.power) + " W (got " + format_number(w) + ")", InputCode::Range});
+            root.errors().push_back({json_pointer(where, 1),
+                                     "electrical power must be between 0 and " + format_number(R.power) + " W (got " +
+                                         format_number(w) + ")",
+                                     InputCode::Range});
           } else if (!m.table.empty() && !(u > m.table.back().thrust)) {
-            root.errors().push_back({json_pointer(where, 0), "thrusts must be strictly increasing (" + format_number(u) +
-                                                                 " N after " + format_number(m.table.back().thrust) + " N)",
+            root.errors().push_back({json_pointer(where, 0),
+                                     "thrusts must be strictly increasing (" + format_number(u) + " N after " +
+                                         format_number(m.table.back().thrust) + " N)",
                                      ReturnCode::PowerModelInvalid});
           }
           m.table.push_back({u, w});
@@ -50,9 +54,11 @@ std::optional<PowerModel> read_power(ObjectReader& root) {
       }
     } else {
       m.kind = PowerModel::Thrusters::MomentumTheory;
-      if (const auto a = t->number("disk_area_m2", Need::Required, Bound::above(0), {R.disk_area}, "m^2")) m.disk_area = *a;
+      if (const auto a = t->number("disk_area_m2", Need::Required, Bound::above(0), {R.disk_area}, "m^2"))
+        m.disk_area = *a;
       if (const auto e = t->number("efficiency", Need::Required, Bound::above(0), {1}, "")) m.efficiency = *e;
-      m.water_density = t->number("water_density_kg_m3", Need::Optional, Bound::above(0), {R.water_density}, "kg/m^3").value_or(m.water_density);
+      m.water_density = t->number("water_density_kg_m3", Need::Optional, Bound::above(0), {R.water_density}, "kg/m^3")
+                            .value_or(m.water_density);
     }
     t->no_other_fields();
   }
@@ -67,7 +73,8 @@ void read_energy(ObjectReader& root, EnergyRequest& out, bool objective, bool ba
   const bool had_power = root.has("power");
   out.power = read_power(root);
   if (!battery) {
-    const std::string no = "applies to /plan and /schedule; a simulation reports the energy it used (metrics.energy_wh)";
+    const std::string no =
+        "applies to /plan and /schedule; a simulation reports the energy it used (metrics.energy_wh)";
     root.not_applicable("battery_wh", no);
     root.not_applicable("battery_reserve_fraction", no);
   } else {
@@ -86,8 +93,10 @@ void read_energy(ObjectReader& root, EnergyRequest& out, bool objective, bool ba
     root.not_applicable("objective", why);
   }
   if (!had_power) {
-    if (battery && root.has("battery_wh")) root.error("battery_wh", "needs a power model (power) to estimate the energy", InputCode::Required);
-    if (out.objective == Objective::Energy) root.error("objective", "energy needs a power model (power)", InputCode::Required);
+    if (battery && root.has("battery_wh"))
+      root.error("battery_wh", "needs a power model (power) to estimate the energy", InputCode::Required);
+    if (out.objective == Objective::Energy)
+      root.error("objective", "energy needs a power model (power)", InputCode::Required);
   }
 }
 
@@ -119,7 +128,9 @@ void write_power_request(JsonWriter& w, const EnergyRequest& e) {
     for (const PowerPoint& q : p.table) w.begin_array().value(q.thrust).value(q.power).end_array();
     w.end_array();
   } else {
-    w.field("disk_area_m2", p.disk_area).field("efficiency", p.efficiency).field("water_density_kg_m3", p.water_density);
+    w.field("disk_area_m2", p.disk_area)
+        .field("efficiency", p.efficiency)
+        .field("water_density_kg_m3", p.water_density);
   }
   w.end_object().end_object();
   if (e.objective == Objective::Energy) w.field("objective", "energy");

@@ -38,9 +38,7 @@ std::optional<Travel> travel(const HeaveModel& m, double f, double w0, double w1
 
 }  // namespace
 
-double along_force(const HeaveModel& model, double sign, double thrust) {
-  return sign * (thrust - model.net_buoyancy);
-}
+double along_force(const HeaveModel& model, double sign, double thrust) { return sign * (thrust - model.net_buoyancy); }
 
 std::optional<double> coast_and_brake_distance(const HeaveModel& m, double sign, const CoastShape& s) {
   const double v = s.cruise_speed, w = s.coast_end_speed;
@@ -82,12 +80,12 @@ std::optional<CoastSegments> coast_segments(const HeaveModel& m, const State& st
 
 double energy_wh(const PowerModel& power, const CoastShape& s, const HeaveModel& m, const CoastSegments& g) {
   const double cruise_thrust = m.net_buoyancy + g.sign * m.drag * s.cruise_speed * s.cruise_speed;
-  return energy_wh(power, s.boost_thrust, g.boost_time) + energy_wh(power, s.accelerate_thrust, g.accelerate_time) + energy_wh(power, cruise_thrust, g.cruise_time) +
-         energy_wh(power, s.coast_thrust, g.coast_time) + energy_wh(power, s.brake_thrust, g.brake_time);
+  return energy_wh(power, s.boost_thrust, g.boost_time) + energy_wh(power, s.accelerate_thrust, g.accelerate_time) +
+         energy_wh(power, cruise_thrust, g.cruise_time) + energy_wh(power, s.coast_thrust, g.coast_time) +
+         energy_wh(power, s.brake_thrust, g.brake_time);
 }
 
-Plan coast_plan(const HeaveModel& m, const State& start, double target, const CoastShape& s,
-                const CoastSegments& g) {
+Plan coast_plan(const HeaveModel& m, const State& start, double target, const CoastShape& s, const CoastSegments& g) {
   Plan plan;
   PlanAccess::reset(plan, m, start, target, s.cruise_speed);
   PlanBuilder b(plan, m.length_scale(), start);
@@ -99,7 +97,8 @@ Plan coast_plan(const HeaveModel& m, const State& start, double target, const Co
   };
   if (g.boost_time > 0) {
     const double f = along_force(m, sign, s.boost_thrust);
-    b.push(PhaseKind::Accelerate, sign, force(m, f, s.boost_thrust), g.boost_time, at(g.boost_distance, s.boost_end_speed));
+    b.push(PhaseKind::Accelerate, sign, force(m, f, s.boost_thrust), g.boost_time,
+           at(g.boost_distance, s.boost_end_speed));
   }
   if (g.accelerate_time > 0) {
     // From a start faster than v the first phase slows the travel down to v.
@@ -126,8 +125,8 @@ Plan coast_plan(const HeaveModel& m, const State& start, double target, const Co
   at(g.brake_distance, 0.0);
   b.oppose(PhaseKind::Brake, sign, force(m, -f, s.brake_thrust), g.brake_time, State{target, 0.0});
   PlanAccess::finish(plan, g.coast_time > 0    ? PlanKind::AccelerateCruiseCoastBrake
-                          : g.cruise_time > 0 ? PlanKind::AccelerateCruiseBrake
-                                              : PlanKind::AccelerateBrake);
+                           : g.cruise_time > 0 ? PlanKind::AccelerateCruiseBrake
+                                               : PlanKind::AccelerateBrake);
   return plan;
 }
 

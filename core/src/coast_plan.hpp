@@ -39,8 +39,9 @@ double along_force(const HeaveModel& model, double sign, double thrust);
 
 // The phases of the coasting plan `shape` from `start` (at rest or moving towards the target) to rest
 // at `target`, or nothing when the shape cannot make that move: u_a must take the start speed to v
-// (from below a push faster than v; from above a force that slows the travel, a SlowDown phase), u_c must slow the travel from v to w (f(u_c) < b w^2,
-// f(u_c) != 0), u_b must oppose it (f(u_b) < 0), and the cruise must have a length >= 0.
+// (from below a push faster than v; from above a force that slows the travel, a SlowDown phase), u_c must slow the
+// travel from v to w (f(u_c) < b w^2, f(u_c) != 0), u_b must oppose it (f(u_b) < 0), and the cruise must have a length
+// >= 0.
 std::optional<CoastSegments> coast_segments(const HeaveModel& model, const State& start, double target,
                                             const CoastShape& shape);
 

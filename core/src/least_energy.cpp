@@ -102,8 +102,9 @@ SpeedSearch least_over_speed(const HeaveModel& model, const ThrustLimits& thrust
     const bool left = i == 0 || scanned[i] < scanned[i - 1];
     const bool right = i + 1 == speeds.size() || scanned[i] <= scanned[i + 1];
     if (!left || !right || !std::isfinite(scanned[i])) continue;
-    const Extremum m = golden_minimum(energy_at, speeds[i == 0 ? 0 : i - 1], speeds[std::min(speeds.size() - 1, i + 1)],
-                                      [](double a, double b) { return !((b - a) > 1e-12 * b); }, 200);
+    const Extremum m = golden_minimum(
+        energy_at, speeds[i == 0 ? 0 : i - 1], speeds[std::min(speeds.size() - 1, i + 1)],
+        [](double a, double b) { return !((b - a) > 1e-12 * b); }, 200);
     offer(m.place, m.value);
   }
   return out;
@@ -247,8 +248,9 @@ void least_by_coasting(const TimeOptimalPlanner& planner, const CandidateCost& c
         const double h = (hi[i] - lo[i]) / kCoastScanPoints;
         const double centre = best_k < 0 ? p[i] : lo[i] + h * best_k;
         if (best_k >= 0) best = scan_best, p[i] = centre;
-        const Extremum e = golden_minimum(along, std::max(lo[i], centre - h), std::min(hi[i], centre + h),
-                                          [](double a, double b) { return !((b - a) > kCoastTolerance); }, 100);
+        const Extremum e = golden_minimum(
+            along, std::max(lo[i], centre - h), std::min(hi[i], centre + h),
+            [](double a, double b) { return !((b - a) > kCoastTolerance); }, 100);
         if (e.value < best) best = e.value, p[i] = e.place;
       }
       if (!(best < before * (1 - 1e-12))) break;
@@ -372,7 +374,8 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
   };
   const double lx = std::log(kMinThrustFraction);
   std::vector<double> grid(kThrustGridPoints);
-  for (int i = 0; i < kThrustGridPoints; ++i) grid[static_cast<std::size_t>(i)] = std::exp(lx * (1.0 - static_cast<double>(i) / (kThrustGridPoints - 1)));
+  for (int i = 0; i < kThrustGridPoints; ++i)
+    grid[static_cast<std::size_t>(i)] = std::exp(lx * (1.0 - static_cast<double>(i) / (kThrustGridPoints - 1)));
   // The grid holds x = 1 (the designed thrusts): (1, 1) is its last point, searched once.
   double x_lo = 1, x_hi = 1, e_best = kInfinity;
   for (const double a : grid) {
@@ -404,8 +407,9 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
         x = saved;
         return e;
       };
-      const Extremum m = golden_minimum(f, std::max(lx, std::log(x) - step), std::min(0.0, std::log(x) + step),
-                                        [](double a, double b) { return !((b - a) > 1e-6); }, 40);
+      const Extremum m = golden_minimum(
+          f, std::max(lx, std::log(x) - step), std::min(0.0, std::log(x) + step),
+          [](double a, double b) { return !((b - a) > 1e-6); }, 40);
       if (m.value < e_best) e_best = m.value, x = std::exp(m.place);
     }
   }

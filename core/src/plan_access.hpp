@@ -29,7 +29,7 @@ struct PlanAccess {
 };
 
 struct ScheduleAccess {
-  static void append(Schedule& schedule, ScheduledLeg leg) { schedule.append(std::move(leg)); }
+  static void append(Schedule& schedule, const ScheduledLeg& leg) { schedule.append(leg); }
 };
 
 }  // namespace heave::detail

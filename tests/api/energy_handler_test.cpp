@@ -128,11 +128,16 @@ TEST(EnergyHandler, TheEnergyObjectiveBeatsEveryMaxSpeedAPlanCanBeAskedFor) {
 
 TEST(EnergyHandler, BadPowerModelsAreNamedByField) {
   const std::pair<json, std::string> cases[] = {
-      {{{"thrusters", {{"table", json::array({json::array({-40, 10}), json::array({-50, 20}), json::array({40, 30})})}}}}, "/power/thrusters/table/1/0"},
-      {{{"thrusters", {{"table", json::array({json::array({-40, 10}), json::array({40, -20})})}}}}, "/power/thrusters/table/1/1"},
-      {{{"thrusters", {{"table", json::array({json::array({-20, 10}), json::array({40, 20})})}}}}, "/power/thrusters/table"},
+      {{{"thrusters",
+         {{"table", json::array({json::array({-40, 10}), json::array({-50, 20}), json::array({40, 30})})}}}},
+       "/power/thrusters/table/1/0"},
+      {{{"thrusters", {{"table", json::array({json::array({-40, 10}), json::array({40, -20})})}}}},
+       "/power/thrusters/table/1/1"},
+      {{{"thrusters", {{"table", json::array({json::array({-20, 10}), json::array({40, 20})})}}}},
+       "/power/thrusters/table"},
       {{{"thrusters", {{"table", json::array({json::array({-40, 10})})}}}}, "/power/thrusters/table"},
-      {{{"thrusters", {{"table", json::array({json::array({-40}), json::array({40, 2})})}}}}, "/power/thrusters/table/0"},
+      {{{"thrusters", {{"table", json::array({json::array({-40}), json::array({40, 2})})}}}},
+       "/power/thrusters/table/0"},
       {{{"hotel_w", -1}, {"thrusters", {{"disk_area_m2", 0.01}, {"efficiency", 0.5}}}}, "/power/hotel_w"},
       {{{"thrusters", {{"disk_area_m2", 0.01}, {"efficiency", 0}}}}, "/power/thrusters/efficiency"},
       {{{"thrusters", {{"disk_area_m2", -0.01}, {"efficiency", 0.5}}}}, "/power/thrusters/disk_area_m2"},

@@ -87,7 +87,8 @@ TEST(EnvelopeHandler, ADeepOvershootToAShallowTargetOutsideStillBlamesTheStartVe
 TEST(EnvelopeHandler, AScheduleNamesTheLegThatLeaves) {
   json req = test::remus_request(0);
   req.erase("target_depth_m");
-  req["legs"] = json::array({{{"target_depth_m", 10}}, {{"target_depth_m", 30}, {"dwell_s", 5}}, {{"target_depth_m", 2}}});
+  req["legs"] =
+      json::array({{{"target_depth_m", 10}}, {{"target_depth_m", 30}, {"dwell_s", 5}}, {{"target_depth_m", 2}}});
   req["envelope"] = {{"min_depth_m", 0}, {"max_depth_m", 25}};
   const json e = only_error(handle_schedule(req.dump()));
   EXPECT_EQ(e["field"], "/legs/1/target_depth_m");
@@ -136,9 +137,8 @@ TEST(EnvelopeHandler, ASimulationReportsItsTrueExtremesAndTheBreach) {
   const json res = test::answer(handle_simulate, req);
   const json& m = res["metrics"];
   const auto& depth = res["series"]["depth_m"];
-  const double series_max = *std::max_element(depth.begin(), depth.end(), [](const json& a, const json& b) {
-    return a.get<double>() < b.get<double>();
-  });
+  const double series_max = *std::max_element(
+      depth.begin(), depth.end(), [](const json& a, const json& b) { return a.get<double>() < b.get<double>(); });
   EXPECT_GE(m["deepest_depth_m"].get<double>(), series_max);
   EXPECT_NEAR(m["deepest_depth_m"].get<double>(), series_max, 1e-3);
   EXPECT_EQ(m["shallowest_depth_m"].get<double>(), 0.0);  // starts at rest at 0 m and dives

@@ -36,7 +36,7 @@ inline json answer(Handler handler, const json& request) {
   EXPECT_EQ(r.status, 200) << r.body;
   EXPECT_EQ(r.content_type, "application/json");
   if (r.status != 200) return json::object();
-  const json res = json::parse(r.body);
+  json res = json::parse(r.body);
   expect_all_finite(res);
   return res;
 }

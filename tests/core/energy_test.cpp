@@ -30,7 +30,8 @@ PowerModel table_model(double hotel) {
 // Piecewise-linear interpolation written independently of the library's.
 double table_power(const std::vector<PowerPoint>& t, double u) {
   for (std::size_t i = 1; i < t.size(); ++i) {
-    if (u <= t[i].thrust) return t[i - 1].power + (u - t[i - 1].thrust) * (t[i].power - t[i - 1].power) / (t[i].thrust - t[i - 1].thrust);
+    if (u <= t[i].thrust)
+      return t[i - 1].power + (u - t[i - 1].thrust) * (t[i].power - t[i - 1].power) / (t[i].thrust - t[i - 1].thrust);
   }
   return t.back().power;
 }
@@ -103,8 +104,8 @@ TEST(Power, ScheduleEnergyAddsTheDwellsAtHoverPower) {
 }
 
 // The least energy over speed limits by brute force: every limit of a fine log grid.
-double brute_force_energy(const HeaveModel& m, const ThrustLimits& t, const PowerModel& p, const State& s, double target,
-                          double v_lo, double v_hi, double deadline) {
+double brute_force_energy(const HeaveModel& m, const ThrustLimits& t, const PowerModel& p, const State& s,
+                          double target, double v_lo, double v_hi, double deadline) {
   double best = kInfinity;
   const int n = 4000;
   for (int i = 0; i <= n; ++i) {
@@ -166,7 +167,8 @@ TEST(LeastEnergy, WithADeadlineItArrivesInTimeAndBruteForceFindsNothingBetter) {
 // short move a gentle brake beats the designed thrust's family clearly.
 constexpr double kMinThrustFraction = 0.01;  // least_energy.cpp's lower bound on the thrust fractions
 
-double brute_force_partial(const HeaveModel& m, const ThrustLimits& t, const PowerModel& p, const State& s, double target) {
+double brute_force_partial(const HeaveModel& m, const ThrustLimits& t, const PowerModel& p, const State& s,
+                           double target) {
   double best = kInfinity;
   const double n = m.net_buoyancy;
   for (int i = 0; i <= 14; ++i) {
@@ -205,15 +207,16 @@ TEST(LeastEnergy, PartialThrustsBruteForceFindsNothingBetter) {
   // A 2 m dive: braking gently (buoyancy and drag brake for free) saves more than 2 % against the designed
   // thrusts' best cruise speed.
   const LeastEnergyResult r = plan_least_energy(planner, p, {0, 0}, 2.0);
-  const double designed = brute_force_energy(kRemus, {-30, 30}, p, {0, 0}, 2.0, 1e-3, r.time_optimal.peak_speed(), kInfinity);
+  const double designed =
+      brute_force_energy(kRemus, {-30, 30}, p, {0, 0}, 2.0, 1e-3, r.time_optimal.peak_speed(), kInfinity);
   EXPECT_LT(r.energy_wh, 0.98 * designed);
   EXPECT_GT(r.plan.phases().back().thrust, -30.0 + 1.0);  // the brake is gentler than the designed -30 N
 }
 
 // Coasting (heave-model.md section 12): the least-energy plan may accelerate in two constant thrusts and
-// coast at a constant thrust between its cruise and its brake. Such plans are checked against the plant replayed by RK4 under their phases'
-// thrusts and times only, their energy against the test's own sum over the phases, and (below) a brute
-// force over the coast's parameters computed by quadrature here.
+// coast at a constant thrust between its cruise and its brake. Such plans are checked against the plant replayed by RK4
+// under their phases' thrusts and times only, their energy against the test's own sum over the phases, and (below) a
+// brute force over the coast's parameters computed by quadrature here.
 double momentum_power(const PowerModel& p, double u) {
   return p.hotel + std::pow(std::abs(u), 1.5) / (p.efficiency * std::sqrt(2.0 * p.water_density * p.disk_area));
 }
@@ -302,8 +305,10 @@ double quadrature_coast_energy(const HeaveModel& m, const PowerModel& p, double 
   if (!boost.ok || !acc.ok || !coast.ok || !brake.ok) return kInfinity;
   const double cruise = distance - boost.length - acc.length - coast.length - brake.length;
   if (cruise < 0) return kInfinity;
-  return (momentum_power(p, u_0) * boost.time + momentum_power(p, u_a) * acc.time + momentum_power(p, n + b * v * v) * cruise / v +
-          momentum_power(p, u_c) * coast.time + momentum_power(p, u_b) * brake.time) / 3600.0;
+  return (momentum_power(p, u_0) * boost.time + momentum_power(p, u_a) * acc.time +
+          momentum_power(p, n + b * v * v) * cruise / v + momentum_power(p, u_c) * coast.time +
+          momentum_power(p, u_b) * brake.time) /
+         3600.0;
 }
 
 TEST(LeastEnergy, BruteForceOverCoastsFindsNothingBetter) {
@@ -346,7 +351,8 @@ TEST(LeastEnergy, BruteForceOverCoastsFindsNothingBetter) {
         for (int iw = 1; iw <= 20; ++iw) {
           for (int ib = 0; ib <= 10; ++ib) {
             const double u_b = n - (n - c.t.min) * std::pow(kMinThrustFraction, ib / 10.0);
-            best = std::min(best, quadrature_coast_energy(c.m, p, c.target, u_0, v_m, u_a, vv, u_c, vv * iw / 21.0, u_b));
+            best =
+                std::min(best, quadrature_coast_energy(c.m, p, c.target, u_0, v_m, u_a, vv, u_c, vv * iw / 21.0, u_b));
           }
         }
       }
@@ -358,8 +364,8 @@ TEST(LeastEnergy, BruteForceOverCoastsFindsNothingBetter) {
         for (int ia = 1; ia <= 20; ++ia) {
           const double f_a = c.m.drag * v * v + (c.t.max - n - c.m.drag * v * v) * ia / 21.0;
           const double f_0 = f_a + (c.t.max - n - f_a) * i0 / 10.0;
-          best = std::min(best, quadrature_coast_energy(c.m, p, c.target, n + f_0, v * im / 21.0, n + f_a, v, ph[2].thrust,
-                                                        ph[2].end.velocity, ph[3].thrust));
+          best = std::min(best, quadrature_coast_energy(c.m, p, c.target, n + f_0, v * im / 21.0, n + f_a, v,
+                                                        ph[2].thrust, ph[2].end.velocity, ph[3].thrust));
         }
       }
     }
@@ -382,7 +388,8 @@ TEST(LeastEnergy, TheCruiseOptimumMatchesTheClosedForm) {
   const LeastEnergyResult r = plan_least_energy(TimeOptimalPlanner(m, Constraints{{-30, 30}}), p, {0, 0}, 5000);
   ASSERT_TRUE(r.ok());
   // It cruises (and may coast before its brake).
-  EXPECT_TRUE(r.plan.kind() == PlanKind::AccelerateCruiseBrake || r.plan.kind() == PlanKind::AccelerateCruiseCoastBrake);
+  EXPECT_TRUE(r.plan.kind() == PlanKind::AccelerateCruiseBrake ||
+              r.plan.kind() == PlanKind::AccelerateCruiseCoastBrake);
   EXPECT_NEAR(r.plan.speed_limit(), v_star, 1e-2 * v_star);
 }
 

@@ -114,7 +114,8 @@ double wilson_end(std::int64_t k, std::int64_t n, bool upper) {
 }
 
 TEST(EnvelopeStatistics, WilsonIntervalSolvesItsDefiningInequality) {
-  const std::pair<std::int64_t, std::int64_t> cases[] = {{0, 10}, {5, 10}, {10, 10}, {1, 1000}, {3, 37}, {0, 3838}, {999, 1000}};
+  const std::pair<std::int64_t, std::int64_t> cases[] = {{0, 10}, {5, 10},   {10, 10},   {1, 1000},
+                                                         {3, 37}, {0, 3838}, {999, 1000}};
   for (const auto& [k, n] : cases) {
     const BinomialInterval w = wilson_interval(k, n);
     EXPECT_NEAR(w.lower, wilson_end(k, n, false), 1e-12) << k << "/" << n;

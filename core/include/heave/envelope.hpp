@@ -23,10 +23,10 @@ namespace heave {
 class Schedule;
 
 struct Envelope {
-  double min_depth = -kInfinity;     // [m] shallowest allowed depth (the surface band); -inf: none
-  double max_depth = kInfinity;      // [m] deepest allowed depth (the depth rating); +inf: none
-  double seabed_depth = kInfinity;   // [m] depth of the seabed; +inf: none
-  double min_altitude = 0;           // [m] clearance kept above the seabed, >= 0
+  double min_depth = -kInfinity;    // [m] shallowest allowed depth (the surface band); -inf: none
+  double max_depth = kInfinity;     // [m] deepest allowed depth (the depth rating); +inf: none
+  double seabed_depth = kInfinity;  // [m] depth of the seabed; +inf: none
+  double min_altitude = 0;          // [m] clearance kept above the seabed, >= 0
 
   // The deepest allowed depth: the depth rating or the seabed less the altitude, whichever is shallower.
   double deepest() const;

@@ -47,8 +47,8 @@ struct EnvelopeStatistics {
   std::int64_t runs = 0;
   std::int64_t breached = 0;  // runs whose true depth left the envelope at some sample
   BinomialInterval breach_probability;
-  DepthPercentiles deepest;     // of each run's deepest true depth [m]
-  DepthPercentiles shallowest;  // of each run's shallowest true depth [m]
+  DepthPercentiles deepest;             // of each run's deepest true depth [m]
+  DepthPercentiles shallowest;          // of each run's shallowest true depth [m]
   std::optional<RiskAnswer> below_max;  // with a max_breach_probability
 };
 

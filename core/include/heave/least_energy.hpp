@@ -36,10 +36,10 @@ inline constexpr int kEnergyScanPoints = 512;
 
 struct LeastEnergyResult {
   ReturnCode code = ReturnCode::Ok;
-  Plan plan;                   // the least-energy plan; speed_limit() is the cruise speed chosen (its phases'
-                               // thrusts the accelerate, coast and brake thrusts chosen)
-  double energy_wh = 0;        // its energy [Wh]
-  Plan time_optimal;           // the fastest plan under the request's own limit
+  Plan plan;             // the least-energy plan; speed_limit() is the cruise speed chosen (its phases'
+                         // thrusts the accelerate, coast and brake thrusts chosen)
+  double energy_wh = 0;  // its energy [Wh]
+  Plan time_optimal;     // the fastest plan under the request's own limit
   double time_optimal_energy_wh = 0;
   bool ok() const { return code == ReturnCode::Ok; }
 };

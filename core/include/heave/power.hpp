@@ -32,12 +32,12 @@ struct PowerModel {
 
   double hotel = 40;  // [W], the DUNE default
   Thrusters kind = Thrusters::MomentumTheory;
-  std::vector<PowerPoint> table;    // Table: strictly increasing thrust
-  double disk_area = 0;             // MomentumTheory: A [m^2]
-  double efficiency = 1;            // MomentumTheory: (0, 1]
-  double water_density = 1025;      // MomentumTheory: rho [kg/m^3]
+  std::vector<PowerPoint> table;  // Table: strictly increasing thrust
+  double disk_area = 0;           // MomentumTheory: A [m^2]
+  double efficiency = 1;          // MomentumTheory: (0, 1]
+  double water_density = 1025;    // MomentumTheory: rho [kg/m^3]
 
-  double thruster_power(double thrust) const;  // [W]
+  double thruster_power(double thrust) const;                                   // [W]
   double power(double thrust) const { return hotel + thruster_power(thrust); }  // [W]
   // Whether thrusts in [lo, hi] are covered (a table spans them; momentum theory covers any).
   bool covers(double lo, double hi) const;
@@ -50,8 +50,8 @@ struct PowerModel {
 inline constexpr double kJoulesPerWattHour = 3600.0;
 
 double energy_wh(const PowerModel& power, double thrust, double duration);  // [Wh]
-double energy_wh(const PowerModel& power, const Plan& plan);               // [Wh] over every phase
-double energy_wh(const PowerModel& power, const ScheduledLeg& leg);        // move and dwell (u = N)
-double energy_wh(const PowerModel& power, const Schedule& schedule);       // [Wh]
+double energy_wh(const PowerModel& power, const Plan& plan);                // [Wh] over every phase
+double energy_wh(const PowerModel& power, const ScheduledLeg& leg);         // move and dwell (u = N)
+double energy_wh(const PowerModel& power, const Schedule& schedule);        // [Wh]
 
 }  // namespace heave

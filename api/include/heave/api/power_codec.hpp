@@ -18,7 +18,7 @@ enum class Objective : unsigned char { Time, Energy };
 struct EnergyRequest {
   std::optional<PowerModel> power{};
   std::optional<double> battery_wh{};  // [Wh]
-  double reserve_fraction = 0;       // of battery_wh kept in reserve
+  double reserve_fraction = 0;         // of battery_wh kept in reserve
   Objective objective = Objective::Time;
 };
 
