@@ -215,8 +215,10 @@ TEST(EnergyHandler, TheEnergyObjectiveKeepsToTheEnvelope) {
     const json kept = ok(handle_plan(req.dump()));
     ASSERT_TRUE(kept.contains("plan"));
     const json& env = kept["envelope"];
-    if (sign > 0) EXPECT_LE(env["deepest_m"].get<double>(), bound);
-    else EXPECT_GE(env["shallowest_m"].get<double>(), bound);
+    if (sign > 0)
+      EXPECT_LE(env["deepest_m"].get<double>(), bound);
+    else
+      EXPECT_GE(env["shallowest_m"].get<double>(), bound);
     const double e = kept["plan"]["energy_wh"].get<double>();
     EXPECT_LE(e, fastest["plan"]["energy_wh"].get<double>() * (1 + 1e-12));
     EXPECT_GE(e, free["plan"]["energy_wh"].get<double>() * (1 - 1e-12));
@@ -227,14 +229,15 @@ TEST(EnergyHandler, TheEnergyObjectiveKeepsToTheEnvelope) {
 // beaten by the family member that brakes exactly at that point (found by an independent brute force:
 // brake at -14.07 N, cruise limit 0.15485 m/s).
 TEST(EnergyHandler, TheEnergyObjectiveFindsTheTablePointThatBeatsTheGrid) {
-  const json vehicle = {{"inertia_kg", 20.10891036997656}, {"drag_kg_per_m", 1234.727680496349},
-                        {"net_buoyancy_n", 7.2896216136500405}};
-  const json table = json::array({json::array({-54.069, 80.988}), json::array({-31.53, 33.276}),
-                                  json::array({-27.004, 15.883}), json::array({-14.655, 11.274}),
-                                  json::array({-14.07, 3.446}), json::array({0.0, 2.153}),
-                                  json::array({8.949, 5.551}), json::array({30.086, 28.953}),
-                                  json::array({57.976, 69.881})});
-  json req = {{"vehicle", vehicle}, {"target_depth_m", 3.674}, {"samples", 0},
+  const json vehicle = {
+      {"inertia_kg", 20.10891036997656}, {"drag_kg_per_m", 1234.727680496349}, {"net_buoyancy_n", 7.2896216136500405}};
+  const json table =
+      json::array({json::array({-54.069, 80.988}), json::array({-31.53, 33.276}), json::array({-27.004, 15.883}),
+                   json::array({-14.655, 11.274}), json::array({-14.07, 3.446}), json::array({0.0, 2.153}),
+                   json::array({8.949, 5.551}), json::array({30.086, 28.953}), json::array({57.976, 69.881})});
+  json req = {{"vehicle", vehicle},
+              {"target_depth_m", 3.674},
+              {"samples", 0},
               {"power", {{"hotel_w", 48.05}, {"thrusters", {{"table", table}}}}},
               {"thrust", {{"min_n", -54.069}, {"max_n", 57.976}}}};
   json member = req;
