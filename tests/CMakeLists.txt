@@ -59,6 +59,7 @@ add_executable(heave_api_tests
   api/mission_export_test.cpp
   api/guarantee_advice_test.cpp
   api/energy_handler_test.cpp
+  api/least_energy_bounds_test.cpp
 )
 target_link_libraries(heave_api_tests PRIVATE heave_api heave_test_support heave_warnings GTest::gtest_main)
 # The validation test reads the core's sources for every field name its checks can return.

@@ -134,7 +134,8 @@ std::variant<Plan, FieldError> make_plan_and_fastest(const PlanRequest& r, std::
     res.plan = std::move(least.plan);
     if (least.ok()) fastest = least.time_optimal;
   } else {
-    res = r.arrive_by ? planner.plan_arrive_by(r.start, r.target_depth, *r.arrive_by) : planner.plan(r.start, r.target_depth);
+    res = r.arrive_by ? planner.plan_arrive_by(r.start, r.target_depth, *r.arrive_by)
+                      : planner.plan(r.start, r.target_depth);
   }
   if (res.ok() && r.envelope) {
     if (auto e = envelope_error(r.envelope->envelope, res.plan, "/target_depth_m")) return *e;
@@ -152,7 +153,10 @@ std::variant<Plan, FieldError> make_plan_and_fastest(const PlanRequest& r, std::
     const bool limited = r.constraints.max_speed != kInfinity &&
                          TimeOptimalPlanner(r.model, {r.constraints.thrust}).plan(r.start, r.target_depth).ok();
     if (limited) e.field = "/max_speed_m_s";
-    const double t = res.plan.duration();
+    // A refused least-energy search returns no plan: the duration is the time-optimal plan's (the
+    // fastest under the limit, which the search cannot beat).
+    const bool least_energy = r.energy.objective == Objective::Energy && r.energy.power;
+    const double t = least_energy ? planner.plan(r.start, r.target_depth).plan.duration() : res.plan.duration();
     e.message = "the plan would take " + (std::isfinite(t) ? format_number(t) + " s" : std::string("forever")) +
                 (limited ? " at the speed limit of " + format_number(r.constraints.max_speed) + " m/s" : "") +
                 ", longer than the limit of " + format_number(kValidRange.duration) + " s on a plan's duration";
@@ -177,15 +181,16 @@ std::variant<Schedule, FieldError> make_schedule(const ScheduleRequest& r) {
     }
     return leg + "/target_depth_m";
   };
-  FieldError e = field_error(res.code, r.vehicle_form, r.thrust_form, r.model, r.constraints, leg_field(res.failed_field));
+  FieldError e =
+      field_error(res.code, r.vehicle_form, r.thrust_form, r.model, r.constraints, leg_field(res.failed_field));
   if (res.failed_leg >= r.legs.size()) return e;  // a code about the planner or the list as a whole
   const Leg& failed = r.legs[res.failed_leg];
   const double start_s = res.schedule.duration();  // the failed leg starts where the planned ones end
   if (res.code == ReturnCode::DeadlineTooShort) {
     // Round-trip digits: the deadline may be short by less than the usual ten digits show.
-    e.message = "cannot arrive by " + format_exact(*failed.arrive_by) + " s: the leg starts at " + format_exact(start_s) +
-                " s and its minimum time is " + format_exact(res.failed_at - start_s) + " s, so it arrives at " +
-                format_exact(res.failed_at) + " s at the earliest";
+    e.message = "cannot arrive by " + format_exact(*failed.arrive_by) + " s: the leg starts at " +
+                format_exact(start_s) + " s and its minimum time is " + format_exact(res.failed_at - start_s) +
+                " s, so it arrives at " + format_exact(res.failed_at) + " s at the earliest";
   } else if (res.code == ReturnCode::DurationTooLong) {
     const bool in_dwell = res.failed_field == LegField::Dwell;
     // A move too slow under a speed limit blames the limit (the leg's own or the request's) when it
@@ -213,7 +218,11 @@ void write_plan(JsonWriter& w, const Plan& plan, const PowerModel* power) {
   if (std::isfinite(plan.speed_limit())) w.field("speed_limit_m_s", plan.speed_limit());
   write_energy_fields(w, plan.energy());
   if (power) w.field("energy_wh", energy_wh(*power, plan));
-  w.key("start").begin_object().field("depth_m", plan.start().depth).field("velocity_m_s", plan.start().velocity).end_object();
+  w.key("start")
+      .begin_object()
+      .field("depth_m", plan.start().depth)
+      .field("velocity_m_s", plan.start().velocity)
+      .end_object();
   w.field("target_depth_m", plan.target_depth());
   w.key("phases").begin_array();
   for (const Phase& p : plan.phases()) {
@@ -222,7 +231,8 @@ void write_plan(JsonWriter& w, const Plan& plan, const PowerModel* power) {
     w.field("start_depth_m", p.start.depth).field("start_velocity_m_s", p.start.velocity);
     w.field("end_depth_m", p.end.depth).field("end_velocity_m_s", p.end.velocity);
     if (power) {
-      w.field("power_w", power->power(p.thrust)).field("energy_wh", energy_wh(*power, p.thrust, p.end_time - p.start_time));
+      w.field("power_w", power->power(p.thrust))
+          .field("energy_wh", energy_wh(*power, p.thrust, p.end_time - p.start_time));
     }
     w.end_object();
   }
@@ -236,7 +246,11 @@ void write_feasibility(JsonWriter& w, const Feasibility& f, const Constraints& c
   w.field("hover_thrust_n", f.hover_thrust).field("length_scale_m", f.length_scale);
   w.key("designed_thrust").begin_object().field("min_n", c.thrust.min).field("max_n", c.thrust.max).end_object();
   if (thrust.actuator) {
-    w.key("actuator_thrust").begin_object().field("min_n", thrust.actuator_min).field("max_n", thrust.actuator_max).end_object();
+    w.key("actuator_thrust")
+        .begin_object()
+        .field("min_n", thrust.actuator_min)
+        .field("max_n", thrust.actuator_max)
+        .end_object();
   }
   w.key("descent");
   write_direction(w, f.descent);
@@ -282,8 +296,9 @@ std::string plan_response(const PlanRequest& req, const Plan& plan, const std::o
   if (power && req.energy.objective == Objective::Energy) {
     // The time-optimal plan beside the least-energy one (under the request's own speed limit): the
     // least-energy search's own when the caller has it.
-    const Plan fastest = time_optimal ? *time_optimal
-                                      : TimeOptimalPlanner(req.model, req.constraints).plan(req.start, req.target_depth).plan;
+    const Plan fastest = time_optimal
+                             ? *time_optimal
+                             : TimeOptimalPlanner(req.model, req.constraints).plan(req.start, req.target_depth).plan;
     w.field("objective", "energy");
     w.key("time_optimal").begin_object();
     w.field("duration_s", fastest.duration()).field("energy_wh", energy_wh(*power, fastest));

@@ -8,6 +8,7 @@
 #include "coast_plan.hpp"
 #include "extremum.hpp"
 #include "heave/envelope.hpp"
+#include "heave/limits.hpp"
 
 namespace heave {
 namespace {
@@ -137,7 +138,9 @@ void least_by_coasting(const TimeOptimalPlanner& planner, const CandidateCost& c
   const Phase& last = phases.back();
   const double v_from = std::min(v_cap, phases.size() == 1 ? std::abs(start.velocity) : std::abs(first.end.velocity));
   if (!(v_from > 0)) return;
-  const auto to_thrust = [&](double along) { return n + sign * along; };
+  // A thrust the search reaches as N + sign x (a fraction of the designed net force) may round one ulp
+  // past the designed bound (20.000000000000004 N for 20): a plan never commands outside [u1, u2].
+  const auto to_thrust = [&](double along) { return std::clamp(n + sign * along, designed.min, designed.max); };
   const double lx = std::log(kMinThrustFraction);
   // The coordinates and their intervals.
   std::array<double, 7> q{}, lo{}, hi{};
@@ -224,7 +227,10 @@ void least_by_coasting(const TimeOptimalPlanner& planner, const CandidateCost& c
     const std::optional<detail::CoastShape> s = shape_of(x);
     if (!s) return kInfinity;
     const std::optional<detail::CoastSegments> g = detail::coast_segments(m, start, target, *s);
-    if (!g || (deadline && g->duration() > *deadline)) return kInfinity;
+    // As every plan (and the family's speed search: v_lo), a coasting plan lasts at most the valid
+    // duration: without a hotel load the energy falls without bound as the move slows, and the search
+    // would otherwise answer a cruise of micrometres a second for a year.
+    if (!g || (deadline && g->duration() > *deadline) || g->duration() > kValidRange.duration) return kInfinity;
     return detail::energy_wh(power, *s, m, *g);
   };
   // The coordinate search from x: kCoastRounds rounds, each coordinate in turn scanned and refined.
