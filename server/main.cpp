@@ -134,7 +134,24 @@ int main(int argc, char** argv) {
                                                     heave::api::format_number(heave::api::kMaxSetpointRateHz) +
                                                     " (default: the document's rate_hz, else " +
                                                     heave::api::format_number(heave::api::kDefaultSetpointRateHz) + ")")
-      ->check(CLI::PositiveNumber & CLI::Range(0.0, heave::api::kMaxSetpointRateHz));
+      ->check(
+          [](const std::string& text) {
+            // One message in the API's words (CLI::PositiveNumber & Range printed the largest double in
+            // 309 digits).
+            double hz = 0;
+            std::size_t used = 0;
+            try {
+              hz = std::stod(text, &used);
+            } catch (const std::exception&) {
+              used = 0;
+            }
+            if (used != text.size() || !(hz > 0 && hz <= heave::api::kMaxSetpointRateHz)) {
+              return "must be above 0 and at most " + heave::api::format_number(heave::api::kMaxSetpointRateHz) +
+                     " Hz (got " + text + ")";
+            }
+            return std::string();
+          },
+          "RATE_HZ");
   stream_cmd->add_flag("--no-wait", stream_no_wait, "Print as fast as possible instead of in real time");
   stream_cmd->callback([&] { std::exit(heave::cli::run_stream_command(input, stream_rate, stream_no_wait)); });
 

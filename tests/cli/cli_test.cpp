@@ -378,6 +378,19 @@ std::vector<json> json_lines(const std::string& text) {
   return out;
 }
 
+// A --rate outside (0, 1000] Hz is a usage error in the API's words (CLI11's validators printed the
+// largest double in 309 digits).
+TEST(Cli, AStreamRateOutOfRangeIsRefusedInOneLine) {
+  for (const char* bad : {"-1", "0", "1001", "abc", "1e9", "nan"}) {
+    const CliRun r = heave(std::string("stream - --no-wait --rate ") + bad, kRemus);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--rate: must be above 0 and at most 1000 Hz (got " + std::string(bad) + ")"), std::string::npos)
+        << r.err;
+    EXPECT_LT(r.err.size(), 200u) << r.err;
+  }
+  EXPECT_EQ(heave("stream - --no-wait --rate 1000", kRemus).exit_code, 0);
+}
+
 TEST(Cli, StreamPrintsOneLinePerSetpoint) {
   const CliRun r = heave("stream - --rate 10 --no-wait", kRemus);
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -20,7 +20,7 @@ namespace heave::collocation {
 namespace {
 
 // The largest gap of docs/collocation.md's table (the family above the numerical optimum), with a margin.
-constexpr double kDocumentedWorstGap = 0.01;  // the bound; measured 0.91 % (generic 0 -> 5 m, 60 W)
+constexpr double kDocumentedWorstGap = 0.01;  // the bound; measured 0.69 % (generic 0 -> 5 m, 60 W) on the table of heave-model.md section 12
 
 Problem energy_problem(const EnergyCase& c) {
   Problem p{c.name, c.model, Constraints{c.thrust}, c.start, c.target};
