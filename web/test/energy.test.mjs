@@ -161,7 +161,7 @@ test('an envelope typed in feet is refused in feet, not in the API metres', asyn
     assert.equal(await page.textContent('#envMax-err'), 'must be deeper than min_depth_m 20 ft (got 10 ft)');
     await setInputs(page, { fields: { envMin: '', envMax: '', envSeabed: '100', envAltitude: '-1' } });
     assert.equal(await plan(page), 'problem');
-    assert.equal(await page.textContent('#envAltitude-err'), 'must be between 0 and 131233.6 ft (got -1 ft)');
+    assert.equal(await page.textContent('#envAltitude-err'), 'must be between 0 and 131233.5 ft (got -1 ft)');
     await setInputs(page, { fields: { envSeabed: '', envAltitude: '', envMax: '5' } });
     assert.equal(await plan(page), 'problem');
     assert.match(await page.textContent('#leg-0-depth-err'), /would reach 25 ft, deeper than the envelope's deepest allowed depth 5 ft/);

@@ -287,9 +287,18 @@ test("the true vehicle's bounds are the API's on the truth, refused at the % fie
 test("the API's messages in feet: every metre figure, and a range refusal wholly in the field's unit", async () => {
   const { messageInUnits } = await import('../src/js/units.js');
   const ft = { depth: 'ft', time: 's', start: '' };
-  assert.equal(messageInUnits('must be between 0 and 40000 m (got -0.3048)', 'depth', ft), 'must be between 0 and 131233.6 ft (got -1 ft)');
-  assert.equal(messageInUnits('must be between -20000 and 20000 m (got 304800)', 'depth', ft), 'must be between -65616.8 and 65616.8 ft (got 1000000 ft)');
-  assert.equal(messageInUnits('must be at most 50 m/s (got 0.6096)', 'speed', ft), 'must be at most 164.042 ft/s (got 2 ft/s)');
+  // The bounds rounded inwards at 7 digits (40000 m = 131233.5958 ft: 131233.5, since 131233.6 ft is
+  // 40000.00128 m, which typed back would be refused again).
+  assert.equal(messageInUnits('must be between 0 and 40000 m (got -0.3048)', 'depth', ft), 'must be between 0 and 131233.5 ft (got -1 ft)');
+  assert.equal(messageInUnits('must be between -20000 and 20000 m (got 304800)', 'depth', ft), 'must be between -65616.79 and 65616.79 ft (got 1000000 ft)');
+  assert.equal(messageInUnits('must be at most 50 m/s (got 0.6096)', 'speed', ft), 'must be at most 164.0419 ft/s (got 2 ft/s)');
+  // Every bound shown, typed back in feet, satisfies the SI bound it came from.
+  for (const [lo, hi] of [[0, 40000], [-20000, 20000], [-11034, 10994], [0.001, 1e-4 + 3]]) {
+    const shown = messageInUnits(`must be between ${lo} and ${hi} m (got ${hi + 1})`, 'depth', ft);
+    const [, a, b] = /^must be between (\S+) and (\S+) ft/.exec(shown);
+    assert.ok(Number(a) * 0.3048 >= lo, `${a} ft is below ${lo} m`);
+    assert.ok(Number(b) * 0.3048 <= hi, `${b} ft is above ${hi} m`);
+  }
   assert.equal(messageInUnits('must be deeper than min_depth_m 6.096 m (got 3.048 m)', 'depth', ft), 'must be deeper than min_depth_m 20 ft (got 10 ft)');
   // Not a length: unchanged (m^2, kg/m^3, W), and a range at a field of another kind is left whole.
   for (const m of ['must be greater than 0 and at most 10000 m^2 (got 0)', 'must be between 0 and 20000 kg/m^3 (got 0)', 'must be between 0 and 40000 m (got -0.3048)']) {

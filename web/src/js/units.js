@@ -82,9 +82,33 @@ export function messageInUnits(message, kind, u = DEFAULT_UNITS) {
     // (A field of another kind keeps its SI message whole rather than half converted.)
     if (!((kind === 'depth' && range[2] === 'm') || (kind === 'speed' && range[2] === 'm/s'))) return message;
     const unit = kind === 'speed' ? d.speed : d.label;
-    return `must be ${range[1].replace(new RegExp(NUM, 'g'), conv)} ${unit} (got ${conv(range[3])} ${unit})`;
+    // The bounds rounded inwards (a lower bound up, an upper one down), so that a bound read from the
+    // message and typed back is taken: 40000 m is 131233.5958 ft, shown 131233.5 ft, not 131233.6 ft
+    // (40000.00128 m, refused again). "between A and B": A lower, B upper; "at least", "greater
+    // than", "above": lower; "at most", "less than", "below": upper.
+    const words = range[1];
+    const lowerFirst = /^(between|at least|greater than|above)/.test(words);
+    let index = 0;
+    const bounds = words.replace(new RegExp(NUM, 'g'), (x) => {
+      const up = index++ === 0 ? lowerFirst : false;
+      return inwardInUnit(Number(x), d.toSI, up);
+    });
+    return `must be ${bounds} ${unit} (got ${conv(range[3])} ${unit})`;
   }
   return message.replace(IN_METRES, (_, x, unit) => `${conv(x)} ${unit === 'm/s' ? d.speed : d.label}`);
+}
+
+// An SI bound x in a unit of toSI, at 7 significant digits, rounded towards the inside of the range
+// (up: a lower bound) so that the text typed back (times toSI) still satisfies the bound.
+function inwardInUnit(x, toSI, up) {
+  const v = x / toSI;
+  if (v === 0 || !Number.isFinite(v)) return String(v);
+  const p = 10 ** (6 - Math.floor(Math.log10(Math.abs(v))));
+  for (let k = 0; k < 3; ++k) {
+    const r = Number(((up ? Math.ceil(v * p) + k : Math.floor(v * p) - k) / p).toPrecision(7));
+    if (up ? r * toSI >= x : r * toSI <= x) return String(r);
+  }
+  return String(Number(v.toPrecision(7)));
 }
 
 const RANGE_S = new RegExp(String.raw`^must be (.*) s \(got (${NUM})\)$`);
