@@ -139,15 +139,12 @@ Response merge_montecarlo(std::span<const std::string> parts) {
     }
     docs.push_back(std::move(d));
   }
-  // The campaign, read and checked as POST /api/v1/montecarlo reads it.
-  const std::string body = docs.front()["request"].dump();
+  // The campaign, read and checked as POST /api/v1/montecarlo reads it, from the document parsed above.
   MonteCarloRequest req;
   SimulationRequest& sim = req.simulation;
   {
-    Parsed parsed = parse_request(body);
-    if (parsed.problem) return problem_response(*parsed.problem);
     std::vector<FieldError> errors;
-    ObjectReader root(&parsed.doc, "", errors);
+    ObjectReader root(&docs.front()["request"], "", errors);
     read_simulation(root, Endpoint::MonteCarlo, sim);
     read_monte_carlo(root, req);
     root.no_other_fields();

@@ -15,10 +15,11 @@ namespace {
 
 Response invalid(FieldError e) { return problem_response(Problem::invalid({std::move(e)})); }
 
-// Parses and reads a body; `read_more` reads the endpoint's own fields. The problem, if any.
+// Parses and reads a body; `read_more` reads the endpoint's own fields. The problem, if any. The parsed
+// document is moved to `keep` when given (a shard's partial result echoes the request).
 template <class Request, class ReadMore>
 std::optional<Response> read_request(std::string_view body, Endpoint endpoint, Request& req,
-                                     SimulationRequest& sim, ReadMore read_more) {
+                                     SimulationRequest& sim, ReadMore read_more, Json* keep = nullptr) {
   Parsed parsed = parse_request(body);
   if (parsed.problem) return problem_response(*parsed.problem);
   std::vector<FieldError> errors;
@@ -27,6 +28,7 @@ std::optional<Response> read_request(std::string_view body, Endpoint endpoint, R
   read_more(root, req);
   root.no_other_fields();
   if (!errors.empty()) return problem_response(Problem::invalid(std::move(errors)));
+  if (keep) *keep = std::move(parsed.doc);
   return std::nullopt;
 }
 
@@ -107,7 +109,8 @@ Response handle_compare(std::string_view body) {
 Response handle_montecarlo(std::string_view body) {
   MonteCarloRequest req;
   SimulationRequest& sim = req.simulation;
-  if (auto p = read_request(body, Endpoint::MonteCarlo, req, sim, read_monte_carlo)) return *p;
+  Json doc;  // parsed once: the partial result of a shard echoes it
+  if (auto p = read_request(body, Endpoint::MonteCarlo, req, sim, read_monte_carlo, &doc)) return *p;
   auto made = make_reference(sim);
   if (auto* e = std::get_if<FieldError>(&made)) return invalid(*e);
   const Reference& ref = std::get<Reference>(made);
@@ -117,7 +120,7 @@ Response handle_montecarlo(std::string_view body) {
   const MonteCarloResult r = run_monte_carlo(ref, req.config);
   if (r.code == ReturnCode::SimulationDiverged) return invalid(diverged_error(sim));  // found by the loop
   if (!r.ok()) return invalid(config_error(r.field, r.code, sim, ref));
-  if (req.sharded) return {200, "application/json", monte_carlo_partial(req, Json::parse(body), r)};
+  if (req.sharded) return {200, "application/json", monte_carlo_partial(req, doc, r)};
   return {200, "application/json", monte_carlo_response(req, ref, r)};
 }
 

@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "disturbance_lanes.hpp"
@@ -25,9 +27,12 @@
 #include "heave/simulation.hpp"
 #include "lanes.hpp"
 #include "metrics_accumulator.hpp"
+#include "noise_lanes.hpp"
+#include "observer_lanes.hpp"
 #include "reference_table.hpp"
 #include "rk4.hpp"
 #include "series_recorder.hpp"
+#include "sliding_mode_lanes.hpp"
 
 namespace heave {
 
@@ -51,7 +56,9 @@ class Loop {
         series_(grid, cfg_.series_points),
         thruster_(cfg_.actuator),
         models_(make_models(configs)),
-        disturbance_(pointers(models_)) {
+        disturbance_(pointers(models_), DisturbanceLanes<W>::nodes(cfg_.disturbance, cfg_.plant_step)),
+        observer_(cfg_.nominal),
+        noise_(cfg_.sensor, seeds(configs)) {
     for (int l = 0; l < W; ++l) {
       const SimulationConfig& c = *configs[l];
       sensor_[l] = DepthSensor(c.sensor);
@@ -62,7 +69,10 @@ class Loop {
       n_[l] = c.plant.net_buoyancy;
       series_.reserve(out[l]->series);
     }
-    sample_period_ = grid.controller_period * static_cast<double>(grid.ticks_per_sample);
+    if constexpr (std::is_same_v<Controller, SlidingModeController>) {
+      // The sliding mode on the observer (a Monte-Carlo's usual loop): the whole tick lane-wise.
+      if (cfg_.estimator.kind == VelocityEstimator::Kind::Observer) law_.emplace(*controllers[0], cfg_.nominal);
+    }
     half_ = 0.5 * grid.plant_step;
     decay_half_ = thruster_.decay(half_);
     saturation_tolerance_ = 1e-9 * std::max(std::abs(cfg_.actuator.min), std::abs(cfg_.actuator.max));
@@ -94,7 +104,7 @@ class Loop {
       const double t0 = clock_(k * g.steps_per_tick);
       const bool last = k + 1 == g.controller_ticks;
       const double t1 = last ? g.horizon : clock_((k + 1) * g.steps_per_tick);
-      if (k % DisturbanceModel::kReanchorTicks == 0) disturbance_.anchor(t0, half_);
+      if (k % DisturbanceModel::kReanchorTicks == 0) disturbance_.anchor(t0, grid_.plant_step);
       const bool record_now = series_.due(k);
       // A countdown rather than k % ticks_per_sample: no integer division per tick.
       const bool sample_now = --until_sample_ == 0;
@@ -128,6 +138,11 @@ class Loop {
     for (int l = 0; l < W; ++l) m[l] = DisturbanceModel(configs[l]->disturbance);
     return m;
   }
+  static std::array<std::uint64_t, W> seeds(const std::array<const SimulationConfig*, W>& configs) {
+    std::array<std::uint64_t, W> s;
+    for (int l = 0; l < W; ++l) s[l] = configs[l]->sensor.seed;
+    return s;
+  }
   static std::array<const DisturbanceModel*, W> pointers(const std::array<DisturbanceModel, W>& models) {
     std::array<const DisturbanceModel*, W> p;
     for (int l = 0; l < W; ++l) p[l] = &models[l];
@@ -136,6 +151,7 @@ class Loop {
 
   // The controllers' tick at time t: estimate, control, saturate. `sample`: a depth sample is due.
   void tick(double t, bool sample, bool record_it) {
+    if (law_) return tick_lanes(t, sample, record_it);
     const bool first = ticks_ == 0;
     const double dt = first ? 0.0 : t - last_tick_;
     for (int l = 0; l < W; ++l) {
@@ -146,10 +162,7 @@ class Loop {
         if (first) {
           est.start(measured_[l], ref_now_.velocity);
         } else {
-          // A regular sample interval is the sensor period: the grid's tick times differ from it by an
-          // ulp or so, and the observer would recompute its gains (an expm1) at every sample.
-          const double elapsed = t - last_sample_;
-          est.correct(measured_[l], std::abs(elapsed - sample_period_) <= 1e-9 * sample_period_ ? sample_period_ : elapsed);
+          est.correct(measured_[l], t - last_sample_);
         }
       }
       est.set_true_velocity(v_[l]);
@@ -187,6 +200,50 @@ class Loop {
     ++ticks_;
   }
 
+  // tick() of the sliding mode on the observer, every lane at once (sliding_mode_lanes.hpp,
+  // observer_lanes.hpp): the same operations per lane as the lane-by-lane tick above.
+  void tick_lanes(double t, bool sample, bool record_it) {
+    const bool first = ticks_ == 0;
+    const double dt = first ? 0.0 : t - last_tick_;
+    if (!first) observer_.predict(dt, command_);
+    if (sample) {
+      measured_ = noise_.sample(z_);
+      if (first) {
+        observer_.start(measured_, ref_now_.velocity);
+      } else {
+        double l1, l2;
+        estimator_[0].observer_gains(t - last_sample_, l1, l2);  // the lanes share period and bandwidth
+        observer_.correct(measured_, l1, l2);
+      }
+      last_sample_ = t;
+    }
+    const auto o = law_->update(observer_.depth(), observer_.velocity(), ref_now_, dt, saturated_bits_);
+    raw_ = o.thrust;
+    // Divergence, once per tick: a non-finite plant state or command (NaN compares false).
+    const Lanes<W> beyond = broadcast<W>(kDivergedBeyond);
+    diverged_bits_ |= ~((magnitude<W>(z_) <= beyond) & (magnitude<W>(v_) <= beyond) & (magnitude<W>(raw_) <= beyond));
+    // ThrusterModel::saturate: std::clamp, that is min(max(raw, min), max).
+    const Lanes<W> c = smaller<W>(larger<W>(raw_, broadcast<W>(cfg_.actuator.min)), broadcast<W>(cfg_.actuator.max));
+    saturated_bits_ = magnitude<W>(raw_ - c) > broadcast<W>(saturation_tolerance_);
+    for (int l = 0; l < W; ++l) {
+      saturated_[l] = saturated_bits_[l] != 0;
+      any_saturated_[l] = any_saturated_[l] || saturated_[l];
+    }
+    metrics_.tick_lanes(o.sliding, first ? Lanes<W>{} : magnitude<W>(c - command_),
+                        magnitude<W>(observer_.velocity() - v_));
+    command_ = c;
+    if (first && cfg_.hold_first_command) thrust_ = c;
+    sliding_ = o.sliding;
+    if (first) {
+      first_sliding_ = o.sliding;
+      first_error_ = z_ - ref_now_.depth;
+    }
+    gain_max_ = larger<W>(gain_max_, o.gain);
+    if (record_it) record(t);
+    last_tick_ = t;
+    ++ticks_;
+  }
+
   // Integrates the plant over the hold [ta, tb] under the held commands. A regular hold uses the grid's
   // step and the precomputed decay and phasor rotation, its step ends on the grid from `first_step`
   // on (the table's points, but for the end of the last hold, the horizon); a split or final hold its
@@ -204,7 +261,7 @@ class Loop {
       h = (tb - ta) / static_cast<double>(n);
       half = 0.5 * h;
       decay = thruster_.decay(half);
-      disturbance_.anchor(ta, half);
+      disturbance_.anchor(ta, h);
     }
     for (int l = 0; l < W; ++l) {
       if (saturated_[l]) metrics_.saturated_for(l, tb - ta);
@@ -238,31 +295,48 @@ class Loop {
       const bool ideal = thruster_.ideal();
       Lanes<W> thrust = ideal ? c : thrust_, tm = c, t1 = c;  // ThrusterModel::start
       double ts = ta;  // the start of step j: the end of step j - 1
-      for (std::int64_t j = 1; j <= n; ++j) {
-        const double te = end_of(j);
-        if (!ideal) {  // an ideal thruster's advance is c itself
-          alignas(Lanes<W>) double mid[W], end[W];
-          for (int l = 0; l < W; ++l) {
-            mid[l] = thruster_.advance(thrust[l], c[l], half, decay);
-            end[l] = thruster_.advance(mid[l], c[l], half, decay);
+      // The metrics' running values in locals over the hold (registers), the disturbance's stage
+      // values a chunk of steps at a time (disturbance_lanes.hpp).
+      auto running = metrics_.running();
+      constexpr int kChunk = DisturbanceLanes<W>::kMaxSteps;
+      Lanes<W> dms[kChunk], d1s[kChunk];
+      double tms[kChunk], tes[kChunk];
+      ReferencePoint r_end = ref_now_;
+      for (std::int64_t j0 = 1; j0 <= n; j0 += kChunk) {
+        const int m = static_cast<int>(std::min<std::int64_t>(kChunk, n - j0 + 1));
+        for (int i = 0; i < m; ++i) {
+          tes[i] = end_of(j0 + i);
+          tms[i] = (i == 0 ? ts : tes[i - 1]) + half;
+        }
+        disturbance_.advance_steps(m, tms, tes, dms, d1s);
+        for (int i = 0; i < m; ++i) {
+          const std::int64_t j = j0 + i;
+          const double te = tes[i];
+          if (!ideal) {  // an ideal thruster's advance is c itself
+            alignas(Lanes<W>) double mid[W], end[W];
+            for (int l = 0; l < W; ++l) {
+              mid[l] = thruster_.advance(thrust[l], c[l], half, decay);
+              end[l] = thruster_.advance(mid[l], c[l], half, decay);
+            }
+            std::memcpy(&tm, mid, sizeof tm);
+            std::memcpy(&t1, end, sizeof t1);
           }
-          std::memcpy(&tm, mid, sizeof tm);
-          std::memcpy(&t1, end, sizeof t1);
+          rk4_step(z, v, plant, thrust + d, tm + dms[i], t1 + d1s[i]);
+          // Simpson's rule on the stage values of the applied thrust (an ideal thruster's is c: below).
+          if (!ideal) {
+            metrics_.thrust(h6 * (magnitude<W>(thrust) + 4.0 * magnitude<W>(tm) + magnitude<W>(t1)),
+                            h6 * (thrust * thrust + 4.0 * tm * tm + t1 * t1));
+            if (metrics_.has_power()) metrics_.power_step(h6, thrust, tm, t1);
+          }
+          thrust = t1;
+          d = d1s[i];
+          r_end = reference_at(j, te);
+          metrics_.observe(running, te, h, z, r_end.depth);
+          ts = te;
         }
-        Lanes<W> dm, d1;
-        disturbance_.advance_step(ts + half, te, dm, d1);
-        rk4_step(z, v, plant, thrust + d, tm + dm, t1 + d1);
-        // Simpson's rule on the stage values of the applied thrust (an ideal thruster's is c: below).
-        if (!ideal) {
-          metrics_.thrust(h6 * (magnitude<W>(thrust) + 4.0 * magnitude<W>(tm) + magnitude<W>(t1)),
-                          h6 * (thrust * thrust + 4.0 * tm * tm + t1 * t1));
-          if (metrics_.has_power()) metrics_.power_step(h6, thrust, tm, t1);
-        }
-        thrust = t1;
-        d = d1;
-        ref_now_ = observe(te, h, z, reference_at(j, te));
-        ts = te;
       }
+      metrics_.set_running(running);
+      ref_now_ = r_end;
       if (ideal) {
         metrics_.thrust((tb - ta) * magnitude<W>(c), (tb - ta) * c * c);
         if (metrics_.has_power()) metrics_.power_hold(tb - ta, c);
@@ -273,7 +347,7 @@ class Loop {
     v_ = v;
     d_ = d;
     steps_ += n;
-    if (!regular) disturbance_.anchor(tb, half_);
+    if (!regular) disturbance_.anchor(tb, grid_.plant_step);
   }
 
   // The metrics' sample at time t, the end of a plant step of length h, for the reference there.
@@ -288,7 +362,7 @@ class Loop {
       SeriesRecorder::add(out_[l]->series,
                           {t, z_[l], ref_now_.depth, v_[l], ref_now_.velocity, raw_[l],
                            thruster_.start(thrust_[l], command_[l]), z_[l] - ref_now_.depth, sliding_[l],
-                           measured_[l], estimator_[l].velocity()});
+                           measured_[l], law_ ? observer_.velocity()[l] : estimator_[l].velocity()});
     }
   }
 
@@ -296,7 +370,7 @@ class Loop {
     for (int l = 0; l < W; ++l) {
       SimulationResult& o = *out_[l];
       metrics_.finish(l, ref_, grid_.horizon, z_[l], o.metrics);
-      if (diverged_[l] || !(std::abs(z_[l]) <= kDivergedBeyond && std::abs(v_[l]) <= kDivergedBeyond) ||
+      if (diverged_[l] || diverged_bits_[l] != 0 || !(std::abs(z_[l]) <= kDivergedBeyond && std::abs(v_[l]) <= kDivergedBeyond) ||
           !finite_metrics(o.metrics)) {
         o.code = ReturnCode::SimulationDiverged;
         o.field = "plant_step";
@@ -327,7 +401,11 @@ class Loop {
   double saturation_tolerance_ = 0;  // [N]
   bool constant_force_ = false;  // ideal thruster and constant disturbance: the fast path of hold()
   double half_ = 0, decay_half_ = 0;
-  double sample_period_ = 0;  // [s] the sensor's period, as the estimators were built with
+  // The sliding mode on the observer: the tick lane-wise (tick_lanes), the estimators' state in observer_.
+  std::optional<SlidingModeLanes<W>> law_;
+  ObserverLanes<W> observer_;
+  NoiseLanes<W> noise_;  // the sensors' noise, lane-wise (tick_lanes)
+  typename LaneVector<W>::bits saturated_bits_{}, diverged_bits_{};
   std::int64_t until_sample_ = 1;  // ticks to the next depth sample
 
   // Plant, thruster and disturbance of each lane, and the reference, at the current time.

@@ -18,6 +18,7 @@ struct LaneVector;
   struct LaneVector<W> {                                                         \
     typedef double type __attribute__((vector_size(8 * (W))));                   \
     typedef std::int64_t bits __attribute__((vector_size(8 * (W))));             \
+    typedef std::uint64_t words __attribute__((vector_size(8 * (W))));           \
   };
 HEAVE_LANE_VECTOR(1)
 HEAVE_LANE_VECTOR(2)

@@ -42,24 +42,48 @@ class MetricsAccumulator {
     power_ = config.power;
   }
 
+  // What observe() accumulates, which a loop may keep in locals (registers) over a hold.
+  struct Running {
+    Lanes<W> max_error, error_squared, shallowest, deepest, overshoot, inside_since, steady_sum;
+    double steady_time;
+  };
+  Running running() const {
+    return {max_error_, error_squared_, shallowest_, deepest_, overshoot_, inside_since_, steady_sum_, steady_time_};
+  }
+  void set_running(const Running& a) {
+    max_error_ = a.max_error;
+    error_squared_ = a.error_squared;
+    shallowest_ = a.shallowest;
+    deepest_ = a.deepest;
+    overshoot_ = a.overshoot;
+    inside_since_ = a.inside_since;
+    steady_sum_ = a.steady_sum;
+    steady_time_ = a.steady_time;
+  }
+
   // The sample at time t, the end of a plant step of length h (0 at the start), true depths z, the
   // reference depth zd.
-  [[gnu::always_inline]] void observe(double t, double h, const Lanes<W>& z, double zd) {
+  void observe(double t, double h, const Lanes<W>& z, double zd) {
+    Running a = running();
+    observe(a, t, h, z, zd);
+    set_running(a);
+  }
+  [[gnu::always_inline]] void observe(Running& a, double t, double h, const Lanes<W>& z, double zd) {
     const Lanes<W> e = z - zd;
-    max_error_ = larger<W>(max_error_, magnitude<W>(e));
-    error_squared_ += e * e * h;
-    shallowest_ = smaller<W>(shallowest_, z);
-    deepest_ = larger<W>(deepest_, z);
+    a.max_error = larger<W>(a.max_error, magnitude<W>(e));
+    a.error_squared += e * e * h;
+    a.shallowest = smaller<W>(a.shallowest, z);
+    a.deepest = larger<W>(a.deepest, z);
     while (t > legs_[leg_].until) ++leg_;
     const LegSpan& leg = legs_[leg_];
     const Lanes<W> past = z - leg.target;
-    overshoot_ = larger<W>(overshoot_, leg.sigma != 0 ? leg.sigma * past : magnitude<W>(past));
+    a.overshoot = larger<W>(a.overshoot, leg.sigma != 0 ? leg.sigma * past : magnitude<W>(past));
     const Lanes<W> dz = z - target_;
-    const Lanes<W> since = inside_since_ < broadcast<W>(0.0) ? broadcast<W>(t) : inside_since_;
-    inside_since_ = magnitude<W>(dz) > broadcast<W>(tolerance_) ? broadcast<W>(-1.0) : since;
+    const Lanes<W> since = a.inside_since < broadcast<W>(0.0) ? broadcast<W>(t) : a.inside_since;
+    a.inside_since = magnitude<W>(dz) > broadcast<W>(tolerance_) ? broadcast<W>(-1.0) : since;
     if (t > steady_from_) {
-      steady_sum_ += dz * h;
-      steady_time_ += h;
+      a.steady_sum += dz * h;
+      a.steady_time += h;
     }
   }
 
@@ -69,6 +93,13 @@ class MetricsAccumulator {
     max_sliding_[l] = std::max(max_sliding_[l], std::abs(sliding));
     variation_[l] += command_change;
     max_velocity_error_[l] = std::max(max_velocity_error_[l], velocity_error);
+  }
+  // tick() for every lane at once.
+  [[gnu::always_inline]] void tick_lanes(const Lanes<W>& sliding, const Lanes<W>& command_change,
+                                         const Lanes<W>& velocity_error) {
+    max_sliding_ = larger<W>(max_sliding_, magnitude<W>(sliding));
+    variation_ += command_change;
+    max_velocity_error_ = larger<W>(max_velocity_error_, velocity_error);
   }
   // A hold of `duration` [s] whose command lane l clipped.
   void saturated_for(int l, double duration) { time_saturated_[l] += duration; }

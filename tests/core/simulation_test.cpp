@@ -292,28 +292,28 @@ TEST(Disturbance, PhasorsFollowTheDirectEvaluationAndStayWithinTheBound) {
   EXPECT_NE(a.at(12.3), other.at(12.3));
 }
 
-// The loop's sinusoids (core/src/disturbance_lanes.hpp: Reinsch's recurrence over the stage times)
-// against sin() itself over two re-anchoring spans, 8 lanes of different seeds and frequencies up to
-// the fastest a 1 ms step allows (100 Hz); each lane of the 8 is bit for bit the same lane alone.
-TEST(Disturbance, LaneRecurrenceFollowsTheSinusoidsAndDoesNotDependOnTheWidth) {
+// The loop's sinusoids (core/src/disturbance_lanes.hpp: Reinsch's recurrence over the stage times, or
+// over the step ends with the midpoints interpolated) against sin() itself over two re-anchoring spans,
+// 8 lanes of different seeds and frequencies (up to the fastest a 1 ms step allows, 100 Hz, for the
+// exact recurrence); each lane of the 8 is bit for bit the same lane alone.
+void expect_lanes_follow_the_sinusoids(int nodes, double fastest, double tolerance) {
   constexpr int W = 8;
   std::array<DisturbanceModel, W> models;
   std::array<const DisturbanceModel*, W> of{};
   for (int l = 0; l < W; ++l) {
     DisturbanceModel::Config cfg;
     cfg.constant = 0.5;
-    cfg.sine = {2.0, l == W - 1 ? 100.0 : 0.1 + 0.05 * l, 0.3 * l};
-    cfg.random = {1.0, 0.05, l == W - 2 ? 100.0 : 0.5, 16, static_cast<std::uint64_t>(42 + l)};
+    cfg.sine = {2.0, l == W - 1 ? fastest : 0.1 + 0.05 * l, 0.3 * l};
+    cfg.random = {1.0, 0.05, l == W - 2 ? fastest : 0.5, 16, static_cast<std::uint64_t>(42 + l)};
     models[static_cast<std::size_t>(l)] = DisturbanceModel(cfg);
     of[static_cast<std::size_t>(l)] = &models[static_cast<std::size_t>(l)];
   }
   const double half = 5e-4;
-  DisturbanceLanes<W> lanes(of);
-  lanes.anchor(0.0, half);
-  std::array<DisturbanceLanes<1>, W> alone{
-      DisturbanceLanes<1>({of[0]}), DisturbanceLanes<1>({of[1]}), DisturbanceLanes<1>({of[2]}), DisturbanceLanes<1>({of[3]}),
-      DisturbanceLanes<1>({of[4]}), DisturbanceLanes<1>({of[5]}), DisturbanceLanes<1>({of[6]}), DisturbanceLanes<1>({of[7]})};
-  for (auto& a : alone) a.anchor(0.0, half);
+  DisturbanceLanes<W> lanes(of, nodes);
+  lanes.anchor(0.0, 2 * half);
+  std::vector<DisturbanceLanes<1>> alone;
+  for (int l = 0; l < W; ++l) alone.emplace_back(std::array<const DisturbanceModel*, 1>{of[static_cast<std::size_t>(l)]}, nodes);
+  for (auto& a : alone) a.anchor(0.0, 2 * half);
   double worst = 0;
   for (int i = 1; i <= DisturbanceModel::kReanchorTicks * 10 * 2; i += 2) {
     const double tm = i * half, te = (i + 1) * half;
@@ -328,7 +328,33 @@ TEST(Disturbance, LaneRecurrenceFollowsTheSinusoidsAndDoesNotDependOnTheWidth) {
       ASSERT_EQ(ae[0], de[l]) << "lane " << l << " at " << te;
     }
   }
-  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worst, tolerance);
+}
+
+TEST(Disturbance, LaneRecurrenceFollowsTheSinusoidsAndDoesNotDependOnTheWidth) {
+  expect_lanes_follow_the_sinusoids(0, 100.0, 1e-12);
+}
+
+TEST(Disturbance, InterpolatedMidpointsFollowTheSinusoidsAndDoNotDependOnTheWidth) {
+  expect_lanes_follow_the_sinusoids(1, 0.5, 1e-12);
+  expect_lanes_follow_the_sinusoids(2, 0.5, 1e-11);
+}
+
+// The rule of disturbance_lanes.hpp: (3/128) span^4 sum |A| w^4 <= 1e-10 sum |A|, from the configuration.
+TEST(Disturbance, MidpointsAreInterpolatedOnlyWhereTheCubicIsExactEnough) {
+  DisturbanceModel::Config c;
+  c.sine = {2.0, 0.1, 0.0};
+  c.random = {0.5, 0.05, 0.5, 16, 1};  // docs/simulation.md section 5: 1.3e-12 at 1 ms, 2.1e-11 at 2 ms
+  EXPECT_EQ(DisturbanceLanes<1>::nodes(c, 1e-3), 2);
+  EXPECT_EQ(DisturbanceLanes<1>::nodes(c, 2e-3), 1);   // 3.4e-10 at 4 ms
+  EXPECT_EQ(DisturbanceLanes<1>::nodes(c, 5e-3), 0);   // 8.4e-10 at 5 ms
+  c.random.frequency_max = 5.0;
+  EXPECT_EQ(DisturbanceLanes<1>::nodes(c, 1e-3), 0);
+  c.random.rms = 0;
+  EXPECT_EQ(DisturbanceLanes<1>::nodes(c, 1e-3), 2);
+  c.sine.frequency = 20.0;
+  EXPECT_EQ(DisturbanceLanes<1>::nodes(c, 1e-3), 0);
+  EXPECT_EQ(DisturbanceLanes<1>::nodes(DisturbanceModel::Config{}, 1e-3), 0);  // nothing oscillates
 }
 
 TEST(Disturbance, ThePlantFeelsItAsAForce) {

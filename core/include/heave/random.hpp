@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include "heave/detail/box_muller.hpp"
+
 namespace heave {
 
 // The splitmix64 finaliser: a bijection of 64-bit words with full avalanche.
@@ -38,7 +40,8 @@ class Random {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
-  // Standard normal by Box-Muller; the second value of each pair is kept for the next call.
+  // Standard normal by Box-Muller (detail/box_muller.hpp); the second value of each pair is kept for the
+  // next call.
   double normal() {
     if (has_spare_) {
       has_spare_ = false;
@@ -46,11 +49,13 @@ class Random {
     }
     const double u1 = 1.0 - uniform();  // (0, 1]: the logarithm stays finite
     const double u2 = uniform();
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    const double theta = 2.0 * std::numbers::pi * u2;
-    spare_ = r * std::sin(theta);
+    // r = sqrt(-2 log u1), theta = 2 pi u2: r cos(theta) now, r sin(theta) next, with the elementary
+    // functions of detail/box_muller.hpp (the same doubles on every build and in a batch's lanes).
+    detail::Double1 first, second;
+    detail::box_muller<detail::Double1, detail::Int1>(detail::Double1{u1}, detail::Double1{u2}, first, second);
+    spare_ = second[0];
     has_spare_ = true;
-    return r * std::cos(theta);
+    return first[0];
   }
 
  private:

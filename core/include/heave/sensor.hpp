@@ -87,13 +87,16 @@ class VelocityEstimator {
     }
   }
 
-  // A new depth sample y [m], `elapsed` [s] after the previous one (the sensor period, except for the
-  // extra samples of reference-synchronised ticks, for which the gains are recomputed).
+  // A new depth sample y [m], `elapsed` [s] after the previous one: the sensor period, except for the
+  // extra samples of reference-synchronised ticks, for which the gains are recomputed. An interval within
+  // 1e-9 relative of the period is the period (a simulator's tick times differ from multiples of it by
+  // an ulp or so; the gains would be recomputed, an expm1, at every sample).
   void correct(double y, double elapsed) {
+    if (std::abs(elapsed - period_) <= 1e-9 * period_) elapsed = period_;
     switch (config_.kind) {
       case Kind::Observer: {
-        double l1 = l1_, l2 = l2_over_period_;
-        if (elapsed != period_) gains(elapsed, l1, l2);
+        double l1, l2;
+        observer_gains(elapsed, l1, l2);
         const double r = y - depth_;
         depth_ += l1 * r;
         velocity_ += l2 * r;
@@ -108,6 +111,17 @@ class VelocityEstimator {
       case Kind::TrueVelocity: depth_ = y; break;
     }
     last_sample_ = y;
+  }
+
+  // The observer's gains l1 and l2/T for a sample interval `elapsed` [s]: the precomputed ones within
+  // 1e-9 relative of the period, as correct() uses them.
+  void observer_gains(double elapsed, double& l1, double& l2_over_period) const {
+    if (std::abs(elapsed - period_) <= 1e-9 * period_) {
+      l1 = l1_;
+      l2_over_period = l2_over_period_;
+    } else {
+      gains(elapsed, l1, l2_over_period);
+    }
   }
 
   // TrueVelocity only: the plant's velocity at this tick.
