@@ -59,7 +59,7 @@ inline constexpr double kSinusoidStepCost = 0.25;
 inline constexpr std::int64_t kMaxPlantStepsPerRun = kSimulationLimits.max_plant_steps / kFuzzBudgetDivisor;
 // Weighted plant steps of a whole Monte-Carlo request, runs x steps per run (the core allows 1e9): ten
 // times the bound before the lanes (issue 16), so that 1000 runs of a 60 s dive at 1 ms with a wave and
-// 16 random components (3.15e8) are accepted; such a request takes about 0.3 s on two cores.
+// 16 random components (3.15e8) are accepted; such a request takes about 0.2 s on two idle cores (simulation.md 8.5).
 inline constexpr std::int64_t kMaxMonteCarloPlantSteps = 500'000'000 / kFuzzBudgetDivisor;
 inline constexpr std::int64_t kMaxMonteCarloRuns = 10'000;
 inline constexpr std::int64_t kDefaultMonteCarloRuns = 100;
