@@ -57,7 +57,8 @@ TEST(LeastEnergyBounds, EveryThrustIsInsideTheDesignedRangeToTheLastBit) {
                     {"objective", "energy"}};
   const Response r = handle_plan(req.dump());
   ASSERT_EQ(r.status, 200) << r.body;
-  for (const json& p : json::parse(r.body)["plan"]["phases"]) {
+  const json plan = json::parse(r.body)["plan"];  // (a range-for over a temporary's member would dangle)
+  for (const json& p : plan["phases"]) {
     EXPECT_GE(p["thrust_n"].get<double>(), -90.0) << p;
     EXPECT_LE(p["thrust_n"].get<double>(), 20.0) << p;
   }
