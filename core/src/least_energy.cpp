@@ -276,39 +276,30 @@ void least_by_coasting(const TimeOptimalPlanner& planner, const CandidateCost& c
   if (const auto [e, x] = search(q2); e < best) best = e, q_best = x, best_share = false;
   // (D) In the theta form from the best point of a grid over the end of the plan: y_c and theta at
   // kCoastGridPoints + 1 values each in [0, 1], ln x_b at kCoastGridPoints + 1 values in its interval.
-  {
-    std::array<double, 7> g = q, g_best = q;
-    double e_grid = kInfinity;
+  // The lowest point of a grid from `centre` over three coordinates, each at kCoastGridPoints + 1 values
+  // evenly over its interval [lo, hi] (`centre` itself when nothing is below `e_centre`).
+  const auto grid_best = [&](const std::array<double, 7>& centre, std::array<std::size_t, 3> c, double e_centre) {
+    std::array<double, 7> g = centre, g_best = centre;
+    double e_grid = e_centre;
+    const auto at = [&](std::size_t k, int i) { return lo[k] + (hi[k] - lo[k]) * i / kCoastGridPoints; };
     for (int i = 0; i <= kCoastGridPoints; ++i) {
       for (int j = 0; j <= kCoastGridPoints; ++j) {
         for (int k = 0; k <= kCoastGridPoints; ++k) {
-          g[2] = static_cast<double>(i) / kCoastGridPoints;
-          g[3] = static_cast<double>(j) / kCoastGridPoints;
-          g[4] = lo[4] + (hi[4] - lo[4]) * k / kCoastGridPoints;
+          g[c[0]] = at(c[0], i), g[c[1]] = at(c[1], j), g[c[2]] = at(c[2], k);
           if (const double e = energy_of(g); e < e_grid) e_grid = e, g_best = g;
         }
       }
     }
-    if (std::isfinite(e_grid)) {
-      if (const auto [e, x] = search(g_best); e < best) best = e, q_best = x, best_share = false;
-    }
+    return std::pair{e_grid, g_best};
+  };
+  if (const auto [e_grid, g_best] = grid_best(q, {2, 3, 4}, kInfinity); std::isfinite(e_grid)) {
+    if (const auto [e, x] = search(g_best); e < best) best = e, q_best = x, best_share = false;
   }
   // (E) In the form of the best so far, from the best point of a grid over the accelerations around
   // it: y_a, y_0 and phi at kCoastGridPoints + 1 values each in [0, 1].
   {
     share = best_share;
-    std::array<double, 7> g = q_best, g_best = q_best;
-    double e_grid = best;
-    for (int i = 0; i <= kCoastGridPoints; ++i) {
-      for (int j = 0; j <= kCoastGridPoints; ++j) {
-        for (int k = 0; k <= kCoastGridPoints; ++k) {
-          g[0] = static_cast<double>(i) / kCoastGridPoints;
-          g[5] = static_cast<double>(j) / kCoastGridPoints;
-          g[6] = static_cast<double>(k) / kCoastGridPoints;
-          if (const double e = energy_of(g); e < e_grid) e_grid = e, g_best = g;
-        }
-      }
-    }
+    const std::array<double, 7> g_best = grid_best(q_best, {0, 5, 6}, best).second;
     if (const auto [e, x] = search(g_best); e < best) best = e, q_best = x;
   }
   q = q_best;
