@@ -119,16 +119,23 @@ double brute_force_energy(const HeaveModel& m, const ThrustLimits& t, const Powe
   return best;
 }
 
+// A momentum-theory power model of the seeded family: hotel 1 to 500 W, disk 0.002 to 0.2 m^2 (both
+// log-uniform), efficiency 0.2 to 0.8 (in that order of draws).
+PowerModel random_momentum_power(test::Family& f) {
+  PowerModel p;
+  p.hotel = f.log_uniform(1, 500);
+  p.disk_area = f.log_uniform(0.002, 0.2);
+  p.efficiency = f.uniform(0.2, 0.8);
+  return p;
+}
+
 TEST(LeastEnergy, BruteForceOverSpeedLimitsFindsNothingBetter) {
   test::Family f(1503);
   int interior = 0;
   for (int i = 0; i < 24; ++i) {
     const HeaveModel m = f.vehicle();
     const ThrustLimits t = f.thrust(m);
-    PowerModel p;
-    p.hotel = f.log_uniform(1, 500);
-    p.disk_area = f.log_uniform(0.002, 0.2);
-    p.efficiency = f.uniform(0.2, 0.8);
+    const PowerModel p = random_momentum_power(f);
     const State start{0, 0};
     const double target = (f.coin() ? 1 : -1) * f.log_uniform(0.5, 300);
     const TimeOptimalPlanner planner(m, Constraints{t});
@@ -227,10 +234,7 @@ TEST(LeastEnergy, CoastingPlansArriveAtRestOnAnRk4ReplayOfTheirThrusts) {
   for (int i = 0; i < 24; ++i) {
     const HeaveModel m = f.vehicle();
     const ThrustLimits t = f.thrust(m);
-    PowerModel p;
-    p.hotel = f.log_uniform(1, 500);
-    p.disk_area = f.log_uniform(0.002, 0.2);
-    p.efficiency = f.uniform(0.2, 0.8);
+    const PowerModel p = random_momentum_power(f);
     const double target = (f.coin() ? 1 : -1) * f.log_uniform(0.5, 100);
     const LeastEnergyResult r = plan_least_energy(TimeOptimalPlanner(m, Constraints{t}), p, {0, 0}, target);
     ASSERT_TRUE(r.ok());
