@@ -153,10 +153,7 @@ std::variant<Plan, FieldError> make_plan_and_fastest(const PlanRequest& r, std::
     const bool limited = r.constraints.max_speed != kInfinity &&
                          TimeOptimalPlanner(r.model, {r.constraints.thrust}).plan(r.start, r.target_depth).ok();
     if (limited) e.field = "/max_speed_m_s";
-    // A refused least-energy search returns no plan: the duration is the time-optimal plan's (the
-    // fastest under the limit, which the search cannot beat).
-    const bool least_energy = r.energy.objective == Objective::Energy && r.energy.power;
-    const double t = least_energy ? planner.plan(r.start, r.target_depth).plan.duration() : res.plan.duration();
+    const double t = res.plan.duration();
     e.message = "the plan would take " + (std::isfinite(t) ? format_number(t) + " s" : std::string("forever")) +
                 (limited ? " at the speed limit of " + format_number(r.constraints.max_speed) + " m/s" : "") +
                 ", longer than the limit of " + format_number(kValidRange.duration) + " s on a plan's duration";

@@ -338,7 +338,10 @@ LeastEnergyResult plan_least_energy(const TimeOptimalPlanner& planner, const Pow
   const CandidateCost cost{power, envelope};
   const PlanResult fastest = planner.plan(start, target);
   if (!fastest.ok()) {
+    // As a PlanResult: the refused time-optimal plan comes with the code (its duration says by how much
+    // a too-slow limit is too slow).
     out.code = fastest.code;
+    out.plan = fastest.plan;
     return out;
   }
   out.time_optimal = fastest.plan;

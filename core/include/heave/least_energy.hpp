@@ -37,7 +37,8 @@ inline constexpr int kEnergyScanPoints = 512;
 struct LeastEnergyResult {
   ReturnCode code = ReturnCode::Ok;
   Plan plan;             // the least-energy plan; speed_limit() is the cruise speed chosen (its phases'
-                         // thrusts the accelerate, coast and brake thrusts chosen)
+                         // thrusts the accelerate, coast and brake thrusts chosen); when the time-optimal
+                         // plan is refused, that plan, as PlanResult carries it
   double energy_wh = 0;  // its energy [Wh]
   Plan time_optimal;     // the fastest plan under the request's own limit
   double time_optimal_energy_wh = 0;
