@@ -328,7 +328,8 @@ test("the API's messages at a time field in mm:ss: every second figure in m:ss, 
     assert.equal(messageInUnits(m, kind, u), m);
   }
   // A sign in mm:ss is refused: "-0:05" read as 5 s before.
-  assert.equal(readTime('-0:05', 'mmss').code, 'client_type');
+  assert.deepEqual(readTime('-0:05', 'mmss'), { message: 'cannot be negative: a time is 0 or more (mm:ss, h:mm:ss or seconds)', code: 'client_range' });
+  assert.equal(readTime('0:-05', 'mmss').code, 'client_type');
   assert.equal(readTime('1:-05', 's').code, 'client_type');
 });
 

@@ -98,7 +98,7 @@ test('minimum thrust above the net buoyancy: the server message next to the thru
   assert.ok(await page.isHidden('#banner'), 'a field error needs no banner');
   // The last good plan stays on screen, dimmed and marked stale (test/truth.test.mjs checks it further).
   assert.ok(await page.$eval('#panel-plan', (e) => e.classList.contains('failed')), 'the earlier result is dimmed');
-  assert.match(await page.textContent('#stale'), /last request failed/);
+  assert.match(await page.textContent('#stale'), /inputs were refused, by the page or the API/);
   assert.match(await page.textContent('#empty'), /Designed min u₁ N/, 'the results area lists the invalid input');
   // Fixed, the error goes.
   await page.fill('#uMin', '-30');

@@ -218,7 +218,7 @@ test('a failed request keeps the last good result, dimmed and stale; a long erro
   assert.ok(await page.isVisible('#panel-plan'), 'the last good result is still shown');
   assert.ok(await page.$eval('#panel-plan', (e) => e.classList.contains('failed')));
   assert.ok(await page.isVisible('#stale'));
-  assert.match(await page.textContent('#stale'), /last request failed/);
+  assert.match(await page.textContent('#stale'), /inputs were refused, by the page or the API/);
   // Dimmed: the curves faded, the cards and tables greyed, the text still readable (the axe check).
   const dim = await page.evaluate(() => ({
     canvas: Number(getComputedStyle(document.querySelector('#plots canvas')).opacity),
@@ -509,7 +509,7 @@ test('a time typed in mm:ss is answered in mm:ss, exactly; a signed mm:ss is ref
     await page.fill('#leg-1-by', '');
     await page.fill('#leg-0-dwell', '-0:05');
     assert.equal(await plan(page), 'problem');
-    assert.match(await page.textContent('#leg-0-dwell-err'), /is not a time/);
+    assert.equal(await page.textContent('#leg-0-dwell-err'), 'cannot be negative: a time is 0 or more (mm:ss, h:mm:ss or seconds)');
   } finally {
     await setInputs(page, { legs: [[10, 0]], fields: { arriveBy: '' } });
     await page.selectOption('#timeUnit', 's');

@@ -347,7 +347,7 @@ export function updateStale() {
     const res = app.results[id];
     const failed = Boolean(res && app.failed[id]);
     panel.stale.dataset.text ??= panel.stale.textContent;
-    setText(panel.stale, failed ? 'Not updated: the last request failed (its errors are marked at the inputs); this is the result of earlier inputs' : panel.stale.dataset.text);
+    setText(panel.stale, failed ? 'Not updated: the inputs were refused, by the page or the API (the errors are marked at them); this is the result of earlier inputs' : panel.stale.dataset.text);
     setHidden(panel.stale, !res || (!failed && (res.replay !== undefined || res.hash === hash)));
   }
 }

@@ -51,7 +51,9 @@ export function readTime(text, unit = 's') {
   const bad = { message: 'is not a time: give mm:ss (e.g. 2:30), h:mm:ss or seconds', code: 'client_type' };
   const parts = t.split(':');
   // (A sign is refused: "-0:05" would otherwise read as 5 s, -0 being no less than 0.)
-  if (parts.length > 3 || t.includes('-')) return bad;
+  if (parts.length > 3) return bad;
+  if (t.startsWith('-')) return { message: 'cannot be negative: a time is 0 or more (mm:ss, h:mm:ss or seconds)', code: 'client_range' };
+  if (t.includes('-')) return bad;
   const nums = parts.map((p) => parseNumber(p));
   if (nums.some((n) => n.value === undefined || n.value < 0 || /e/i.test(String(n.value)))) return bad;
   const v = nums.map((n) => n.value);
